@@ -1,0 +1,131 @@
+//! What a model supplies to the generic FMI 2.0 layer: its variable table and its
+//! behaviour. The layer owns the C ABI, the state machine, logging and FMU-state
+//! handling; a model only maps value references to its data and advances time.
+
+use serde::{de::DeserializeOwned, Serialize};
+
+use crate::variables::ModelInfo;
+
+/// A value reference as FMI 2.0 defines it (`fmi2ValueReference`).
+pub type ValueReference = u32;
+
+/// Why a variable access was refused. The layer turns it into `fmi2Error` and logs
+/// the message, which must name the variable, the value and what would be allowed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum VariableError {
+    #[error("unknown value reference {0}")]
+    UnknownReference(ValueReference),
+    #[error("variable `{name}` (vr {vr}) is not of type {expected}")]
+    WrongType {
+        name: String,
+        vr: ValueReference,
+        expected: &'static str,
+    },
+    /// The value is out of range, NaN/infinite or otherwise impossible.
+    #[error("{0}")]
+    Invalid(String),
+    /// The variable may not be set now (e.g. a fixed parameter after initialization).
+    #[error("{0}")]
+    NotSettable(String),
+}
+
+/// In which part of the FMI life cycle a `set` arrives; lets a model refuse to change
+/// a fixed parameter after initialization, while tunable parameters and inputs pass.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SetPhase {
+    /// Instantiated, before `fmi2EnterInitializationMode`.
+    Instantiated,
+    /// Between enter and exit initialization mode.
+    Initialization,
+    /// In step mode (after `fmi2ExitInitializationMode`).
+    StepMode,
+}
+
+/// The outcome of advancing a model by one communication step.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StepOutcome {
+    /// The step was completed to `current + h`.
+    Completed,
+    /// The step could not be completed accurately; the model stopped at
+    /// `reached_time` (≤ current + h) with a consistent state there. Maps to
+    /// fmi2Discard, and `reached_time` answers `fmi2LastSuccessfulTime`.
+    Discarded { reached_time: f64, reason: String },
+    /// The model cannot go on (diverged, non-finite state). Maps to fmi2Error.
+    Failed { reason: String },
+}
+
+/// Severity of a log message a model emits through [`Log`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LogLevel {
+    Info,
+    Warning,
+}
+
+/// The sink a model logs into; the layer forwards to the master's callback with the
+/// category given (which must be one of the model's declared log categories).
+pub trait Log {
+    fn log(&mut self, level: LogLevel, category: &'static str, message: &str);
+}
+
+/// A model that the FMI 2.0 co-simulation layer can expose.
+///
+/// The model value itself *is* the FMU state: `Clone` is the deep copy behind
+/// `fmi2GetFMUstate`, serde is the payload of the serialized FMU state.
+pub trait Fmi2Model: Clone + Send + Serialize + DeserializeOwned + 'static {
+    /// The variable table (built once); modelDescription.xml is generated from it.
+    fn model_info() -> &'static ModelInfo;
+
+    /// A model holding the start values of every variable (also what fmi2Reset restores).
+    fn instantiate() -> Self;
+
+    fn get_real(&self, vr: ValueReference) -> Result<f64, VariableError>;
+    fn set_real(
+        &mut self,
+        vr: ValueReference,
+        value: f64,
+        phase: SetPhase,
+    ) -> Result<(), VariableError>;
+
+    fn get_integer(&self, vr: ValueReference) -> Result<i32, VariableError> {
+        Err(VariableError::UnknownReference(vr))
+    }
+    fn set_integer(
+        &mut self,
+        vr: ValueReference,
+        _value: i32,
+        _phase: SetPhase,
+    ) -> Result<(), VariableError> {
+        Err(VariableError::UnknownReference(vr))
+    }
+    fn get_boolean(&self, vr: ValueReference) -> Result<bool, VariableError> {
+        Err(VariableError::UnknownReference(vr))
+    }
+    fn set_boolean(
+        &mut self,
+        vr: ValueReference,
+        _value: bool,
+        _phase: SetPhase,
+    ) -> Result<(), VariableError> {
+        Err(VariableError::UnknownReference(vr))
+    }
+    fn get_string(&self, vr: ValueReference) -> Result<String, VariableError> {
+        Err(VariableError::UnknownReference(vr))
+    }
+    fn set_string(
+        &mut self,
+        vr: ValueReference,
+        _value: &str,
+        _phase: SetPhase,
+    ) -> Result<(), VariableError> {
+        Err(VariableError::UnknownReference(vr))
+    }
+
+    /// `fmi2ExitInitializationMode`: validate every parameter together and build the
+    /// solver at `start_time`. An `Err` is logged and returned as fmi2Error; its text
+    /// names the parameter, the value, the allowed range and unit.
+    fn exit_initialization(&mut self, start_time: f64, log: &mut dyn Log) -> Result<(), String>;
+
+    /// `fmi2DoStep` from `current` to `current + h` (h > 0, checked by the layer),
+    /// sub-stepping internally as the model's accuracy requires.
+    fn do_step(&mut self, current: f64, h: f64, log: &mut dyn Log) -> StepOutcome;
+}
