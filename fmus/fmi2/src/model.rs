@@ -120,6 +120,18 @@ pub trait Fmi2Model: Clone + Send + Serialize + DeserializeOwned + 'static {
         Err(VariableError::UnknownReference(vr))
     }
 
+    /// `fmi2SetupExperiment` (already checked by the layer: finite start, stop ≥ start,
+    /// tolerance > 0). A model that uses the tolerance or the stop time takes them here;
+    /// an `Err` becomes fmi2Error with the message logged.
+    fn setup_experiment(
+        &mut self,
+        _start_time: f64,
+        _stop_time: Option<f64>,
+        _tolerance: Option<f64>,
+    ) -> Result<(), String> {
+        Ok(())
+    }
+
     /// `fmi2ExitInitializationMode`: validate every parameter together and build the
     /// solver at `start_time`. An `Err` is logged and returned as fmi2Error; its text
     /// names the parameter, the value, the allowed range and unit.
