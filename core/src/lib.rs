@@ -1,1 +1,23 @@
+//! castfmu-core: the casting-scale thermal solidification model of PHYSICS.md
+//! part A (energy (2.3) with u = 0, multicomponent mushy zone), with its typed
+//! configuration, parameter registry and presets. Knows nothing of FMI or files.
+//!
+//! Entry points: [`CastingConfig`] (scene / parameters), [`casting_params`]
+//! (registry), [`CastingSimulation`] (the model: `new`, `advance`, `probe`,
+//! `window_temperature`, `totals`, `fields`), [`verification`] (Stefan/Neumann and
+//! plate benchmarks the CLI times).
 
+pub mod linalg;
+pub mod mesh;
+pub mod params;
+pub mod preset;
+pub mod scene;
+pub mod solidification;
+pub mod thermal;
+pub mod verification;
+
+pub use params::{casting_params, find_param, ParamKind, ParamSpec, ParamValue};
+pub use preset::Preset;
+pub use scene::{CastingConfig, ConfigError, Numerics, WallKind};
+pub use solidification::Microsegregation;
+pub use thermal::{CastingSimulation, Fields, Probe, StepError, StepReport, Totals};

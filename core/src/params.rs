@@ -1,0 +1,658 @@
+//! The parameter registry: one table describing every scalar of
+//! [`CastingConfig`] — key, unit, description, allowed range, getter and setter.
+//!
+//! The FMU's variable table is generated from it (variable name = key) and
+//! [`CastingConfig::validate`] checks the same ranges, so a value is refused with
+//! the same message whether it comes from a scene file or from `fmi2SetReal`.
+//! Enumerations (preset, microsegregation, wall kind) are integers with their
+//! meanings listed; optional numbers use 0 = "from preset".
+
+use crate::preset::Preset;
+use crate::scene::{CastingConfig, ConfigError, WallKind};
+use crate::solidification::Microsegregation;
+
+/// A scalar value of a parameter.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ParamValue {
+    /// A real number.
+    Real(f64),
+    /// An integer (counts and enumerations).
+    Integer(i32),
+    /// A flag.
+    Boolean(bool),
+}
+
+impl ParamValue {
+    /// The value as a real, if it is one (integers are not converted).
+    pub fn as_real(self) -> Option<f64> {
+        match self {
+            ParamValue::Real(v) => Some(v),
+            _ => None,
+        }
+    }
+    /// The value as an integer, if it is one.
+    pub fn as_integer(self) -> Option<i32> {
+        match self {
+            ParamValue::Integer(v) => Some(v),
+            _ => None,
+        }
+    }
+    /// The value as a boolean, if it is one.
+    pub fn as_boolean(self) -> Option<bool> {
+        match self {
+            ParamValue::Boolean(v) => Some(v),
+            _ => None,
+        }
+    }
+}
+
+/// Type and allowed values of a parameter.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ParamKind {
+    /// Real in `[min, max]`, bounds open where flagged; NaN and ±inf always refused.
+    Real {
+        /// Lower bound.
+        min: f64,
+        /// Upper bound.
+        max: f64,
+        /// Lower bound excluded.
+        min_open: bool,
+        /// Upper bound excluded.
+        max_open: bool,
+        /// 0 is also accepted and means "from preset".
+        zero_is_preset: bool,
+    },
+    /// Integer in `[min, max]`; `meanings` names enumeration values (and 0 = "from
+    /// preset" for mesh counts).
+    Integer {
+        /// Lower bound (inclusive).
+        min: i32,
+        /// Upper bound (inclusive).
+        max: i32,
+        /// Named values.
+        meanings: &'static [(i32, &'static str)],
+    },
+    /// A flag.
+    Boolean,
+}
+
+/// One scalar of the configuration.
+#[derive(Clone, Copy)]
+pub struct ParamSpec {
+    /// Dotted key, the TOML path and the FMU variable name, e.g. `boundary.bottom.htc`.
+    pub key: &'static str,
+    /// Unit (FMI style, e.g. `W/(m2.K)`; `1` for dimensionless, empty for enums).
+    pub unit: &'static str,
+    /// One-line meaning.
+    pub description: &'static str,
+    /// Type and range.
+    pub kind: ParamKind,
+    /// Reads the value from a configuration.
+    pub get: fn(&CastingConfig) -> ParamValue,
+    /// Writes the value (a value of the wrong type or an unknown enum code is ignored;
+    /// call [`ParamSpec::check`] first, or use [`ParamSpec::apply`]).
+    pub set: fn(&mut CastingConfig, ParamValue),
+}
+
+impl std::fmt::Debug for ParamSpec {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ParamSpec")
+            .field("key", &self.key)
+            .field("unit", &self.unit)
+            .field("kind", &self.kind)
+            .finish()
+    }
+}
+
+/// Formats a number for messages: `-3`, `0.026`, `1e4`, `1e-6`.
+pub fn format_number(v: f64) -> String {
+    if v.is_finite() && v != 0.0 && (v.abs() >= 1e4 || v.abs() < 1e-3) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
+impl ParamSpec {
+    /// Allowed range as text, e.g. `(0, 1e4]`, `{0 (from preset)} ∪ [1e-6, 100]`.
+    pub fn range_text(&self) -> String {
+        match self.kind {
+            ParamKind::Real {
+                min,
+                max,
+                min_open,
+                max_open,
+                zero_is_preset,
+            } => {
+                let r = format!(
+                    "{}{}, {}{}",
+                    if min_open { "(" } else { "[" },
+                    format_number(min),
+                    format_number(max),
+                    if max_open { ")" } else { "]" }
+                );
+                if zero_is_preset {
+                    format!("{{0 (from preset)}} or {r}")
+                } else {
+                    r
+                }
+            }
+            ParamKind::Integer { min, max, meanings } => {
+                if meanings.is_empty() {
+                    format!("[{min}, {max}]")
+                } else {
+                    let names: Vec<String> =
+                        meanings.iter().map(|(v, n)| format!("{v} = {n}")).collect();
+                    format!("[{min}, {max}] ({})", names.join(", "))
+                }
+            }
+            ParamKind::Boolean => "{false, true}".to_string(),
+        }
+    }
+
+    /// Checks a value against this parameter's type and range.
+    pub fn check(&self, value: ParamValue) -> Result<(), ConfigError> {
+        let refuse = |v: String| ConfigError::OutOfRange {
+            key: self.key.to_string(),
+            value: v,
+            range: self.range_text(),
+            unit: self.unit.to_string(),
+        };
+        match (self.kind, value) {
+            (
+                ParamKind::Real {
+                    min,
+                    max,
+                    min_open,
+                    max_open,
+                    zero_is_preset,
+                },
+                ParamValue::Real(x),
+            ) => {
+                let ok = x.is_finite()
+                    && ((zero_is_preset && x == 0.0)
+                        || ((if min_open { x > min } else { x >= min })
+                            && (if max_open { x < max } else { x <= max })));
+                if ok {
+                    Ok(())
+                } else {
+                    Err(refuse(format_number(x)))
+                }
+            }
+            (ParamKind::Integer { min, max, .. }, ParamValue::Integer(i)) => {
+                if (min..=max).contains(&i) {
+                    Ok(())
+                } else {
+                    Err(refuse(i.to_string()))
+                }
+            }
+            (ParamKind::Boolean, ParamValue::Boolean(_)) => Ok(()),
+            (_, v) => Err(refuse(format!("{v:?} (wrong type)"))),
+        }
+    }
+
+    /// Checks, then sets.
+    pub fn apply(&self, cfg: &mut CastingConfig, value: ParamValue) -> Result<(), ConfigError> {
+        self.check(value)?;
+        (self.set)(cfg, value);
+        Ok(())
+    }
+}
+
+/// Looks a parameter up by key.
+pub fn find_param(key: &str) -> Result<&'static ParamSpec, ConfigError> {
+    casting_params()
+        .iter()
+        .find(|p| p.key == key)
+        .ok_or_else(|| ConfigError::UnknownKey(key.to_string()))
+}
+
+const fn real(min: f64, max: f64, min_open: bool, max_open: bool) -> ParamKind {
+    ParamKind::Real {
+        min,
+        max,
+        min_open,
+        max_open,
+        zero_is_preset: false,
+    }
+}
+const fn real_or_preset(min: f64, max: f64) -> ParamKind {
+    ParamKind::Real {
+        min,
+        max,
+        min_open: false,
+        max_open: false,
+        zero_is_preset: true,
+    }
+}
+/// (0, max]
+const fn positive(max: f64) -> ParamKind {
+    real(0.0, max, true, false)
+}
+
+const PRESETS: &[(i32, &str)] = &[(0, "fast"), (1, "balanced"), (2, "accurate")];
+const MICRO: &[(i32, &str)] = &[(0, "lever"), (1, "scheil")];
+const WALLS: &[(i32, &str)] = &[(0, "insulated"), (1, "fixed"), (2, "convective")];
+const MESH_COUNT: ParamKind = ParamKind::Integer {
+    min: 0,
+    max: 4000,
+    meanings: &[(0, "from preset")],
+};
+const WINDOW_COUNT: ParamKind = ParamKind::Integer {
+    min: 1,
+    max: 1000,
+    meanings: &[],
+};
+const TEMPERATURE: ParamKind = positive(1e4);
+
+macro_rules! real_param {
+    ($key:expr, $unit:literal, $desc:literal, $kind:expr, $($f:ident).+) => {
+        ParamSpec {
+            key: $key,
+            unit: $unit,
+            description: $desc,
+            kind: $kind,
+            get: |c| ParamValue::Real(c.$($f).+),
+            set: |c, v| {
+                if let Some(x) = v.as_real() {
+                    c.$($f).+ = x;
+                }
+            },
+        }
+    };
+}
+
+macro_rules! optional_real_param {
+    ($key:expr, $unit:literal, $desc:literal, $kind:expr, $($f:ident).+) => {
+        ParamSpec {
+            key: $key,
+            unit: $unit,
+            description: $desc,
+            kind: $kind,
+            get: |c| ParamValue::Real(c.$($f).+.unwrap_or(0.0)),
+            set: |c, v| {
+                if let Some(x) = v.as_real() {
+                    c.$($f).+ = if x == 0.0 { None } else { Some(x) };
+                }
+            },
+        }
+    };
+}
+
+macro_rules! wall_params {
+    ($w:ident) => {
+        [
+            ParamSpec {
+                key: concat!("boundary.", stringify!($w), ".kind"),
+                unit: "",
+                description: concat!("Thermal condition of the ", stringify!($w), " wall"),
+                kind: ParamKind::Integer {
+                    min: 0,
+                    max: 2,
+                    meanings: WALLS,
+                },
+                get: |c| ParamValue::Integer(c.boundary.$w.kind.code()),
+                set: |c, v| {
+                    if let Some(k) = v.as_integer().and_then(WallKind::from_code) {
+                        c.boundary.$w.kind = k;
+                    }
+                },
+            },
+            real_param!(
+                concat!("boundary.", stringify!($w), ".temperature"),
+                "K",
+                "Wall temperature (kind = fixed)",
+                TEMPERATURE,
+                boundary.$w.temperature
+            ),
+            real_param!(
+                concat!("boundary.", stringify!($w), ".htc"),
+                "W/(m2.K)",
+                "Heat-transfer coefficient to the ambient (kind = convective)",
+                real(0.0, 1e8, false, false),
+                boundary.$w.htc
+            ),
+            real_param!(
+                concat!("boundary.", stringify!($w), ".ambient"),
+                "K",
+                "Ambient temperature (kind = convective)",
+                TEMPERATURE,
+                boundary.$w.ambient
+            ),
+        ]
+    };
+}
+
+/// Every scalar of [`CastingConfig`], in TOML order.
+pub fn casting_params() -> &'static [ParamSpec] {
+    static PARAMS: std::sync::OnceLock<Vec<ParamSpec>> = std::sync::OnceLock::new();
+    PARAMS.get_or_init(build_params)
+}
+
+fn build_params() -> Vec<ParamSpec> {
+    let mut p = vec![
+        ParamSpec {
+            key: "preset",
+            unit: "",
+            description: "Speed/accuracy preset: mesh, time step and tolerance where not given",
+            kind: ParamKind::Integer {
+                min: 0,
+                max: 2,
+                meanings: PRESETS,
+            },
+            get: |c| ParamValue::Integer(c.preset.code()),
+            set: |c, v| {
+                if let Some(p) = v.as_integer().and_then(Preset::from_code) {
+                    c.preset = p;
+                }
+            },
+        },
+        real_param!(
+            "domain.width",
+            "m",
+            "Casting width along x",
+            positive(10.0),
+            domain.width
+        ),
+        real_param!(
+            "domain.height",
+            "m",
+            "Casting height along y (gravity along -y)",
+            positive(10.0),
+            domain.height
+        ),
+        ParamSpec {
+            key: "mesh.nx",
+            unit: "",
+            description: "Cells along x (0 = from preset)",
+            kind: MESH_COUNT,
+            get: |c| ParamValue::Integer(c.mesh.nx.map_or(0, |v| v as i32)),
+            set: |c, v| {
+                if let Some(i) = v.as_integer() {
+                    c.mesh.nx = (i > 0).then_some(i as u32);
+                }
+            },
+        },
+        ParamSpec {
+            key: "mesh.ny",
+            unit: "",
+            description: "Cells along y (0 = from preset)",
+            kind: MESH_COUNT,
+            get: |c| ParamValue::Integer(c.mesh.ny.map_or(0, |v| v as i32)),
+            set: |c, v| {
+                if let Some(i) = v.as_integer() {
+                    c.mesh.ny = (i > 0).then_some(i as u32);
+                }
+            },
+        },
+        optional_real_param!(
+            "mesh.grading_x",
+            "1",
+            "Last/first cell width ratio along x (0 = from preset, uniform)",
+            real_or_preset(0.01, 100.0),
+            mesh.grading_x
+        ),
+        optional_real_param!(
+            "mesh.grading_y",
+            "1",
+            "Last/first cell height ratio along y (0 = from preset, uniform)",
+            real_or_preset(0.01, 100.0),
+            mesh.grading_y
+        ),
+        real_param!(
+            "alloy.t_melt",
+            "K",
+            "Melting point of the solvent (pure Al 933.5 K)",
+            TEMPERATURE,
+            alloy.t_melt
+        ),
+        real_param!(
+            "alloy.latent_heat",
+            "J/kg",
+            "Latent heat of fusion at t_melt",
+            real(0.0, 1e7, false, false),
+            alloy.latent_heat
+        ),
+        real_param!(
+            "alloy.rho_l",
+            "kg/m3",
+            "Liquid density",
+            positive(1e5),
+            alloy.rho_l
+        ),
+        real_param!(
+            "alloy.rho_s",
+            "kg/m3",
+            "Solid density",
+            positive(1e5),
+            alloy.rho_s
+        ),
+        real_param!(
+            "alloy.c_l",
+            "J/(kg.K)",
+            "Liquid specific heat",
+            positive(1e5),
+            alloy.c_l
+        ),
+        real_param!(
+            "alloy.c_s",
+            "J/(kg.K)",
+            "Solid specific heat",
+            positive(1e5),
+            alloy.c_s
+        ),
+        real_param!(
+            "alloy.k_l",
+            "W/(m.K)",
+            "Liquid thermal conductivity",
+            positive(1e4),
+            alloy.k_l
+        ),
+        real_param!(
+            "alloy.k_s",
+            "W/(m.K)",
+            "Solid thermal conductivity",
+            positive(1e4),
+            alloy.k_s
+        ),
+        ParamSpec {
+            key: "alloy.microsegregation",
+            unit: "",
+            description: "Microsegregation model of the solutes",
+            kind: ParamKind::Integer {
+                min: 0,
+                max: 1,
+                meanings: MICRO,
+            },
+            get: |c| {
+                ParamValue::Integer(match c.alloy.microsegregation {
+                    Microsegregation::Lever => 0,
+                    Microsegregation::Scheil => 1,
+                })
+            },
+            set: |c, v| match v.as_integer() {
+                Some(0) => c.alloy.microsegregation = Microsegregation::Lever,
+                Some(1) => c.alloy.microsegregation = Microsegregation::Scheil,
+                _ => {}
+            },
+        },
+        real_param!(
+            "alloy.si.c0",
+            "wt%",
+            "Nominal Si content (0 with Mg 0 = pure metal)",
+            real(0.0, 100.0, false, true),
+            alloy.si.c0
+        ),
+        real_param!(
+            "alloy.si.k",
+            "1",
+            "Si partition coefficient",
+            real(0.0, 1.0, true, true),
+            alloy.si.k
+        ),
+        real_param!(
+            "alloy.si.m",
+            "K/wt%",
+            "Si liquidus slope",
+            real(-1e3, 0.0, false, false),
+            alloy.si.m
+        ),
+        real_param!(
+            "alloy.si.c_eutectic",
+            "wt%",
+            "Eutectic Si content of the liquid",
+            real(0.0, 100.0, true, false),
+            alloy.si.c_eutectic
+        ),
+        real_param!(
+            "alloy.mg.c0",
+            "wt%",
+            "Nominal Mg content",
+            real(0.0, 100.0, false, true),
+            alloy.mg.c0
+        ),
+        real_param!(
+            "alloy.mg.k",
+            "1",
+            "Mg partition coefficient",
+            real(0.0, 1.0, true, true),
+            alloy.mg.k
+        ),
+        real_param!(
+            "alloy.mg.m",
+            "K/wt%",
+            "Mg liquidus slope",
+            real(-1e3, 0.0, false, false),
+            alloy.mg.m
+        ),
+        real_param!(
+            "initial.temperature",
+            "K",
+            "Initial uniform temperature",
+            TEMPERATURE,
+            initial.temperature
+        ),
+    ];
+    p.extend(wall_params!(left));
+    p.extend(wall_params!(right));
+    p.extend(wall_params!(bottom));
+    p.extend(wall_params!(top));
+    p.extend([
+        real_param!(
+            "time.end",
+            "s",
+            "End time of a native run",
+            positive(1e8),
+            time.end
+        ),
+        optional_real_param!(
+            "time.dt",
+            "s",
+            "Internal time step (0 = from preset)",
+            real_or_preset(1e-6, 100.0),
+            time.dt
+        ),
+        ParamSpec {
+            key: "time.stop_when_solid",
+            unit: "",
+            description: "Stop a native run when the casting is fully solid",
+            kind: ParamKind::Boolean,
+            get: |c| ParamValue::Boolean(c.time.stop_when_solid),
+            set: |c, v| {
+                if let Some(b) = v.as_boolean() {
+                    c.time.stop_when_solid = b;
+                }
+            },
+        },
+        optional_real_param!(
+            "solver.tolerance",
+            "K",
+            "Newton tolerance: largest cell energy residual as a temperature (0 = from preset)",
+            real_or_preset(1e-12, 10.0),
+            solver.tolerance
+        ),
+        ParamSpec {
+            key: "solver.max_iterations",
+            unit: "",
+            description: "Newton iterations per sub-step before it is halved",
+            kind: ParamKind::Integer {
+                min: 1,
+                max: 1000,
+                meanings: &[],
+            },
+            get: |c| ParamValue::Integer(c.solver.max_iterations as i32),
+            set: |c, v| {
+                if let Some(i) = v.as_integer() {
+                    c.solver.max_iterations = i.max(1) as u32;
+                }
+            },
+        },
+        real_param!(
+            "probe.x",
+            "m",
+            "Probe x",
+            real(0.0, 10.0, false, false),
+            probe.x
+        ),
+        real_param!(
+            "probe.y",
+            "m",
+            "Probe y",
+            real(0.0, 10.0, false, false),
+            probe.y
+        ),
+        real_param!(
+            "window.x0",
+            "m",
+            "Sampling window lower-left x",
+            real(0.0, 10.0, false, false),
+            window.x0
+        ),
+        real_param!(
+            "window.y0",
+            "m",
+            "Sampling window lower-left y",
+            real(0.0, 10.0, false, false),
+            window.y0
+        ),
+        real_param!(
+            "window.width",
+            "m",
+            "Sampling window width",
+            real(0.0, 10.0, false, false),
+            window.width
+        ),
+        real_param!(
+            "window.height",
+            "m",
+            "Sampling window height",
+            real(0.0, 10.0, false, false),
+            window.height
+        ),
+        ParamSpec {
+            key: "window.nx",
+            unit: "",
+            description: "Sampling points along x",
+            kind: WINDOW_COUNT,
+            get: |c| ParamValue::Integer(c.window.nx as i32),
+            set: |c, v| {
+                if let Some(i) = v.as_integer() {
+                    c.window.nx = i.max(1) as u32;
+                }
+            },
+        },
+        ParamSpec {
+            key: "window.ny",
+            unit: "",
+            description: "Sampling points along y",
+            kind: WINDOW_COUNT,
+            get: |c| ParamValue::Integer(c.window.ny as i32),
+            set: |c, v| {
+                if let Some(i) = v.as_integer() {
+                    c.window.ny = i.max(1) as u32;
+                }
+            },
+        },
+    ]);
+    p
+}

@@ -1,0 +1,592 @@
+//! The typed configuration of a casting scene: [`CastingConfig`].
+//!
+//! One struct, filled from TOML scene files ([`CastingConfig::from_toml_str`]) and
+//! from FMU parameters (through [`crate::params::casting_params`]). Validation
+//! ([`CastingConfig::validate`]) uses the ranges of the parameter registry, so the
+//! scene file and the FMU refuse the same values with the same message.
+//!
+//! Units at the edge: compositions in wt%, liquidus slopes in K/wt%; everything
+//! else SI. The defaults are the A356 plate of PHYSICS.md ("A356 property
+//! defaults"): Al–7Si–0.35Mg, 26 × 300 mm, 958 K initial, bottom chill.
+
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+use crate::params::{casting_params, format_number};
+use crate::preset::Preset;
+use crate::solidification::{Alloy, Microsegregation, Solute};
+
+/// A configuration error: the message names the key, the value, what is allowed
+/// and the unit.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum ConfigError {
+    /// A scalar outside its allowed range (or NaN / infinite).
+    #[error("{key} = {value} {unit} is not allowed: must be in {range} {unit}")]
+    OutOfRange {
+        /// Parameter key, e.g. `alloy.k_l`.
+        key: String,
+        /// The refused value, formatted.
+        value: String,
+        /// The allowed range, e.g. `(0, 1e4]`.
+        range: String,
+        /// The unit.
+        unit: String,
+    },
+    /// A value that is fine alone but inconsistent with others.
+    #[error("{key} = {value} is not allowed: {reason}")]
+    Inconsistent {
+        /// Parameter key.
+        key: String,
+        /// The refused value, formatted.
+        value: String,
+        /// Why.
+        reason: String,
+    },
+    /// A scene file that does not parse or has an unknown key or a wrong type.
+    #[error("scene line {line}, column {column}: {message}")]
+    Parse {
+        /// 1-based line.
+        line: usize,
+        /// 1-based column.
+        column: usize,
+        /// The parser's message (names the key).
+        message: String,
+    },
+    /// An unknown parameter key (registry look-up).
+    #[error("unknown parameter {0}")]
+    UnknownKey(String),
+}
+
+/// Domain size.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct DomainConfig {
+    /// Width along x (m).
+    pub width: f64,
+    /// Height along y (m), gravity along −y.
+    pub height: f64,
+}
+
+impl Default for DomainConfig {
+    fn default() -> Self {
+        Self {
+            width: 0.026,
+            height: 0.3,
+        }
+    }
+}
+
+/// Mesh; `None` ⇒ from the preset.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, Default)]
+#[serde(default, deny_unknown_fields)]
+pub struct MeshConfig {
+    /// Cells along x.
+    pub nx: Option<u32>,
+    /// Cells along y.
+    pub ny: Option<u32>,
+    /// Last/first cell width ratio along x (1 = uniform).
+    pub grading_x: Option<f64>,
+    /// Last/first cell height ratio along y (1 = uniform, < 1 refines at the top).
+    pub grading_y: Option<f64>,
+}
+
+/// Silicon (the eutectic-forming solute); wt% and K/wt%.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SiConfig {
+    /// Nominal composition (wt%).
+    pub c0: f64,
+    /// Partition coefficient (–).
+    pub k: f64,
+    /// Liquidus slope (K/wt%).
+    pub m: f64,
+    /// Eutectic composition (wt%).
+    pub c_eutectic: f64,
+}
+
+impl Default for SiConfig {
+    fn default() -> Self {
+        Self {
+            c0: 7.0,
+            k: 0.13,
+            m: -6.62,
+            c_eutectic: 12.6,
+        }
+    }
+}
+
+/// Magnesium; wt% and K/wt%.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct MgConfig {
+    /// Nominal composition (wt%).
+    pub c0: f64,
+    /// Partition coefficient (–).
+    pub k: f64,
+    /// Liquidus slope (K/wt%).
+    pub m: f64,
+}
+
+impl Default for MgConfig {
+    fn default() -> Self {
+        Self {
+            c0: 0.35,
+            k: 0.45,
+            m: -5.9,
+        }
+    }
+}
+
+/// Alloy properties (SI except compositions).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct AlloyConfig {
+    /// Solvent melting point T_m (K).
+    pub t_melt: f64,
+    /// Latent heat L (J/kg).
+    pub latent_heat: f64,
+    /// Liquid density (kg/m³).
+    pub rho_l: f64,
+    /// Solid density (kg/m³).
+    pub rho_s: f64,
+    /// Liquid specific heat (J/(kg K)).
+    pub c_l: f64,
+    /// Solid specific heat (J/(kg K)).
+    pub c_s: f64,
+    /// Liquid conductivity (W/(m K)).
+    pub k_l: f64,
+    /// Solid conductivity (W/(m K)).
+    pub k_s: f64,
+    /// Microsegregation model.
+    pub microsegregation: Microsegregation,
+    /// Silicon.
+    pub si: SiConfig,
+    /// Magnesium.
+    pub mg: MgConfig,
+}
+
+impl Default for AlloyConfig {
+    fn default() -> Self {
+        Self {
+            t_melt: 933.5,
+            latent_heat: 3.89e5,
+            rho_l: 2420.0,
+            rho_s: 2580.0,
+            c_l: 1180.0,
+            c_s: 1100.0,
+            k_l: 80.0,
+            k_s: 150.0,
+            microsegregation: Microsegregation::Scheil,
+            si: SiConfig::default(),
+            mg: MgConfig::default(),
+        }
+    }
+}
+
+impl AlloyConfig {
+    /// The SI alloy of the solver (wt% → mass fraction, K/wt% → K).
+    pub fn to_alloy(&self) -> Alloy {
+        Alloy {
+            t_melt: self.t_melt,
+            latent_heat: self.latent_heat,
+            rho_l: self.rho_l,
+            rho_s: self.rho_s,
+            c_l: self.c_l,
+            c_s: self.c_s,
+            k_l: self.k_l,
+            k_s: self.k_s,
+            microsegregation: self.microsegregation,
+            solutes: vec![
+                Solute {
+                    c0: self.si.c0 / 100.0,
+                    k: self.si.k,
+                    m: self.si.m * 100.0,
+                    c_eutectic: Some(self.si.c_eutectic / 100.0),
+                },
+                Solute {
+                    c0: self.mg.c0 / 100.0,
+                    k: self.mg.k,
+                    m: self.mg.m * 100.0,
+                    c_eutectic: None,
+                },
+            ],
+        }
+    }
+}
+
+/// Initial state: uniform temperature, all liquid above the liquidus.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct InitialConfig {
+    /// Initial temperature (K).
+    pub temperature: f64,
+}
+
+impl Default for InitialConfig {
+    fn default() -> Self {
+        Self { temperature: 958.0 }
+    }
+}
+
+/// Thermal boundary condition kind of one wall.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum WallKind {
+    /// Zero heat flux.
+    Insulated,
+    /// Fixed wall temperature `temperature`.
+    Fixed,
+    /// Heat-transfer coefficient `htc` to `ambient`.
+    Convective,
+}
+
+impl WallKind {
+    /// FMU integer code: 0 insulated, 1 fixed, 2 convective.
+    pub fn code(self) -> i32 {
+        match self {
+            WallKind::Insulated => 0,
+            WallKind::Fixed => 1,
+            WallKind::Convective => 2,
+        }
+    }
+
+    /// Inverse of [`Self::code`].
+    pub fn from_code(c: i32) -> Option<Self> {
+        match c {
+            0 => Some(WallKind::Insulated),
+            1 => Some(WallKind::Fixed),
+            2 => Some(WallKind::Convective),
+            _ => None,
+        }
+    }
+}
+
+/// One wall. Only the fields its `kind` needs are used.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct WallConfig {
+    /// Kind of condition.
+    pub kind: WallKind,
+    /// Wall temperature for `fixed` (K).
+    pub temperature: f64,
+    /// Heat-transfer coefficient for `convective` (W/(m² K)).
+    pub htc: f64,
+    /// Ambient temperature for `convective` (K).
+    pub ambient: f64,
+}
+
+impl Default for WallConfig {
+    fn default() -> Self {
+        Self {
+            kind: WallKind::Insulated,
+            temperature: 300.0,
+            htc: 0.0,
+            ambient: 300.0,
+        }
+    }
+}
+
+impl WallConfig {
+    fn convective(htc: f64) -> Self {
+        Self {
+            kind: WallKind::Convective,
+            htc,
+            ..Self::default()
+        }
+    }
+}
+
+/// The four walls.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct BoundaryConfig {
+    /// x = 0.
+    pub left: WallConfig,
+    /// x = width.
+    pub right: WallConfig,
+    /// y = 0 (the chill of the plate).
+    pub bottom: WallConfig,
+    /// y = height (open top of the plate).
+    pub top: WallConfig,
+}
+
+/// Plate defaults: see scenes/a356-plate-thermal.toml for the reasoning.
+pub const PLATE_CHILL_HTC: f64 = 1500.0;
+/// Weak side cooling of the plate (W/(m² K)).
+pub const PLATE_SIDE_HTC: f64 = 40.0;
+
+impl Default for BoundaryConfig {
+    fn default() -> Self {
+        Self {
+            left: WallConfig::convective(PLATE_SIDE_HTC),
+            right: WallConfig::convective(PLATE_SIDE_HTC),
+            bottom: WallConfig::convective(PLATE_CHILL_HTC),
+            top: WallConfig::default(),
+        }
+    }
+}
+
+/// Time control.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct TimeConfig {
+    /// End time of a native run (s).
+    pub end: f64,
+    /// Internal time step (s); `None` ⇒ from the preset.
+    pub dt: Option<f64>,
+    /// Stop a native run once the casting is fully solid.
+    pub stop_when_solid: bool,
+}
+
+impl Default for TimeConfig {
+    fn default() -> Self {
+        Self {
+            end: 2000.0,
+            dt: None,
+            stop_when_solid: true,
+        }
+    }
+}
+
+/// Newton solver.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SolverConfig {
+    /// Largest cell energy residual, as a temperature (K); `None` ⇒ preset.
+    pub tolerance: Option<f64>,
+    /// Newton iterations per sub-step before the sub-step is halved.
+    pub max_iterations: u32,
+}
+
+impl Default for SolverConfig {
+    fn default() -> Self {
+        Self {
+            tolerance: None,
+            max_iterations: 30,
+        }
+    }
+}
+
+/// Probe point (m).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ProbeConfig {
+    /// x (m).
+    pub x: f64,
+    /// y (m).
+    pub y: f64,
+}
+
+impl Default for ProbeConfig {
+    fn default() -> Self {
+        Self { x: 0.013, y: 0.05 }
+    }
+}
+
+/// Sampling window: a rectangle sampled on an `nx × ny` grid of points.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct WindowConfig {
+    /// Lower-left corner x (m).
+    pub x0: f64,
+    /// Lower-left corner y (m).
+    pub y0: f64,
+    /// Width (m).
+    pub width: f64,
+    /// Height (m).
+    pub height: f64,
+    /// Sample points along x.
+    pub nx: u32,
+    /// Sample points along y.
+    pub ny: u32,
+}
+
+impl Default for WindowConfig {
+    fn default() -> Self {
+        Self {
+            x0: 0.003,
+            y0: 0.04,
+            width: 0.02,
+            height: 0.04,
+            nx: 11,
+            ny: 21,
+        }
+    }
+}
+
+/// The whole configuration of a casting scene (TOML sections of the same names).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, Default)]
+#[serde(default, deny_unknown_fields)]
+pub struct CastingConfig {
+    /// Speed/accuracy preset.
+    pub preset: Preset,
+    /// `[domain]`.
+    pub domain: DomainConfig,
+    /// `[mesh]`.
+    pub mesh: MeshConfig,
+    /// `[alloy]`, `[alloy.si]`, `[alloy.mg]`.
+    pub alloy: AlloyConfig,
+    /// `[initial]`.
+    pub initial: InitialConfig,
+    /// `[boundary.left|right|bottom|top]`.
+    pub boundary: BoundaryConfig,
+    /// `[time]`.
+    pub time: TimeConfig,
+    /// `[solver]`.
+    pub solver: SolverConfig,
+    /// `[probe]`.
+    pub probe: ProbeConfig,
+    /// `[window]`.
+    pub window: WindowConfig,
+}
+
+/// The numerical choices after the preset has been applied.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Numerics {
+    /// Cells along x.
+    pub nx: usize,
+    /// Cells along y.
+    pub ny: usize,
+    /// Grading along x.
+    pub grading_x: f64,
+    /// Grading along y.
+    pub grading_y: f64,
+    /// Internal time step (s).
+    pub dt: f64,
+    /// Newton tolerance (K).
+    pub tolerance: f64,
+    /// Newton iteration cap.
+    pub max_iterations: usize,
+}
+
+impl CastingConfig {
+    /// Parses a TOML scene; errors carry the line, the column and the key.
+    pub fn from_toml_str(text: &str) -> Result<Self, ConfigError> {
+        let cfg: CastingConfig = toml::from_str(text).map_err(|e| {
+            let (line, column) = e
+                .span()
+                .map(|s| line_column(text, s.start))
+                .unwrap_or((0, 0));
+            ConfigError::Parse {
+                line,
+                column,
+                message: e.message().trim().to_string(),
+            }
+        })?;
+        cfg.validate()?;
+        Ok(cfg)
+    }
+
+    /// Serialises back to TOML (for `castfmu` summaries and round trips).
+    pub fn to_toml_string(&self) -> String {
+        // Serialising plain data to TOML cannot fail: no maps with non-string keys.
+        toml::to_string(self).unwrap_or_default()
+    }
+
+    /// Checks every scalar against its registry range, then cross-field rules.
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        for spec in casting_params() {
+            spec.check((spec.get)(self))?;
+        }
+        let inconsistent = |key: &str, value: f64, reason: String| ConfigError::Inconsistent {
+            key: key.to_string(),
+            value: format_number(value),
+            reason,
+        };
+        let (w, h) = (self.domain.width, self.domain.height);
+        if self.probe.x > w {
+            return Err(inconsistent(
+                "probe.x",
+                self.probe.x,
+                format!(
+                    "the probe must lie inside the domain, x in [0, {}] m",
+                    format_number(w)
+                ),
+            ));
+        }
+        if self.probe.y > h {
+            return Err(inconsistent(
+                "probe.y",
+                self.probe.y,
+                format!(
+                    "the probe must lie inside the domain, y in [0, {}] m",
+                    format_number(h)
+                ),
+            ));
+        }
+        let tol = 1e-12 * w.max(h);
+        if self.window.x0 + self.window.width > w + tol {
+            return Err(inconsistent("window.width", self.window.width, format!("the window must lie inside the domain: window.x0 + window.width <= domain.width = {} m", format_number(w))));
+        }
+        if self.window.y0 + self.window.height > h + tol {
+            return Err(inconsistent("window.height", self.window.height, format!("the window must lie inside the domain: window.y0 + window.height <= domain.height = {} m", format_number(h))));
+        }
+        let si = &self.alloy.si;
+        if si.c0 > 0.0 && si.c0 >= si.c_eutectic {
+            return Err(inconsistent("alloy.si.c0", si.c0, format!("only hypoeutectic alloys are modelled: must be below alloy.si.c_eutectic = {} wt%", format_number(si.c_eutectic))));
+        }
+        let alloy = self.alloy.to_alloy();
+        let table = crate::solidification::EnthalpyTable::new(&alloy);
+        if table.solidus() <= 0.0 {
+            return Err(inconsistent("alloy.t_melt", self.alloy.t_melt, format!("the end of solidification would be at {} K, below 0 K: check the liquidus slopes and compositions", format_number(table.solidus()))));
+        }
+        let n = self.numerics();
+        for (key, v) in [("mesh.nx", n.nx), ("mesh.ny", n.ny)] {
+            if !(1..=4000).contains(&v) {
+                return Err(inconsistent(
+                    key,
+                    v as f64,
+                    "the resolved cell count must be in [1, 4000]".into(),
+                ));
+            }
+        }
+        if n.nx * n.ny > 4_000_000 {
+            return Err(inconsistent(
+                "mesh.nx",
+                n.nx as f64,
+                format!("mesh.nx × mesh.ny = {} cells exceeds 4e6", n.nx * n.ny),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Largest thermal diffusivity of the alloy, κ/(ρc) of solid or liquid (m²/s).
+    pub fn max_diffusivity(&self) -> f64 {
+        let a = &self.alloy;
+        (a.k_s / (a.rho_s * a.c_s)).max(a.k_l / (a.rho_l * a.c_l))
+    }
+
+    /// Applies the preset where no explicit value is given.
+    pub fn numerics(&self) -> Numerics {
+        let (pnx, pny) = self.preset.cells(self.domain.width, self.domain.height);
+        let nx = self.mesh.nx.map_or(pnx, |v| v as usize);
+        let ny = self.mesh.ny.map_or(pny, |v| v as usize);
+        let dx = (self.domain.width / nx.max(1) as f64).min(self.domain.height / ny.max(1) as f64);
+        Numerics {
+            nx,
+            ny,
+            grading_x: self.mesh.grading_x.unwrap_or(1.0),
+            grading_y: self.mesh.grading_y.unwrap_or(1.0),
+            dt: self
+                .time
+                .dt
+                .unwrap_or_else(|| self.preset.time_step(dx, self.max_diffusivity())),
+            tolerance: self
+                .solver
+                .tolerance
+                .unwrap_or(self.preset.rule().tolerance),
+            max_iterations: self.solver.max_iterations as usize,
+        }
+    }
+}
+
+/// 1-based (line, column) of a byte offset.
+fn line_column(text: &str, offset: usize) -> (usize, usize) {
+    let before = &text[..offset.min(text.len())];
+    let line = before.matches('\n').count() + 1;
+    let column = before
+        .rfind('\n')
+        .map_or(before.len(), |p| before.len() - p - 1)
+        + 1;
+    (line, column)
+}

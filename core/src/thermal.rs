@@ -1,0 +1,993 @@
+//! The casting thermal solver: energy (2.3) with u = 0,
+//! `∂H/∂t = ∇·(κ̄ ∇T)`, H the volumetric enthalpy of [`EnthalpyTable`].
+//!
+//! # Why finite volumes rather than FEM
+//! Cell-centred finite volumes on the structured (graded) mesh give one flux per
+//! face, used with opposite signs by its two cells: the discrete heat content
+//! `Σ V H` can only change through the boundary faces, whatever the mesh grading,
+//! the phase-dependent κ̄ (harmonic means at faces) or the plateau of a pure metal or
+//! eutectic. With the final conservative update below the energy balance
+//! `ΔH_total = ∫ boundary heat in` holds to round-off, independently of the Newton
+//! tolerance, which is what the 0.1 % energy check needs. Bilinear FEM would need a
+//! lumped (diagonal) enthalpy mass matrix to stay monotone through the latent-heat
+//! jump, its "nodal fluxes" are reaction forces rather than face fluxes, and its
+//! extra accuracy on smooth fields buys nothing at a front that is a jump in H. On a
+//! rectangle the FV five-point stencil is also exactly the lumped-mass Q1 scheme
+//! on the dual mesh, at lower cost.
+//!
+//! # Time integration
+//! Backward Euler in the enthalpy form, per sub-step Δt and cell i of volume V_i:
+//! `R_i(H) = V_i (H_i − H_i^n)/Δt − Σ_f G_f (T_j − T_i) − Σ_b G_b (T_b − T_i) = 0`,
+//! `T_i = T(H_i)` from the table (exact inverse; dT/dH = 0 on a plateau). Newton on
+//! H with the Jacobian `V/Δt + A·diag(dT/dH)` (never singular: V/Δt > 0), a
+//! backtracking line search on the scaled residual, convergence when the largest
+//! cell residual is below `tolerance` kelvin (`|R_i| Δt / (V_i ρc_min)`). The face
+//! conductances use κ̄ of the start of the sub-step (lagged coefficients: the scheme
+//! stays first order in time and conservative). After convergence the enthalpy is
+//! set by the explicit conservative update `H^{n+1} = H^n + Δt/V · F(T*)` with the
+//! converged temperatures T*, and the boundary heat is recorded from the same
+//! fluxes: the balance is exact, and the correction is the Newton residual
+//! (≤ tolerance).
+//!
+//! Boundary faces: insulated (G_b = 0); fixed temperature, `G_b = A_f / (Δ/2κ_P)`;
+//! heat-transfer coefficient h to an ambient, `G_b = A_f / (1/h + Δ/2κ_P)`
+//! (half-cell resistance in series with the film).
+
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+use crate::linalg::FivePointLu;
+use crate::mesh::Mesh;
+use crate::scene::{CastingConfig, ConfigError, Numerics, WallConfig, WallKind};
+use crate::solidification::{Alloy, EnthalpyTable};
+
+/// Halvings of a sub-step after a Newton failure before giving up (Δt / 1024).
+const MAX_HALVINGS: u32 = 10;
+/// Backtracking steps of the line search.
+const LINE_SEARCH_STEPS: usize = 6;
+/// Smallest cooling rate used in the Niyama criterion (K/s), avoids 1/0.
+const MIN_COOLING_RATE: f64 = 1e-9;
+
+/// A step that could not be completed. The simulation stays consistent at
+/// [`StepError::reached_time`]: everything computed before is kept.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum StepError {
+    /// The step size is negative, NaN or infinite.
+    #[error("invalid communication step h = {h} s: must be finite and >= 0")]
+    InvalidStep {
+        /// The refused step (s).
+        h: f64,
+        /// Time of the simulation (s).
+        reached: f64,
+    },
+    /// Newton did not converge even with the smallest sub-step.
+    #[error(
+        "Newton did not converge at t = {reached} s with a sub-step of {substep:e} s: {reason}"
+    )]
+    NotConverged {
+        /// Time reached (s).
+        reached: f64,
+        /// Smallest sub-step tried (s).
+        substep: f64,
+        /// Last failure.
+        reason: String,
+    },
+}
+
+impl StepError {
+    /// Time up to which the step was completed (s); the state is valid there.
+    pub fn reached_time(&self) -> f64 {
+        match self {
+            StepError::InvalidStep { reached, .. } | StepError::NotConverged { reached, .. } => {
+                *reached
+            }
+        }
+    }
+
+    /// The human-readable reason.
+    pub fn message(&self) -> String {
+        self.to_string()
+    }
+}
+
+/// What an `advance` did.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StepReport {
+    /// Time after the step (s).
+    pub time: f64,
+    /// Sub-steps accepted.
+    pub substeps: usize,
+    /// Newton iterations spent.
+    pub newton_iterations: usize,
+    /// Sub-step halvings after Newton failures.
+    pub halvings: usize,
+}
+
+/// Point values at the probe (bilinear interpolation of cell values).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Probe {
+    /// Temperature (K).
+    pub temperature: f64,
+    /// Liquid fraction g_l (–).
+    pub liquid_fraction: f64,
+    /// Local cooling rate −∂T/∂t over the last sub-step (K/s).
+    pub cooling_rate: f64,
+    /// Thermal gradient |∇T| (K/m).
+    pub gradient: f64,
+    /// Local solidification time, liquidus → end of solidification (s); −1 until known.
+    pub solidification_time: f64,
+    /// Niyama criterion G/√Ṫ (K^0.5 s^0.5 m^-1); −1 until evaluated.
+    pub niyama: f64,
+}
+
+/// Casting-wide results. Energies are per metre of depth (2D): J/m.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Totals {
+    /// Time (s).
+    pub time: f64,
+    /// Total enthalpy Σ V H (J/m).
+    pub enthalpy: f64,
+    /// Enthalpy at t = 0 (J/m).
+    pub initial_enthalpy: f64,
+    /// Heat that entered through the walls since t = 0 (J/m; negative when cooling).
+    pub boundary_heat_in: f64,
+    /// Energy balance error `(ΔH − Q_in) / max(|Q_in|, |ΔH|)` (–).
+    pub energy_balance_error: f64,
+    /// Volume fraction of solid (–).
+    pub solid_fraction: f64,
+    /// True when every cell is fully solid.
+    pub fully_solid: bool,
+    /// Smallest Niyama value among evaluated cells (K^0.5 s^0.5 m^-1); −1 if none.
+    pub min_niyama: f64,
+    /// Time when the last cell finished solidifying (s); −1 until then.
+    pub solidification_end_time: f64,
+    /// Lowest and highest temperatures (K).
+    pub min_temperature: f64,
+    /// Highest temperature (K).
+    pub max_temperature: f64,
+}
+
+/// Borrowed per-cell fields (cell `j*nx + i`, see [`Mesh`]) for VTK/PNG output.
+#[derive(Debug, Clone, Copy)]
+pub struct Fields<'a> {
+    /// Temperature (K).
+    pub temperature: &'a [f64],
+    /// Liquid fraction (–).
+    pub liquid_fraction: &'a [f64],
+    /// Cooling rate −∂T/∂t (K/s).
+    pub cooling_rate: &'a [f64],
+    /// Thermal gradient |∇T| (K/m).
+    pub gradient: &'a [f64],
+    /// Local solidification time (s), −1 until the cell is solid.
+    pub solidification_time: &'a [f64],
+    /// Niyama G/√Ṫ (K^0.5 s^0.5 m^-1), −1 until evaluated.
+    pub niyama: &'a [f64],
+}
+
+/// Solver scratch: never serialised, rebuilt lazily (same pattern ⇒ same
+/// symbolic factorisation ⇒ bit-identical continuation). Cloning drops it.
+#[derive(Default)]
+struct Scratch(Option<Box<FivePointLu>>);
+
+impl Clone for Scratch {
+    fn clone(&self) -> Self {
+        Scratch(None)
+    }
+}
+
+impl std::fmt::Debug for Scratch {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(if self.0.is_some() {
+            "Scratch(built)"
+        } else {
+            "Scratch(empty)"
+        })
+    }
+}
+
+/// One boundary condition resolved for the solver.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
+struct Wall {
+    kind: WallKind,
+    /// Wall or ambient temperature (K).
+    temperature: f64,
+    /// h (W/(m² K)).
+    htc: f64,
+}
+
+impl From<&WallConfig> for Wall {
+    fn from(w: &WallConfig) -> Self {
+        match w.kind {
+            WallKind::Fixed => Wall {
+                kind: w.kind,
+                temperature: w.temperature,
+                htc: 0.0,
+            },
+            _ => Wall {
+                kind: w.kind,
+                temperature: w.ambient,
+                htc: w.htc,
+            },
+        }
+    }
+}
+
+impl Wall {
+    /// Conductance of a boundary face (W/(m K) per metre of depth): area `a` (m),
+    /// centre-to-wall distance `d` (m), cell conductivity `k` (W/(m K)).
+    fn conductance(&self, a: f64, d: f64, k: f64) -> f64 {
+        match self.kind {
+            WallKind::Insulated => 0.0,
+            WallKind::Fixed => a * k / d,
+            WallKind::Convective => {
+                if self.htc <= 0.0 {
+                    0.0
+                } else {
+                    a / (1.0 / self.htc + d / k)
+                }
+            }
+        }
+    }
+}
+
+/// Face and boundary conductances of one sub-step (lagged κ̄).
+#[derive(Debug, Clone, Default)]
+struct Conductances {
+    /// x faces between (i, j) and (i+1, j): index j*(nx-1) + i.
+    gx: Vec<f64>,
+    /// y faces between (i, j) and (i, j+1): index j*nx + i.
+    gy: Vec<f64>,
+    /// Σ of all conductances of each cell, including boundary faces.
+    sum: Vec<f64>,
+    /// Σ_b G_b T_b of each cell (W/m).
+    source: Vec<f64>,
+    /// Σ_b G_b of each cell (boundary part only).
+    boundary: Vec<f64>,
+}
+
+/// The casting thermal model. `Clone` is a deep copy; serde round trips are
+/// bit-exact (all state is plain f64), solver scratch is rebuilt on demand.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct CastingSimulation {
+    config: CastingConfig,
+    numerics: Numerics,
+    mesh: Mesh,
+    alloy: Alloy,
+    table: EnthalpyTable,
+    walls: [Wall; 4],
+    /// Smallest volumetric heat capacity, scales the residual to kelvin.
+    rho_c_min: f64,
+    /// Niyama threshold enthalpy: lowest H with T ≥ T_sol + 0.1 (T_liq − T_sol).
+    h_niyama: f64,
+    time: f64,
+    enthalpy: Vec<f64>,
+    temperature: Vec<f64>,
+    liquid_fraction: Vec<f64>,
+    cooling_rate: Vec<f64>,
+    gradient: Vec<f64>,
+    /// Time the cell left the liquidus (s), −1 before.
+    t_liquidus: Vec<f64>,
+    /// Time the cell became fully solid (s), −1 before.
+    t_solid: Vec<f64>,
+    solidification_time: Vec<f64>,
+    niyama: Vec<f64>,
+    initial_enthalpy: f64,
+    boundary_heat_in: f64,
+    solidification_end_time: f64,
+    #[serde(skip)]
+    scratch: Scratch,
+}
+
+/// Index order of `walls`.
+const LEFT: usize = 0;
+const RIGHT: usize = 1;
+const BOTTOM: usize = 2;
+const TOP: usize = 3;
+
+impl CastingSimulation {
+    /// Builds the model at t = 0 from a validated configuration.
+    pub fn new(config: &CastingConfig) -> Result<Self, ConfigError> {
+        config.validate()?;
+        let numerics = config.numerics();
+        let mesh = Mesh::new(
+            config.domain.width,
+            config.domain.height,
+            numerics.nx,
+            numerics.ny,
+            numerics.grading_x,
+            numerics.grading_y,
+        );
+        let alloy = config.alloy.to_alloy();
+        let table = EnthalpyTable::new(&alloy);
+        let n = mesh.len();
+        let t0 = config.initial.temperature;
+        let h0 = table.enthalpy(t0);
+        let s0 = table.state(h0);
+        let b = &config.boundary;
+        let t_ny = table.solidus() + 0.1 * (table.liquidus() - table.solidus());
+        let mut sim = Self {
+            numerics,
+            walls: [
+                (&b.left).into(),
+                (&b.right).into(),
+                (&b.bottom).into(),
+                (&b.top).into(),
+            ],
+            rho_c_min: (alloy.rho_s * alloy.c_s).min(alloy.rho_l * alloy.c_l),
+            h_niyama: table.enthalpy_lower(t_ny),
+            time: 0.0,
+            enthalpy: vec![h0; n],
+            temperature: vec![s0.temperature; n],
+            liquid_fraction: vec![s0.liquid_fraction; n],
+            cooling_rate: vec![0.0; n],
+            gradient: vec![0.0; n],
+            t_liquidus: vec![
+                if h0 < table.liquid_enthalpy() {
+                    0.0
+                } else {
+                    -1.0
+                };
+                n
+            ],
+            t_solid: vec![
+                if h0 <= table.solid_enthalpy() {
+                    0.0
+                } else {
+                    -1.0
+                };
+                n
+            ],
+            solidification_time: vec![-1.0; n],
+            niyama: vec![-1.0; n],
+            initial_enthalpy: 0.0,
+            boundary_heat_in: 0.0,
+            solidification_end_time: -1.0,
+            scratch: Scratch(None),
+            config: config.clone(),
+            mesh,
+            alloy,
+            table,
+        };
+        sim.initial_enthalpy = sim.total_enthalpy();
+        if sim.t_solid.iter().all(|&t| t >= 0.0) {
+            sim.solidification_end_time = 0.0;
+        }
+        sim.update_gradient();
+        Ok(sim)
+    }
+
+    /// Current time (s).
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// The configuration it was built from.
+    pub fn config(&self) -> &CastingConfig {
+        &self.config
+    }
+
+    /// The numerical choices after the preset (mesh counts, Δt, tolerance).
+    pub fn numerics(&self) -> &Numerics {
+        &self.numerics
+    }
+
+    /// The mesh.
+    pub fn mesh(&self) -> &Mesh {
+        &self.mesh
+    }
+
+    /// The enthalpy table of the alloy.
+    pub fn enthalpy_table(&self) -> &EnthalpyTable {
+        &self.table
+    }
+
+    /// Per-cell enthalpy (J/m³).
+    pub fn enthalpy(&self) -> &[f64] {
+        &self.enthalpy
+    }
+
+    /// Borrowed per-cell fields.
+    pub fn fields(&self) -> Fields<'_> {
+        Fields {
+            temperature: &self.temperature,
+            liquid_fraction: &self.liquid_fraction,
+            cooling_rate: &self.cooling_rate,
+            gradient: &self.gradient,
+            solidification_time: &self.solidification_time,
+            niyama: &self.niyama,
+        }
+    }
+
+    /// Values at the configured probe point.
+    pub fn probe(&self) -> Probe {
+        self.probe_at(self.config.probe.x, self.config.probe.y)
+    }
+
+    /// Values at any point (m), bilinear among cell centres (constant within half
+    /// a cell of a wall). Not-yet-known quantities (−1) are returned as −1 unless
+    /// all four neighbouring cells know them.
+    pub fn probe_at(&self, x: f64, y: f64) -> Probe {
+        let w = self.mesh.bilinear(x, y);
+        let lerp = |f: &[f64]| w.iter().map(|&(c, a)| a * f[c]).sum::<f64>();
+        let known = |f: &[f64]| {
+            if w.iter().all(|&(c, a)| a == 0.0 || f[c] >= 0.0) {
+                lerp(f)
+            } else {
+                -1.0
+            }
+        };
+        Probe {
+            temperature: lerp(&self.temperature),
+            liquid_fraction: lerp(&self.liquid_fraction),
+            cooling_rate: lerp(&self.cooling_rate),
+            gradient: lerp(&self.gradient),
+            solidification_time: known(&self.solidification_time),
+            niyama: known(&self.niyama),
+        }
+    }
+
+    /// Sample points of the window: `(x, y)` for `j in 0..ny`, `i in 0..nx`,
+    /// row-major with i (x) fastest: index `j * nx + i`. Points span the rectangle
+    /// edges inclusively (a single point sits at the centre).
+    pub fn window_points(&self) -> Vec<(f64, f64)> {
+        let w = &self.config.window;
+        let (nx, ny) = (w.nx.max(1) as usize, w.ny.max(1) as usize);
+        let coord = |o: f64, len: f64, k: usize, n: usize| {
+            if n == 1 {
+                o + 0.5 * len
+            } else {
+                o + len * k as f64 / (n - 1) as f64
+            }
+        };
+        let mut p = Vec::with_capacity(nx * ny);
+        for j in 0..ny {
+            for i in 0..nx {
+                p.push((coord(w.x0, w.width, i, nx), coord(w.y0, w.height, j, ny)));
+            }
+        }
+        p
+    }
+
+    /// Temperature (K) at the window points, order of [`Self::window_points`].
+    pub fn window_temperature(&self) -> Vec<f64> {
+        self.window_points()
+            .into_iter()
+            .map(|(x, y)| self.probe_at(x, y).temperature)
+            .collect()
+    }
+
+    /// Liquid fraction at the window points, order of [`Self::window_points`].
+    pub fn window_liquid_fraction(&self) -> Vec<f64> {
+        self.window_points()
+            .into_iter()
+            .map(|(x, y)| self.probe_at(x, y).liquid_fraction)
+            .collect()
+    }
+
+    fn total_enthalpy(&self) -> f64 {
+        let m = &self.mesh;
+        let mut s = 0.0;
+        for j in 0..m.ny {
+            for i in 0..m.nx {
+                s += m.volume(i, j) * self.enthalpy[m.index(i, j)];
+            }
+        }
+        s
+    }
+
+    /// Casting-wide totals.
+    pub fn totals(&self) -> Totals {
+        let m = &self.mesh;
+        let (mut solid, mut vol) = (0.0, 0.0);
+        for j in 0..m.ny {
+            for i in 0..m.nx {
+                let v = m.volume(i, j);
+                solid += v * (1.0 - self.liquid_fraction[m.index(i, j)]);
+                vol += v;
+            }
+        }
+        let enthalpy = self.total_enthalpy();
+        let dh = enthalpy - self.initial_enthalpy;
+        let scale = dh.abs().max(self.boundary_heat_in.abs());
+        let min_niyama = self
+            .niyama
+            .iter()
+            .copied()
+            .filter(|&v| v >= 0.0)
+            .fold(f64::INFINITY, f64::min);
+        Totals {
+            time: self.time,
+            enthalpy,
+            initial_enthalpy: self.initial_enthalpy,
+            boundary_heat_in: self.boundary_heat_in,
+            energy_balance_error: if scale > 0.0 {
+                (dh - self.boundary_heat_in) / scale
+            } else {
+                0.0
+            },
+            solid_fraction: solid / vol,
+            fully_solid: self.solidification_end_time >= 0.0,
+            min_niyama: if min_niyama.is_finite() {
+                min_niyama
+            } else {
+                -1.0
+            },
+            solidification_end_time: self.solidification_end_time,
+            min_temperature: self
+                .temperature
+                .iter()
+                .copied()
+                .fold(f64::INFINITY, f64::min),
+            max_temperature: self
+                .temperature
+                .iter()
+                .copied()
+                .fold(f64::NEG_INFINITY, f64::max),
+        }
+    }
+
+    /// Advances by `h` seconds in `n = ceil(h/Δt)` equal sub-steps (the same
+    /// arithmetic for every caller, so FMU and native runs on the same
+    /// communication grid are bit-identical). A sub-step whose Newton iteration
+    /// fails is halved, down to 1/1024 of its size; if that fails too, the error
+    /// carries the time reached, where the state is consistent.
+    pub fn advance(&mut self, h: f64) -> Result<StepReport, StepError> {
+        let mut report = StepReport {
+            time: self.time,
+            ..Default::default()
+        };
+        if !h.is_finite() || h < 0.0 {
+            return Err(StepError::InvalidStep {
+                h,
+                reached: self.time,
+            });
+        }
+        if h == 0.0 {
+            return Ok(report);
+        }
+        let dt = self.numerics.dt;
+        // 1e-9 slack: h = 2 dt computed in floating point must give 2 sub-steps.
+        let n = ((h / dt) * (1.0 - 1e-9)).ceil().max(1.0) as u64;
+        let sub = h / n as f64;
+        let t0 = self.time;
+        for k in 0..n {
+            let target = if k + 1 == n {
+                t0 + h
+            } else {
+                t0 + (k + 1) as f64 * sub
+            };
+            self.step_to(target, sub, &mut report)?;
+        }
+        report.time = self.time;
+        Ok(report)
+    }
+
+    /// Reaches `target` with sub-steps of `sub` or, after failures, halves of it.
+    fn step_to(&mut self, target: f64, sub: f64, report: &mut StepReport) -> Result<(), StepError> {
+        let mut size = sub;
+        let mut halvings = 0;
+        // Each accepted piece is ≥ sub/1024 and the gap ≤ ~sub, so ≤ 1025 pieces.
+        for _ in 0..=(1usize << MAX_HALVINGS) + 1 {
+            let remaining = target - self.time;
+            if remaining <= 0.0 {
+                return Ok(());
+            }
+            let last = size >= remaining * (1.0 - 1e-12);
+            let d = if last { remaining } else { size };
+            match self.substep(d) {
+                Ok(iterations) => {
+                    report.substeps += 1;
+                    report.newton_iterations += iterations;
+                    self.time = if last { target } else { self.time + d };
+                }
+                Err(reason) => {
+                    report.halvings += 1;
+                    halvings += 1;
+                    size = d * 0.5;
+                    if halvings > MAX_HALVINGS {
+                        return Err(StepError::NotConverged {
+                            reached: self.time,
+                            substep: d,
+                            reason,
+                        });
+                    }
+                }
+            }
+        }
+        Err(StepError::NotConverged {
+            reached: self.time,
+            substep: size,
+            reason: "sub-step cap reached".into(),
+        })
+    }
+
+    /// Face and boundary conductances from the current κ̄ (lagged).
+    fn conductances(&self) -> Conductances {
+        let m = &self.mesh;
+        let (nx, ny) = (m.nx, m.ny);
+        let kappa: Vec<f64> = self
+            .liquid_fraction
+            .iter()
+            .map(|&g| self.alloy.conductivity(g))
+            .collect();
+        let mut c = Conductances {
+            gx: vec![0.0; (nx - 1) * ny],
+            gy: vec![0.0; nx * (ny - 1)],
+            sum: vec![0.0; nx * ny],
+            source: vec![0.0; nx * ny],
+            boundary: vec![0.0; nx * ny],
+        };
+        // Interior faces: harmonic mean, resistance d_P/κ_P + d_N/κ_N.
+        for j in 0..ny {
+            for i in 0..nx.saturating_sub(1) {
+                let (p, e) = (m.index(i, j), m.index(i + 1, j));
+                let g = m.dy[j] / (0.5 * m.dx[i] / kappa[p] + 0.5 * m.dx[i + 1] / kappa[e]);
+                c.gx[j * (nx - 1) + i] = g;
+                c.sum[p] += g;
+                c.sum[e] += g;
+            }
+        }
+        for j in 0..ny.saturating_sub(1) {
+            for i in 0..nx {
+                let (p, nn) = (m.index(i, j), m.index(i, j + 1));
+                let g = m.dx[i] / (0.5 * m.dy[j] / kappa[p] + 0.5 * m.dy[j + 1] / kappa[nn]);
+                c.gy[j * nx + i] = g;
+                c.sum[p] += g;
+                c.sum[nn] += g;
+            }
+        }
+        let mut add_wall = |p: usize, wall: &Wall, a: f64, d: f64| {
+            let g = wall.conductance(a, d, kappa[p]);
+            c.sum[p] += g;
+            c.boundary[p] += g;
+            c.source[p] += g * wall.temperature;
+        };
+        for j in 0..ny {
+            add_wall(m.index(0, j), &self.walls[LEFT], m.dy[j], 0.5 * m.dx[0]);
+            add_wall(
+                m.index(nx - 1, j),
+                &self.walls[RIGHT],
+                m.dy[j],
+                0.5 * m.dx[nx - 1],
+            );
+        }
+        for i in 0..nx {
+            add_wall(m.index(i, 0), &self.walls[BOTTOM], m.dx[i], 0.5 * m.dy[0]);
+            add_wall(
+                m.index(i, ny - 1),
+                &self.walls[TOP],
+                m.dx[i],
+                0.5 * m.dy[ny - 1],
+            );
+        }
+        c
+    }
+
+    /// Net heat flow into each cell (W/m): Σ_f G_f (T_j − T_i) + Σ_b G_b (T_b − T_i).
+    fn heat_flow(&self, c: &Conductances, t: &[f64], out: &mut [f64]) {
+        let m = &self.mesh;
+        let (nx, ny) = (m.nx, m.ny);
+        for k in 0..nx * ny {
+            out[k] = c.source[k] - c.boundary[k] * t[k];
+        }
+        for j in 0..ny {
+            for i in 0..nx.saturating_sub(1) {
+                let (p, e) = (m.index(i, j), m.index(i + 1, j));
+                let q = c.gx[j * (nx - 1) + i] * (t[e] - t[p]);
+                out[p] += q;
+                out[e] -= q;
+            }
+        }
+        for j in 0..ny.saturating_sub(1) {
+            for i in 0..nx {
+                let (p, nn) = (m.index(i, j), m.index(i, j + 1));
+                let q = c.gy[j * nx + i] * (t[nn] - t[p]);
+                out[p] += q;
+                out[nn] -= q;
+            }
+        }
+    }
+
+    /// Scaled residual (K) of the backward Euler system at enthalpy `h`; fills
+    /// `t`, `dtdh`, `res` (W/m) and returns (max |r|, Σ r²).
+    #[allow(clippy::too_many_arguments)]
+    fn residual(
+        &self,
+        c: &Conductances,
+        dt: f64,
+        h: &[f64],
+        t: &mut [f64],
+        dtdh: &mut [f64],
+        flow: &mut [f64],
+        res: &mut [f64],
+    ) -> (f64, f64) {
+        for k in 0..h.len() {
+            let s = self.table.state(h[k]);
+            t[k] = s.temperature;
+            dtdh[k] = s.dt_dh;
+        }
+        self.heat_flow(c, t, flow);
+        let m = &self.mesh;
+        let (mut max, mut sq) = (0.0f64, 0.0);
+        for j in 0..m.ny {
+            for i in 0..m.nx {
+                let k = m.index(i, j);
+                let v = m.volume(i, j);
+                res[k] = v * (h[k] - self.enthalpy[k]) / dt - flow[k];
+                let r = res[k] * dt / (v * self.rho_c_min);
+                max = max.max(r.abs());
+                sq += r * r;
+            }
+        }
+        if !sq.is_finite() {
+            return (f64::INFINITY, f64::INFINITY);
+        }
+        (max, sq)
+    }
+
+    /// One backward Euler sub-step of `dt` s. On success the state is advanced
+    /// (except `time`) and the Newton iteration count returned; on failure the
+    /// state is untouched.
+    fn substep(&mut self, dt: f64) -> Result<usize, String> {
+        let n = self.mesh.len();
+        let (nx, ny) = (self.mesh.nx, self.mesh.ny);
+        if self.scratch.0.is_none() {
+            let lu = FivePointLu::new(nx, ny).map_err(|e| e.to_string())?;
+            self.scratch.0 = Some(Box::new(lu));
+        }
+        let c = self.conductances();
+        let tol = self.numerics.tolerance;
+        let max_it = self.numerics.max_iterations;
+        let mut h = self.enthalpy.clone();
+        let mut t = vec![0.0; n];
+        let mut dtdh = vec![0.0; n];
+        let mut flow = vec![0.0; n];
+        let mut res = vec![0.0; n];
+        let mut trial = vec![0.0; n];
+        let mut delta = vec![0.0; n];
+        let (mut max_r, mut sq) = self.residual(&c, dt, &h, &mut t, &mut dtdh, &mut flow, &mut res);
+        let mut iterations = 0;
+        let mut converged = max_r <= tol;
+        while !converged && iterations < max_it {
+            iterations += 1;
+            // The scratch was built above and is only dropped by clone/deserialize.
+            let Some(lu) = self.scratch.0.as_deref_mut() else {
+                return Err("solver scratch missing".into());
+            };
+            // J_ik = ∂R_i/∂H_k: column k scales by dT/dH_k.
+            for k in 0..n {
+                let (i, j) = (k % nx, k / nx);
+                let v = self.mesh.volume(i, j);
+                let (rows, range) = lu.column(k);
+                let rows: [usize; 5] = {
+                    let mut r = [usize::MAX; 5];
+                    r[..rows.len()].copy_from_slice(rows);
+                    r
+                };
+                for (slot, p) in range.enumerate() {
+                    let row = rows[slot];
+                    let g = if row == k {
+                        lu.values[p] = v / dt + c.sum[k] * dtdh[k];
+                        continue;
+                    } else if row + 1 == k {
+                        c.gx[j * (nx - 1) + i - 1]
+                    } else if row == k + 1 {
+                        c.gx[j * (nx - 1) + i]
+                    } else if row + nx == k {
+                        c.gy[(j - 1) * nx + i]
+                    } else {
+                        c.gy[j * nx + i]
+                    };
+                    lu.values[p] = -g * dtdh[k];
+                }
+            }
+            for k in 0..n {
+                delta[k] = -res[k];
+            }
+            lu.factorize_and_solve(&mut delta)
+                .map_err(|e| e.to_string())?;
+            if delta.iter().any(|d| !d.is_finite()) {
+                return Err("non-finite Newton update".into());
+            }
+            // Backtracking line search on Σ r².
+            let mut alpha = 1.0;
+            let mut accepted = false;
+            for _ in 0..LINE_SEARCH_STEPS {
+                for k in 0..n {
+                    trial[k] = h[k] + alpha * delta[k];
+                }
+                let (m2, s2) =
+                    self.residual(&c, dt, &trial, &mut t, &mut dtdh, &mut flow, &mut res);
+                if s2 < sq || m2 <= tol {
+                    std::mem::swap(&mut h, &mut trial);
+                    max_r = m2;
+                    sq = s2;
+                    accepted = true;
+                    break;
+                }
+                alpha *= 0.5;
+            }
+            if !accepted {
+                // No decrease: take the full step anyway (piecewise-linear kinks can
+                // need it); the iteration cap bounds the cost.
+                for k in 0..n {
+                    h[k] += delta[k];
+                }
+                let (m2, s2) = self.residual(&c, dt, &h, &mut t, &mut dtdh, &mut flow, &mut res);
+                max_r = m2;
+                sq = s2;
+            }
+            if !sq.is_finite() {
+                return Err("non-finite residual".into());
+            }
+            converged = max_r <= tol;
+        }
+        if !converged {
+            return Err(format!(
+                "no convergence in {max_it} Newton iterations (largest residual {max_r:.3e} K > tolerance {tol:e} K)"
+            ));
+        }
+        // Conservative update with the converged temperatures: ΣV ΔH = Δt Σ_b Q_b.
+        self.heat_flow(&c, &t, &mut flow);
+        let m = &self.mesh;
+        let mut new_h = vec![0.0; n];
+        for j in 0..ny {
+            for i in 0..nx {
+                let k = m.index(i, j);
+                new_h[k] = self.enthalpy[k] + dt * flow[k] / m.volume(i, j);
+            }
+        }
+        let mut q_in = 0.0;
+        for k in 0..n {
+            q_in += c.source[k] - c.boundary[k] * t[k];
+        }
+        if new_h.iter().any(|v| !v.is_finite()) || !q_in.is_finite() {
+            return Err("non-finite enthalpy".into());
+        }
+        self.accept(new_h, dt, dt * q_in);
+        Ok(iterations)
+    }
+
+    /// Installs the new enthalpy and updates the derived fields and histories.
+    fn accept(&mut self, new_h: Vec<f64>, dt: f64, heat_in: f64) {
+        let t_n = self.time;
+        let (h_liq, h_sol, h_ny) = (
+            self.table.liquid_enthalpy(),
+            self.table.solid_enthalpy(),
+            self.h_niyama,
+        );
+        let old_h = std::mem::replace(&mut self.enthalpy, new_h);
+        for k in 0..old_h.len() {
+            let s = self.table.state(self.enthalpy[k]);
+            self.cooling_rate[k] = -(s.temperature - self.temperature[k]) / dt;
+            self.temperature[k] = s.temperature;
+            self.liquid_fraction[k] = s.liquid_fraction;
+        }
+        self.update_gradient();
+        self.boundary_heat_in += heat_in;
+        // Crossing time of an enthalpy level inside the sub-step (linear in H).
+        let crossing = |h0: f64, h1: f64, level: f64| {
+            let f = if h0 > h1 {
+                ((h0 - level) / (h0 - h1)).clamp(0.0, 1.0)
+            } else {
+                1.0
+            };
+            t_n + f * dt
+        };
+        let mut all_solid = true;
+        for k in 0..old_h.len() {
+            let (h0, h1) = (old_h[k], self.enthalpy[k]);
+            if self.t_liquidus[k] < 0.0 && h1 < h_liq {
+                self.t_liquidus[k] = crossing(h0, h1, h_liq);
+            }
+            if self.niyama[k] < 0.0 && h1 <= h_ny {
+                // Niyama G/√Ṫ at the threshold T_sol + 0.1 (T_liq − T_sol).
+                self.niyama[k] =
+                    self.gradient[k] / self.cooling_rate[k].max(MIN_COOLING_RATE).sqrt();
+            }
+            if self.t_solid[k] < 0.0 && h1 <= h_sol {
+                self.t_solid[k] = crossing(h0, h1, h_sol);
+                self.solidification_time[k] = self.t_solid[k] - self.t_liquidus[k].max(0.0);
+            }
+            all_solid &= self.t_solid[k] >= 0.0;
+        }
+        if all_solid && self.solidification_end_time < 0.0 {
+            self.solidification_end_time = self.t_solid.iter().copied().fold(0.0, f64::max);
+        }
+    }
+
+    /// |∇T| per cell from flux-continuous face temperatures (K/m).
+    fn update_gradient(&mut self) {
+        let m = &self.mesh;
+        let (nx, ny) = (m.nx, m.ny);
+        let t = &self.temperature;
+        let kappa: Vec<f64> = self
+            .liquid_fraction
+            .iter()
+            .map(|&g| self.alloy.conductivity(g))
+            .collect();
+        // Face temperature between P and N: (κ_P/d_P T_P + κ_N/d_N T_N) / (κ_P/d_P + κ_N/d_N).
+        let face = |p: usize, dp: f64, q: usize, dq: f64| {
+            let (a, b) = (kappa[p] / dp, kappa[q] / dq);
+            (a * t[p] + b * t[q]) / (a + b)
+        };
+        let wall_face = |p: usize, d: f64, wall: &Wall| match wall.kind {
+            WallKind::Insulated => t[p],
+            WallKind::Fixed => wall.temperature,
+            WallKind::Convective => {
+                if wall.htc <= 0.0 {
+                    t[p]
+                } else {
+                    // Film and half cell in series: T_f = T_P + (T_b − T_P) (d/κ)/(1/h + d/κ).
+                    let r = d / kappa[p];
+                    t[p] + (wall.temperature - t[p]) * r / (1.0 / wall.htc + r)
+                }
+            }
+        };
+        for j in 0..ny {
+            for i in 0..nx {
+                let p = m.index(i, j);
+                let (hx, hy) = (0.5 * m.dx[i], 0.5 * m.dy[j]);
+                let tw = if i > 0 {
+                    face(p, hx, p - 1, 0.5 * m.dx[i - 1])
+                } else {
+                    wall_face(p, hx, &self.walls[LEFT])
+                };
+                let te = if i + 1 < nx {
+                    face(p, hx, p + 1, 0.5 * m.dx[i + 1])
+                } else {
+                    wall_face(p, hx, &self.walls[RIGHT])
+                };
+                let ts = if j > 0 {
+                    face(p, hy, p - nx, 0.5 * m.dy[j - 1])
+                } else {
+                    wall_face(p, hy, &self.walls[BOTTOM])
+                };
+                let tn = if j + 1 < ny {
+                    face(p, hy, p + nx, 0.5 * m.dy[j + 1])
+                } else {
+                    wall_face(p, hy, &self.walls[TOP])
+                };
+                let gx = (te - tw) / m.dx[i];
+                let gy = (tn - ts) / m.dy[j];
+                self.gradient[p] = (gx * gx + gy * gy).sqrt();
+            }
+        }
+    }
+
+    /// Runs to `time.end` (or until fully solid when `time.stop_when_solid`) with
+    /// communication steps `h`, calling `observe` after each. The last step is
+    /// shortened to land on `time.end`.
+    pub fn run_to_end(
+        &mut self,
+        h: f64,
+        mut observe: impl FnMut(&CastingSimulation),
+    ) -> Result<StepReport, StepError> {
+        let end = self.config.time.end;
+        let mut total = StepReport {
+            time: self.time,
+            ..Default::default()
+        };
+        if !(h.is_finite() && h > 0.0) {
+            return Err(StepError::InvalidStep {
+                h,
+                reached: self.time,
+            });
+        }
+        let steps = ((end - self.time) / h).ceil().max(0.0) as u64;
+        let t0 = self.time;
+        for k in 0..steps {
+            if self.config.time.stop_when_solid && self.solidification_end_time >= 0.0 {
+                break;
+            }
+            let target = (t0 + (k + 1) as f64 * h).min(end);
+            let r = self.advance(target - self.time)?;
+            total.substeps += r.substeps;
+            total.newton_iterations += r.newton_iterations;
+            total.halvings += r.halvings;
+            observe(self);
+        }
+        total.time = self.time;
+        Ok(total)
+    }
+}

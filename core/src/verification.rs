@@ -1,0 +1,2 @@
+//! Verification and benchmark entry points (reused by `castfmu bench`).
+pub fn placeholder() {}
