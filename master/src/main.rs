@@ -1,1 +1,79 @@
-fn main() {}
+//! `castfmu`: parse the command line, run the command, print errors as messages.
+//!
+//! Exit status: 0 on success, 1 on any error (bad arguments included), with the error
+//! and its causes on stderr — never a panic backtrace.
+
+use std::process::ExitCode;
+
+use clap::Parser;
+
+use castfmu::cli::{Cli, Command};
+use castfmu::{bench, pack, run};
+
+fn main() -> ExitCode {
+    // A panic is a bug; say so in one line instead of the default panic report.
+    std::panic::set_hook(Box::new(|info| {
+        eprintln!("castfmu: internal error (please report it): {info}");
+    }));
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            // --help and --version print to stdout and succeed; usage errors fail.
+            let _ = e.print();
+            return if e.use_stderr() {
+                ExitCode::FAILURE
+            } else {
+                ExitCode::SUCCESS
+            };
+        }
+    };
+    match std::panic::catch_unwind(|| execute(cli)) {
+        Ok(Ok(())) => ExitCode::SUCCESS,
+        Ok(Err(e)) => {
+            eprintln!("error: {e}");
+            for cause in e.chain().skip(1) {
+                eprintln!("  caused by: {cause}");
+            }
+            ExitCode::FAILURE
+        }
+        // The hook has printed the message.
+        Err(_) => ExitCode::FAILURE,
+    }
+}
+
+fn execute(cli: Cli) -> anyhow::Result<()> {
+    match cli.command {
+        Command::Run { scene, out, preset } => {
+            let summary = run::run(&run::RunOptions {
+                scene,
+                out,
+                preset: preset.map(|p| p.name().to_string()),
+            })?;
+            println!("{summary}");
+        }
+        Command::Pack {
+            out,
+            target_dir,
+            update_descriptions,
+            no_build,
+        } => {
+            let packed = pack::pack(&pack::PackOptions {
+                out_dir: out,
+                target_dir,
+                update_descriptions,
+                build: !no_build,
+            })?;
+            for fmu in packed {
+                println!("wrote {}", fmu.path.display());
+                if let Some(d) = fmu.description_written {
+                    println!("wrote {}", d.display());
+                }
+            }
+        }
+        Command::Bench { name } => {
+            let table = bench::bench(&name)?;
+            println!("{table}");
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,122 @@
+//! Command-line arguments of `castfmu` (clap derive). Each subcommand's arguments turn
+//! into the options struct of its module, so the modules never see clap.
+
+use std::path::PathBuf;
+
+use clap::{Parser, Subcommand, ValueEnum};
+
+/// Casting-defect physics as FMI 2.0 co-simulation FMUs.
+///
+/// Runs scenes natively (`run`), packs the FMUs (`pack`) and measures the
+/// speed/accuracy trade of the presets (`bench`).
+#[derive(Debug, Parser)]
+#[command(name = "castfmu", version, propagate_version = true)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Run a scene natively and write its results.
+    ///
+    /// Writes into the output directory: probes.csv (time series, fmpy's CSV layout),
+    /// fields/*.vtu and fields/<scene>.pvd (open the .pvd in ParaView), PNG pictures of
+    /// the fields and probe curves, and summary.json. Shows a progress bar when stdout
+    /// is a terminal and prints a summary at the end.
+    Run {
+        /// Scene file (TOML), e.g. scenes/a356-plate-thermal.toml.
+        #[arg(value_name = "SCENE.toml")]
+        scene: PathBuf,
+        /// Output directory [default: out/<scene name>].
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+        /// Speed/accuracy preset; overrides the scene's. Explicit mesh and time-step
+        /// keys in the scene still win.
+        #[arg(long, value_enum, value_name = "PRESET")]
+        preset: Option<PresetArg>,
+    },
+    /// Build the FMUs: target/fmu/Casting.fmu (loads on Linux with glibc >= 2.28).
+    ///
+    /// Cross-links the model library with cargo-zigbuild for
+    /// x86_64-unknown-linux-gnu.2.28 (zig from the .venv that scripts/setup.sh makes),
+    /// then zips binaries/linux64/<model>.so, modelDescription.xml and
+    /// documentation/index.html.
+    Pack {
+        /// Directory the .fmu files are written to [default: <workspace>/target/fmu].
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+        /// Cargo target directory for the build [default: $CARGO_TARGET_DIR or
+        /// <workspace>/target].
+        #[arg(long, value_name = "DIR")]
+        target_dir: Option<PathBuf>,
+        /// Also write each generated modelDescription.xml to
+        /// modelDescription/<model>.xml (the committed, reviewable copy).
+        #[arg(long)]
+        update_descriptions: bool,
+        /// Do not build: zip the shared libraries already in the target directory.
+        #[arg(long)]
+        no_build: bool,
+    },
+    /// Measure error against the analytic answer and wall time for every preset.
+    ///
+    /// Prints a table: preset, mesh, time step, error, wall time.
+    Bench {
+        /// Benchmark name, e.g. `stefan`.
+        #[arg(value_name = "NAME")]
+        name: String,
+    },
+}
+
+/// The speed/accuracy presets (`fast`, `balanced`, `accurate`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum PresetArg {
+    /// Coarse mesh, large steps: seconds.
+    Fast,
+    /// The default trade.
+    Balanced,
+    /// Fine mesh, small steps: the reference answer.
+    Accurate,
+}
+
+impl PresetArg {
+    pub fn name(self) -> &'static str {
+        match self {
+            PresetArg::Fast => "fast",
+            PresetArg::Balanced => "balanced",
+            PresetArg::Accurate => "accurate",
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::CommandFactory;
+
+    #[test]
+    fn arguments_are_consistent() {
+        Cli::command().debug_assert();
+    }
+
+    #[test]
+    fn run_parses() {
+        let cli = Cli::try_parse_from(["castfmu", "run", "s.toml", "--preset", "fast"]).unwrap();
+        match cli.command {
+            Command::Run { scene, out, preset } => {
+                assert_eq!(scene, PathBuf::from("s.toml"));
+                assert_eq!(out, None);
+                assert_eq!(preset, Some(PresetArg::Fast));
+            }
+            other => panic!("parsed as {other:?}"),
+        }
+    }
+
+    #[test]
+    fn unknown_preset_lists_the_allowed_ones() {
+        let err =
+            Cli::try_parse_from(["castfmu", "run", "s.toml", "--preset", "quick"]).unwrap_err();
+        let text = err.to_string();
+        assert!(text.contains("fast") && text.contains("accurate"), "{text}");
+    }
+}

@@ -1,0 +1,8 @@
+//! The `castfmu` command line as a library: the commands (`run`, `pack`, `bench`) and
+//! the output writers they share. `main.rs` only parses arguments and prints errors.
+
+pub mod bench;
+pub mod cli;
+pub mod output;
+pub mod pack;
+pub mod run;

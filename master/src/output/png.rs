@@ -1,0 +1,582 @@
+//! Pictures a person looks at first: a field map (one cell array in colour, with a
+//! colour bar, its min/max, a title and the time) and probe curves (lines over time
+//! with axes, labels and a legend).
+//!
+//! Drawn with plotters' bitmap backend. Text uses a TrueType font embedded at build
+//! time (`build.rs`: DejaVu Sans from Debian's fonts-dejavu-core), so no font lookup
+//! or system library is needed at run time.
+
+use std::ops::Range;
+use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
+
+use plotters::coord::{ReverseCoordTranslate, Shift};
+use plotters::prelude::*;
+
+use super::field::{FieldError, StructuredField};
+
+/// The embedded font (see build.rs for where it comes from).
+static FONT: &[u8] = include_bytes!(env!("CASTFMU_FONT_PATH"));
+const FAMILY: &str = "sans-serif";
+
+#[derive(Debug, thiserror::Error)]
+pub enum PngError {
+    #[error("cannot draw `{path}`: {message}")]
+    Draw { path: PathBuf, message: String },
+    #[error("invalid field for `{path}`")]
+    Field {
+        path: PathBuf,
+        #[source]
+        source: FieldError,
+    },
+    #[error("nothing to plot in `{path}`: {reason}")]
+    NoData { path: PathBuf, reason: String },
+    #[error("the embedded font could not be loaded (rebuild with CASTFMU_FONT pointing at a valid .ttf)")]
+    Font,
+}
+
+/// Registers the embedded font with plotters once per process.
+fn ensure_font() -> Result<(), PngError> {
+    static REGISTERED: OnceLock<bool> = OnceLock::new();
+    let ok = *REGISTERED
+        .get_or_init(|| plotters::style::register_font(FAMILY, FontStyle::Normal, FONT).is_ok());
+    if ok {
+        Ok(())
+    } else {
+        Err(PngError::Font)
+    }
+}
+
+fn draw_err<E: std::fmt::Display>(path: &Path) -> impl Fn(E) -> PngError + '_ {
+    move |e| PngError::Draw {
+        path: path.to_path_buf(),
+        message: e.to_string(),
+    }
+}
+
+/// Matplotlib's viridis (perceptually uniform, readable in grey and by colour-blind
+/// readers), as 8 stops interpolated linearly; `t` in [0, 1].
+pub fn viridis(t: f64) -> RGBColor {
+    const STOPS: [(u8, u8, u8); 8] = [
+        (68, 1, 84),
+        (70, 50, 127),
+        (54, 92, 141),
+        (39, 127, 143),
+        (31, 162, 136),
+        (74, 194, 110),
+        (160, 219, 57),
+        (254, 232, 37),
+    ];
+    let t = if t.is_nan() { 0.0 } else { t.clamp(0.0, 1.0) };
+    let s = t * (STOPS.len() - 1) as f64;
+    let k = (s.floor() as usize).min(STOPS.len() - 2);
+    let f = s - k as f64;
+    let lerp = |a: u8, b: u8| (a as f64 + f * (b as f64 - a as f64)).round() as u8;
+    let (a, b) = (STOPS[k], STOPS[k + 1]);
+    RGBColor(lerp(a.0, b.0), lerp(a.1, b.1), lerp(a.2, b.2))
+}
+
+/// A short label for an axis value: plain decimals in the everyday range, exponent
+/// form outside it.
+pub fn number_label(v: f64) -> String {
+    let a = v.abs();
+    if v == 0.0 {
+        "0".into()
+    } else if (1e-3..1e5).contains(&a) {
+        // Five significant digits, trailing zeros dropped.
+        let decimals = (4 - a.log10().floor() as i32).max(0) as usize;
+        let s = format!("{v:.decimals$}");
+        if s.contains('.') {
+            s.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            s
+        }
+    } else {
+        format!("{v:.3e}")
+    }
+}
+
+/// How to draw a field map.
+#[derive(Debug, Clone)]
+pub struct FieldMapStyle<'a> {
+    /// Title line, e.g. `"Temperature T"`.
+    pub title: &'a str,
+    /// Unit of the values, shown on the colour bar (e.g. `"K"`).
+    pub unit: &'a str,
+    /// Simulated time of the picture (s), shown after the title.
+    pub time: Option<f64>,
+    /// Length in pixels of the longer side of the map; the other side follows the
+    /// domain's aspect ratio (never narrower than [`MIN_MAP_SIDE`]).
+    pub map_size: u32,
+    /// Colour range; `None` uses the data's min and max.
+    pub range: Option<(f64, f64)>,
+}
+
+impl Default for FieldMapStyle<'_> {
+    fn default() -> Self {
+        Self {
+            title: "",
+            unit: "",
+            time: None,
+            map_size: 700,
+            range: None,
+        }
+    }
+}
+
+/// Narrowest side of a map, in pixels: a 26 × 300 mm plate stays visible.
+pub const MIN_MAP_SIDE: u32 = 80;
+
+const TITLE_H: u32 = 60;
+const X_LABEL_H: u32 = 50;
+const Y_LABEL_W: u32 = 80;
+const BAR_W: u32 = 150;
+const PAD: u32 = 15;
+
+/// Draws cell array `array` of `field` to a PNG at `path`, cells at their true
+/// positions (graded meshes stay graded), axes in mm. Returns the picture size.
+pub fn write_field_map(
+    path: &Path,
+    field: &StructuredField,
+    array: &str,
+    style: &FieldMapStyle,
+) -> Result<(u32, u32), PngError> {
+    ensure_font()?;
+    let field_err = |source| PngError::Field {
+        path: path.to_path_buf(),
+        source,
+    };
+    field.validate().map_err(field_err)?;
+    let values = field.array(array).map_err(field_err)?;
+    let (lo, hi) = match style.range {
+        Some(r) => r,
+        None => finite_range(values).ok_or_else(|| PngError::NoData {
+            path: path.to_path_buf(),
+            reason: format!("cell array `{array}` has no finite value"),
+        })?,
+    };
+    let (x0, x1) = (field.x_edges[0], field.x_edges[field.nx()]);
+    let (y0, y1) = (field.y_edges[0], field.y_edges[field.ny()]);
+    let (map_w, map_h) = map_pixels(x1 - x0, y1 - y0, style.map_size);
+    let title = match style.time {
+        Some(t) => format!("{} at t = {} s", style.title, number_label(t)),
+        None => style.title.to_string(),
+    };
+    // Wide enough for the title (about 12 px per character at 22 px).
+    let title_w = 12 * title.chars().count() as u32 + 2 * PAD;
+    let width = (Y_LABEL_W + map_w + BAR_W + 2 * PAD).max(title_w);
+    let height = TITLE_H + map_h + X_LABEL_H + PAD;
+
+    let root = BitMapBackend::new(path, (width, height)).into_drawing_area();
+    let e = draw_err(path);
+    root.fill(&WHITE).map_err(&e)?;
+    let body = root.titled(&title, (FAMILY, 22)).map_err(&e)?;
+    let (main, bar) = body.split_horizontally(Y_LABEL_W + map_w + PAD);
+    let mm = 1e3;
+    let mut chart = ChartBuilder::on(&main)
+        .margin_left(PAD)
+        .margin_top(TITLE_H - 30)
+        .margin_bottom(PAD)
+        .x_label_area_size(X_LABEL_H - PAD)
+        .y_label_area_size(Y_LABEL_W - PAD)
+        .build_cartesian_2d(x0 * mm..x1 * mm, y0 * mm..y1 * mm)
+        .map_err(&e)?;
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_desc("x (mm)")
+        .y_desc("y (mm)")
+        .x_labels(3)
+        .y_labels(8)
+        .label_style((FAMILY, 14))
+        .axis_desc_style((FAMILY, 16))
+        .draw()
+        .map_err(&e)?;
+    // Paint every pixel of the plotting area with the colour of the cell under it.
+    let area = chart.plotting_area();
+    let (px, py) = area.get_pixel_range();
+    let coord = chart.as_coord_spec();
+    for y in py.clone() {
+        for x in px.clone() {
+            let Some((cx, cy)) = coord.reverse_translate((x, y)) else {
+                continue;
+            };
+            let Some((i, j)) = field.cell_at(cx / mm, cy / mm) else {
+                continue;
+            };
+            let v = values[i + field.nx() * j];
+            let color = if v.is_finite() {
+                viridis(normalize(v, lo, hi))
+            } else {
+                RGBColor(255, 0, 255) // NaN/inf stands out in magenta
+            };
+            root.draw_pixel((x, y), &color).map_err(&e)?;
+        }
+    }
+    let py_range = py.clone();
+    draw_color_bar(&bar, py_range, lo, hi, style.unit, path)?;
+    root.present().map_err(&e)?;
+    Ok((width, height))
+}
+
+/// Map size in pixels keeping the aspect ratio of a `lx × ly` domain.
+fn map_pixels(lx: f64, ly: f64, longer: u32) -> (u32, u32) {
+    let longer = longer.max(MIN_MAP_SIDE);
+    let (w, h) = if lx >= ly {
+        (longer as f64, longer as f64 * ly / lx)
+    } else {
+        (longer as f64 * lx / ly, longer as f64)
+    };
+    (
+        (w.round() as u32).max(MIN_MAP_SIDE),
+        (h.round() as u32).max(MIN_MAP_SIDE),
+    )
+}
+
+fn finite_range(values: &[f64]) -> Option<(f64, f64)> {
+    let mut it = values.iter().copied().filter(|v| v.is_finite());
+    let first = it.next()?;
+    Some(it.fold((first, first), |(a, b), v| (a.min(v), b.max(v))))
+}
+
+fn normalize(v: f64, lo: f64, hi: f64) -> f64 {
+    if hi > lo {
+        (v - lo) / (hi - lo)
+    } else {
+        0.5
+    }
+}
+
+/// A vertical colour bar spanning backend rows `rows`, with ticks, the unit and the
+/// min/max values written at its ends.
+fn draw_color_bar(
+    area: &DrawingArea<BitMapBackend, Shift>,
+    rows: Range<i32>,
+    lo: f64,
+    hi: f64,
+    unit: &str,
+    path: &Path,
+) -> Result<(), PngError> {
+    let e = draw_err(path);
+    let (_, ay) = area.get_base_pixel();
+    let bar_x = 10;
+    let bar_w = 22;
+    let (top, bottom) = (rows.start - ay, rows.end - ay);
+    let span = (bottom - top).max(1) as f64;
+    for y in top..bottom {
+        let t = 1.0 - (y - top) as f64 / span;
+        area.draw(&Rectangle::new(
+            [(bar_x, y), (bar_x + bar_w, y + 1)],
+            viridis(t).filled(),
+        ))
+        .map_err(&e)?;
+    }
+    area.draw(&Rectangle::new(
+        [(bar_x, top), (bar_x + bar_w, bottom)],
+        BLACK.stroke_width(1),
+    ))
+    .map_err(&e)?;
+    let text = TextStyle::from((FAMILY, 14).into_font()).color(&BLACK);
+    let ticks = 5;
+    for k in 0..=ticks {
+        let f = k as f64 / ticks as f64;
+        let y = bottom - (f * span) as i32;
+        let v = lo + f * (hi - lo);
+        area.draw(&PathElement::new(
+            [(bar_x + bar_w, y), (bar_x + bar_w + 5, y)],
+            BLACK,
+        ))
+        .map_err(&e)?;
+        let label = match k {
+            0 => format!("min {}", number_label(lo)),
+            k if k == ticks => format!("max {}", number_label(hi)),
+            _ => number_label(v),
+        };
+        area.draw(&Text::new(label, (bar_x + bar_w + 8, y - 7), text.clone()))
+            .map_err(&e)?;
+    }
+    if !unit.is_empty() {
+        area.draw(&Text::new(
+            unit.to_string(),
+            (bar_x, top - 24),
+            TextStyle::from((FAMILY, 16).into_font()).color(&BLACK),
+        ))
+        .map_err(&e)?;
+    }
+    Ok(())
+}
+
+/// One line of a curve plot.
+#[derive(Debug, Clone, Copy)]
+pub struct Curve<'a> {
+    pub label: &'a str,
+    /// One value per entry of the plot's x values; non-finite values break the line.
+    pub y: &'a [f64],
+}
+
+/// How to draw a curve plot.
+#[derive(Debug, Clone)]
+pub struct CurveStyle<'a> {
+    pub title: &'a str,
+    pub x_label: &'a str,
+    pub y_label: &'a str,
+    pub width: u32,
+    pub height: u32,
+}
+
+impl Default for CurveStyle<'_> {
+    fn default() -> Self {
+        Self {
+            title: "",
+            x_label: "time (s)",
+            y_label: "",
+            width: 900,
+            height: 600,
+        }
+    }
+}
+
+/// Line colours: Tableau 10, distinguishable and print-safe.
+const PALETTE: [RGBColor; 6] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(214, 39, 40),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+];
+
+/// Draws `curves` over `x` (e.g. probe temperatures over time) to a PNG at `path`.
+pub fn write_curves(
+    path: &Path,
+    x: &[f64],
+    curves: &[Curve],
+    style: &CurveStyle,
+) -> Result<(), PngError> {
+    ensure_font()?;
+    let no_data = |reason: String| PngError::NoData {
+        path: path.to_path_buf(),
+        reason,
+    };
+    if curves.is_empty() {
+        return Err(no_data("no curve given".into()));
+    }
+    for c in curves {
+        if c.y.len() != x.len() {
+            return Err(no_data(format!(
+                "curve `{}` has {} values for {} x values",
+                c.label,
+                c.y.len(),
+                x.len()
+            )));
+        }
+    }
+    let (x0, x1) = finite_range(x).ok_or_else(|| no_data("no finite x value".into()))?;
+    let all_y: Vec<f64> = curves.iter().flat_map(|c| c.y.iter().copied()).collect();
+    let (y0, y1) = finite_range(&all_y).ok_or_else(|| no_data("no finite y value".into()))?;
+    let (x0, x1) = widen(x0, x1);
+    let pad = 0.05 * (y1 - y0);
+    let (y0, y1) = widen(y0 - pad, y1 + pad);
+
+    let e = draw_err(path);
+    let root = BitMapBackend::new(path, (style.width, style.height)).into_drawing_area();
+    root.fill(&WHITE).map_err(&e)?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(style.title, (FAMILY, 22))
+        .margin(PAD)
+        .x_label_area_size(45)
+        .y_label_area_size(80)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(&e)?;
+    chart
+        .configure_mesh()
+        .x_desc(style.x_label)
+        .y_desc(style.y_label)
+        .x_label_formatter(&|v| number_label(*v))
+        .y_label_formatter(&|v| number_label(*v))
+        .label_style((FAMILY, 14))
+        .axis_desc_style((FAMILY, 16))
+        .light_line_style(RGBColor(235, 235, 235))
+        .draw()
+        .map_err(&e)?;
+    for (k, c) in curves.iter().enumerate() {
+        let color = PALETTE[k % PALETTE.len()];
+        // Split at non-finite values so a gap shows as a gap, not a spike.
+        let mut first = true;
+        for segment in x
+            .iter()
+            .zip(c.y)
+            .map(|(&a, &b)| (a, b))
+            .collect::<Vec<_>>()
+            .split(|(a, b)| !a.is_finite() || !b.is_finite())
+            .filter(|s| !s.is_empty())
+        {
+            let series = chart
+                .draw_series(LineSeries::new(
+                    segment.iter().copied(),
+                    color.stroke_width(2),
+                ))
+                .map_err(&e)?;
+            if first {
+                series.label(c.label).legend(move |(lx, ly)| {
+                    PathElement::new([(lx, ly), (lx + 20, ly)], color.stroke_width(2))
+                });
+                first = false;
+            }
+        }
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font((FAMILY, 14))
+        .position(SeriesLabelPosition::UpperRight)
+        .draw()
+        .map_err(&e)?;
+    root.present().map_err(&e)?;
+    Ok(())
+}
+
+/// A range a chart can draw: a single value gets a width.
+fn widen(lo: f64, hi: f64) -> (f64, f64) {
+    if hi > lo {
+        (lo, hi)
+    } else {
+        let d = if lo == 0.0 { 1.0 } else { lo.abs() * 0.01 };
+        (lo - d, hi + d)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn png_size(path: &Path) -> (u32, u32) {
+        let decoder = png::Decoder::new(std::fs::File::open(path).unwrap());
+        let mut reader = decoder.read_info().expect("a valid PNG header");
+        let mut buf = vec![0; reader.output_buffer_size()];
+        let info = reader.next_frame(&mut buf).expect("decodable pixels");
+        (info.width, info.height)
+    }
+
+    /// A tall graded mesh like the 26 × 300 mm plate, with a temperature gradient.
+    fn plate() -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+        let nx = 13;
+        let ny = 60;
+        let x: Vec<f64> = (0..=nx)
+            .map(|i| 0.026 * (i as f64 / nx as f64).powf(1.3))
+            .collect();
+        let y: Vec<f64> = (0..=ny).map(|j| 0.3 * j as f64 / ny as f64).collect();
+        let mut t = Vec::new();
+        for j in 0..ny {
+            for i in 0..nx {
+                t.push(700.0 + 200.0 * j as f64 / ny as f64 + 3.0 * i as f64);
+            }
+        }
+        (x, y, t)
+    }
+
+    #[test]
+    fn field_map_decodes_with_the_reported_size() {
+        let (x, y, t) = plate();
+        let arrays: [(&str, &[f64]); 1] = [("T", &t)];
+        let field = StructuredField {
+            x_edges: &x,
+            y_edges: &y,
+            cell_arrays: &arrays,
+        };
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("T.png");
+        let style = FieldMapStyle {
+            title: "Temperature T",
+            unit: "K",
+            time: Some(12.5),
+            ..Default::default()
+        };
+        let size = write_field_map(&path, &field, "T", &style).unwrap();
+        assert_eq!(png_size(&path), size);
+        // Tall domain: the picture is taller than wide.
+        assert!(size.1 > size.0, "{size:?}");
+        if let Ok(keep) = std::env::var("CASTFMU_KEEP_PNG") {
+            std::fs::copy(&path, Path::new(&keep).join("field_map.png")).unwrap();
+        }
+    }
+
+    #[test]
+    fn field_map_of_a_missing_array_is_an_error() {
+        let (x, y, t) = plate();
+        let arrays: [(&str, &[f64]); 1] = [("T", &t)];
+        let field = StructuredField {
+            x_edges: &x,
+            y_edges: &y,
+            cell_arrays: &arrays,
+        };
+        let dir = tempfile::tempdir().unwrap();
+        let err = write_field_map(
+            &dir.path().join("a.png"),
+            &field,
+            "fl",
+            &FieldMapStyle::default(),
+        )
+        .unwrap_err();
+        assert!(err.to_string().contains("a.png"), "{err}");
+    }
+
+    #[test]
+    fn curves_decode_with_the_requested_size() {
+        let time: Vec<f64> = (0..200).map(|k| k as f64 * 0.5).collect();
+        let a: Vec<f64> = time.iter().map(|t| 900.0 - 2.0 * t).collect();
+        let mut b: Vec<f64> = time
+            .iter()
+            .map(|t| 880.0 - 1.5 * t + (t * 0.3).sin())
+            .collect();
+        b[50] = f64::NAN; // a gap must not break drawing
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("probes.png");
+        let style = CurveStyle {
+            title: "Probe temperatures",
+            y_label: "T (K)",
+            width: 800,
+            height: 500,
+            ..Default::default()
+        };
+        write_curves(
+            &path,
+            &time,
+            &[
+                Curve {
+                    label: "probe.T",
+                    y: &a,
+                },
+                Curve {
+                    label: "chill.T",
+                    y: &b,
+                },
+            ],
+            &style,
+        )
+        .unwrap();
+        assert_eq!(png_size(&path), (800, 500));
+        if let Ok(keep) = std::env::var("CASTFMU_KEEP_PNG") {
+            std::fs::copy(&path, Path::new(&keep).join("curves.png")).unwrap();
+        }
+    }
+
+    #[test]
+    fn viridis_ends() {
+        assert_eq!(viridis(0.0), RGBColor(68, 1, 84));
+        assert_eq!(viridis(1.0), RGBColor(254, 232, 37));
+        assert_eq!(viridis(f64::NAN), RGBColor(68, 1, 84));
+    }
+
+    #[test]
+    fn labels() {
+        assert_eq!(number_label(933.47), "933.47");
+        assert_eq!(number_label(0.0), "0");
+        assert_eq!(number_label(1.5e-6), "1.500e-6");
+        assert_eq!(number_label(600.0), "600");
+        assert_eq!(number_label(886.13333), "886.13");
+        assert_eq!(number_label(0.012345678), "0.012346");
+        assert_eq!(number_label(-2.5), "-2.5");
+    }
+}
