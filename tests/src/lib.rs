@@ -1,1 +1,43 @@
-//! Cross-crate tests live in `tests/tests/`.
+//! Cross-crate tests live in `tests/tests/`; this library holds what they share.
+
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+
+/// The workspace root (this crate is one level below it).
+pub fn workspace_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .map(Path::to_path_buf)
+        .unwrap_or_else(|| PathBuf::from(".."))
+}
+
+/// `<workspace>/target/fmu/<id>.fmu`, where `castfmu pack` writes by default.
+pub fn fmu_path(id: &str) -> PathBuf {
+    workspace_root()
+        .join("target")
+        .join("fmu")
+        .join(format!("{id}.fmu"))
+}
+
+/// Builds the FMUs with `castfmu pack` unless `target/fmu/<id>.fmu` exists already
+/// (scripts/test.sh packs before `cargo test`, so this is the fallback for a bare
+/// `cargo test`). The build uses its own target directory, `target/pack-for-tests`,
+/// so it never waits on the lock of the `cargo test` that runs it.
+pub fn ensure_fmu(id: &str) -> PathBuf {
+    static BUILD: Mutex<()> = Mutex::new(());
+    let path = fmu_path(id);
+    // A poisoned lock only means another test panicked; the file check still holds.
+    let _guard = BUILD.lock().unwrap_or_else(|e| e.into_inner());
+    if !path.is_file() {
+        eprintln!("{} is missing: running castfmu pack", path.display());
+        let opts = castfmu::pack::PackOptions {
+            target_dir: Some(workspace_root().join("target").join("pack-for-tests")),
+            build: true,
+            ..Default::default()
+        };
+        if let Err(e) = castfmu::pack::pack(&opts) {
+            panic!("castfmu pack failed: {e:#}");
+        }
+    }
+    path
+}

@@ -7,7 +7,6 @@
 //! Linux with glibc 2.28 or newer whatever this machine's glibc is.
 
 pub mod models;
-mod standin;
 
 use std::ffi::OsString;
 use std::fs::{self, File};

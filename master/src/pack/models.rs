@@ -1,5 +1,6 @@
 //! The FMUs `castfmu pack` builds. A new model (Bifilm.fmu) is one more entry.
 
+use castfmu_fmi2::model::Fmi2Model;
 use castfmu_fmi2::variables::ModelInfo;
 
 /// One FMU: which crate builds it and where its variable table comes from.
@@ -33,6 +34,6 @@ pub fn fmus() -> &'static [FmuSpec] {
         model_identifier: "Casting",
         package: "castfmu-casting",
         lib_name: "casting",
-        model_info: super::standin::casting_model_info,
+        model_info: <casting::CastingModel as Fmi2Model>::model_info,
     }]
 }
