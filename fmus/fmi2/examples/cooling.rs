@@ -81,15 +81,20 @@ impl Cooling {
     }
 }
 
+/// A Real variable: (name, value reference, unit, start, min, description).
+type RealRow<'a> = (
+    &'a str,
+    ValueReference,
+    &'a str,
+    Option<f64>,
+    Option<f64>,
+    &'a str,
+);
+
 fn real(
-    name: &str,
-    vr: ValueReference,
     causality: Causality,
     variability: Variability,
-    unit: &str,
-    start: Option<f64>,
-    min: Option<f64>,
-    description: &str,
+    (name, vr, unit, start, min, description): RealRow<'_>,
 ) -> ScalarVariable {
     ScalarVariable {
         name: name.into(),
@@ -125,23 +130,120 @@ fn build_info() -> ModelInfo {
     use Causality::*;
     use Variability::*;
     let mut variables = vec![
-        real("body.T0", vr::T0, Parameter, Fixed, "K", Some(600.0), Some(0.0), "Initial temperature of the body"),
-        real("ambient.T", vr::T_AMB, Input, Continuous, "K", Some(300.0), Some(0.0), "Ambient temperature"),
-        real("surface.h", vr::H, Parameter, Tunable, "W/(m2.K)", Some(25.0), Some(0.0), "Heat-transfer coefficient"),
-        real("surface.A", vr::AREA, Parameter, Fixed, "m2", Some(0.01), Some(1e-12), "Surface of the body"),
-        real("body.m", vr::MASS, Parameter, Fixed, "kg", Some(0.5), Some(1e-12), "Mass of the body"),
-        real("body.c", vr::HEAT_CAPACITY, Parameter, Fixed, "J/(kg.K)", Some(900.0), Some(1e-12), "Specific heat capacity"),
-        real("body.T", vr::T, Output, Continuous, "K", None, None, "Temperature of the body"),
-        real("body.Q", vr::Q, Output, Continuous, "J", None, None, "Heat given to the ambient since the start"),
-        real("body.tau", vr::TAU, CalculatedParameter, Fixed, "s", None, None, "Time constant m c/(h A)"),
+        real(
+            Parameter,
+            Fixed,
+            (
+                "body.T0",
+                vr::T0,
+                "K",
+                Some(600.0),
+                Some(0.0),
+                "Initial temperature of the body",
+            ),
+        ),
+        real(
+            Input,
+            Continuous,
+            (
+                "ambient.T",
+                vr::T_AMB,
+                "K",
+                Some(300.0),
+                Some(0.0),
+                "Ambient temperature",
+            ),
+        ),
+        real(
+            Parameter,
+            Tunable,
+            (
+                "surface.h",
+                vr::H,
+                "W/(m2.K)",
+                Some(25.0),
+                Some(0.0),
+                "Heat-transfer coefficient",
+            ),
+        ),
+        real(
+            Parameter,
+            Fixed,
+            (
+                "surface.A",
+                vr::AREA,
+                "m2",
+                Some(0.01),
+                Some(1e-12),
+                "Surface of the body",
+            ),
+        ),
+        real(
+            Parameter,
+            Fixed,
+            (
+                "body.m",
+                vr::MASS,
+                "kg",
+                Some(0.5),
+                Some(1e-12),
+                "Mass of the body",
+            ),
+        ),
+        real(
+            Parameter,
+            Fixed,
+            (
+                "body.c",
+                vr::HEAT_CAPACITY,
+                "J/(kg.K)",
+                Some(900.0),
+                Some(1e-12),
+                "Specific heat capacity",
+            ),
+        ),
+        real(
+            Output,
+            Continuous,
+            ("body.T", vr::T, "K", None, None, "Temperature of the body"),
+        ),
+        real(
+            Output,
+            Continuous,
+            (
+                "body.Q",
+                vr::Q,
+                "J",
+                None,
+                None,
+                "Heat given to the ambient since the start",
+            ),
+        ),
+        real(
+            CalculatedParameter,
+            Fixed,
+            (
+                "body.tau",
+                vr::TAU,
+                "s",
+                None,
+                None,
+                "Time constant m c/(h A)",
+            ),
+        ),
         ScalarVariable {
             name: "solver.maxSubsteps".into(),
             value_reference: vr::MAX_SUBSTEPS,
-            description: "Sub-steps allowed per communication step before the step is discarded".into(),
+            description: "Sub-steps allowed per communication step before the step is discarded"
+                .into(),
             causality: Parameter,
             variability: Fixed,
             initial: None,
-            kind: VariableKind::Integer { start: Some(1000), min: Some(1), max: Some(1_000_000) },
+            kind: VariableKind::Integer {
+                start: Some(1000),
+                min: Some(1),
+                max: Some(1_000_000),
+            },
         },
         ScalarVariable {
             name: "test.fault".into(),
@@ -150,7 +252,11 @@ fn build_info() -> ModelInfo {
             causality: Parameter,
             variability: Tunable,
             initial: None,
-            kind: VariableKind::Integer { start: Some(0), min: Some(0), max: Some(2) },
+            kind: VariableKind::Integer {
+                start: Some(0),
+                min: Some(0),
+                max: Some(2),
+            },
         },
         ScalarVariable {
             name: "body.label".into(),
@@ -159,7 +265,9 @@ fn build_info() -> ModelInfo {
             causality: Parameter,
             variability: Fixed,
             initial: None,
-            kind: VariableKind::String { start: Some("block".into()) },
+            kind: VariableKind::String {
+                start: Some("block".into()),
+            },
         },
         ScalarVariable {
             name: "solver.logSubsteps".into(),
@@ -170,7 +278,18 @@ fn build_info() -> ModelInfo {
             initial: None,
             kind: VariableKind::Boolean { start: Some(false) },
         },
-        real("solver.subStep", vr::SUB_STEP, Parameter, Fixed, "s", Some(0.5), Some(1e-9), "Largest internal sub-step"),
+        real(
+            Parameter,
+            Fixed,
+            (
+                "solver.subStep",
+                vr::SUB_STEP,
+                "s",
+                Some(0.5),
+                Some(1e-9),
+                "Largest internal sub-step",
+            ),
+        ),
         ScalarVariable {
             name: "sigma".into(),
             value_reference: vr::SIGMA,
@@ -178,14 +297,20 @@ fn build_info() -> ModelInfo {
             causality: Local,
             variability: Constant,
             initial: None,
-            kind: VariableKind::Real { unit: Some("W/(m2.K4)".into()), start: Some(SIGMA), min: None, max: None },
+            kind: VariableKind::Real {
+                unit: Some("W/(m2.K4)".into()),
+                start: Some(SIGMA),
+                min: None,
+                max: None,
+            },
         },
     ];
     variables[8].initial = Some(Initial::Calculated);
     ModelInfo {
         model_name: "Cooling".into(),
         model_identifier: "cooling".into(),
-        description: "Lumped body cooling by Newton's law (castfmu-fmi2 example and test fixture)".into(),
+        description: "Lumped body cooling by Newton's law (castfmu-fmi2 example and test fixture)"
+            .into(),
         version: "1.0".into(),
         units: vec![
             unit("K", 0, 0, 0, 1),
@@ -253,7 +378,12 @@ impl Fmi2Model for Cooling {
         })
     }
 
-    fn set_real(&mut self, vr: ValueReference, value: f64, phase: SetPhase) -> Result<(), VariableError> {
+    fn set_real(
+        &mut self,
+        vr: ValueReference,
+        value: f64,
+        phase: SetPhase,
+    ) -> Result<(), VariableError> {
         match vr {
             vr::T0 => {
                 self.t0 = value;
@@ -280,7 +410,12 @@ impl Fmi2Model for Cooling {
         }
     }
 
-    fn set_integer(&mut self, vr: ValueReference, value: i32, _phase: SetPhase) -> Result<(), VariableError> {
+    fn set_integer(
+        &mut self,
+        vr: ValueReference,
+        value: i32,
+        _phase: SetPhase,
+    ) -> Result<(), VariableError> {
         match vr {
             vr::MAX_SUBSTEPS => self.max_substeps = value,
             vr::FAULT => self.fault = value,
@@ -296,7 +431,12 @@ impl Fmi2Model for Cooling {
         }
     }
 
-    fn set_boolean(&mut self, vr: ValueReference, value: bool, _phase: SetPhase) -> Result<(), VariableError> {
+    fn set_boolean(
+        &mut self,
+        vr: ValueReference,
+        value: bool,
+        _phase: SetPhase,
+    ) -> Result<(), VariableError> {
         match vr {
             vr::LOG_SUBSTEPS => self.log_substeps = value,
             _ => return Err(VariableError::UnknownReference(vr)),
@@ -311,9 +451,16 @@ impl Fmi2Model for Cooling {
         }
     }
 
-    fn set_string(&mut self, vr: ValueReference, value: &str, _phase: SetPhase) -> Result<(), VariableError> {
+    fn set_string(
+        &mut self,
+        vr: ValueReference,
+        value: &str,
+        _phase: SetPhase,
+    ) -> Result<(), VariableError> {
         match vr {
-            vr::LABEL if value.is_empty() => Err(VariableError::Invalid("the label may not be empty".into())),
+            vr::LABEL if value.is_empty() => {
+                Err(VariableError::Invalid("the label may not be empty".into()))
+            }
             vr::LABEL => {
                 self.label = value.into();
                 Ok(())
@@ -324,7 +471,11 @@ impl Fmi2Model for Cooling {
 
     fn exit_initialization(&mut self, _start_time: f64, log: &mut dyn Log) -> Result<(), String> {
         if self.h == 0.0 {
-            log.log(LogLevel::Warning, "logSolver", "surface.h = 0 W/(m2.K): the body never cools");
+            log.log(
+                LogLevel::Warning,
+                "logSolver",
+                "surface.h = 0 W/(m2.K): the body never cools",
+            );
         }
         self.t = self.t0;
         self.q = 0.0;

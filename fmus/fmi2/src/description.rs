@@ -226,7 +226,10 @@ fn xml_with_guid(info: &ModelInfo, guid: &str) -> String {
 
     let (outputs, initial_unknowns) = model_structure(info);
     out.push_str("  <ModelStructure>\n");
-    for (element, list) in [("Outputs", &outputs), ("InitialUnknowns", &initial_unknowns)] {
+    for (element, list) in [
+        ("Outputs", &outputs),
+        ("InitialUnknowns", &initial_unknowns),
+    ] {
         if list.is_empty() {
             continue;
         }
@@ -302,7 +305,9 @@ pub fn documentation_html(info: &ModelInfo) -> String {
     );
     for v in &info.variables {
         let (start, range) = match &v.kind {
-            VariableKind::Real { start, min, max, .. } => (
+            VariableKind::Real {
+                start, min, max, ..
+            } => (
                 start.map(real),
                 (min.is_some() || max.is_some()).then(|| {
                     format!(
@@ -349,7 +354,10 @@ mod tests {
 
     #[test]
     fn escaping() {
-        assert_eq!(xml_escape("a<b & \"c\"\n"), "a&lt;b &amp; &quot;c&quot;&#10;");
+        assert_eq!(
+            xml_escape("a<b & \"c\"\n"),
+            "a&lt;b &amp; &quot;c&quot;&#10;"
+        );
         assert_eq!(xml_escape("\u{1}"), "\u{FFFD}");
     }
 

@@ -63,7 +63,11 @@ unsafe fn instance<'a, M: Fmi2Model>(c: fmi2Component) -> Option<&'a mut Instanc
 
 /// Logs a failure and moves the instance into Error (or Fatal).
 fn fail<M: Fmi2Model>(inst: &mut Instance<M>, status: fmi2Status, message: &str) {
-    let category = if status == fmi2Fatal { "logStatusFatal" } else { "logStatusError" };
+    let category = if status == fmi2Fatal {
+        "logStatusFatal"
+    } else {
+        "logStatusError"
+    };
     inst.logger.log(status, category, message);
     if status == fmi2Fatal {
         inst.layer.machine = MachineState::FATAL;
@@ -141,7 +145,10 @@ unsafe fn out<'a, T>(p: *mut T, what: &str) -> Result<&'a mut T, String> {
 }
 
 /// The FMU state behind `p`, if it is a live state of this model.
-unsafe fn fmu_state<'a, M: Fmi2Model>(p: fmi2FMUstate, owner: u64) -> Result<&'a mut FmuState<M>, String> {
+unsafe fn fmu_state<'a, M: Fmi2Model>(
+    p: fmi2FMUstate,
+    owner: u64,
+) -> Result<&'a mut FmuState<M>, String> {
     if p.is_null() {
         return Err("argument FMUstate is NULL".into());
     }
@@ -152,7 +159,10 @@ unsafe fn fmu_state<'a, M: Fmi2Model>(p: fmi2FMUstate, owner: u64) -> Result<&'a
     // SAFETY: as above; the tags are checked before anything else is touched.
     let state = unsafe { &mut *(p as *mut FmuState<M>) };
     if tag != owner || !state.is_live_for(owner) {
-        return Err("argument FMUstate is not a live FMU state of this FMU (freed, or of another FMU)".into());
+        return Err(
+            "argument FMUstate is not a live FMU state of this FMU (freed, or of another FMU)"
+                .into(),
+        );
     }
     Ok(state)
 }
@@ -184,12 +194,12 @@ pub unsafe fn instantiate<M: Fmi2Model>(
     _visible: fmi2Boolean,
     logging_on: fmi2Boolean,
 ) -> fmi2Component {
+    // SAFETY: NULL or the master's struct (FMI contract); copied by value.
+    let callbacks = unsafe { functions.as_ref() }.copied();
+    // SAFETY: NULL or NUL-terminated strings (FMI contract).
+    let (name, guid, resources) =
+        unsafe { (text(instance_name), text(fmu_guid), text(resource_location)) };
     let result = catch_unwind(AssertUnwindSafe(|| {
-        // SAFETY: NULL or the master's struct (FMI contract); copied by value.
-        let callbacks = unsafe { functions.as_ref() }.copied();
-        // SAFETY: NULL or NUL-terminated strings (FMI contract).
-        let (name, guid, resources) =
-            unsafe { (text(instance_name), text(fmu_guid), text(resource_location)) };
         let info = M::model_info();
         let logger = Logger::new(
             callbacks,
@@ -198,10 +208,14 @@ pub unsafe fn instantiate<M: Fmi2Model>(
             logging_on != fmi2False,
         );
         let refuse = |message: String| {
-            logger.log(fmi2Error, "logStatusError", &format!("fmi2Instantiate: {message}"));
+            logger.log(
+                fmi2Error,
+                "logStatusError",
+                &format!("fmi2Instantiate: {message}"),
+            );
             ptr::null_mut()
         };
-        let Some(name) = name else {
+        let Some(name) = name.as_deref() else {
             return refuse("argument instanceName is NULL".into());
         };
         if fmu_type != fmi2CoSimulation {
@@ -211,7 +225,7 @@ pub unsafe fn instantiate<M: Fmi2Model>(
             ));
         }
         let expected = crate::description::guid(info);
-        match guid {
+        match guid.as_deref() {
             None => return refuse("argument fmuGUID is NULL".into()),
             Some(g) if g != expected => {
                 return refuse(format!(
@@ -222,7 +236,13 @@ pub unsafe fn instantiate<M: Fmi2Model>(
             }
             Some(_) => {}
         }
-        let inst = Instance::<M>::new(callbacks, &name, expected, resources, logging_on != fmi2False);
+        let inst = Instance::<M>::new(
+            callbacks,
+            name,
+            expected,
+            resources.clone(),
+            logging_on != fmi2False,
+        );
         inst.event(&format!(
             "fmi2Instantiate: instance `{name}` of {} {} created",
             info.model_identifier,
@@ -230,7 +250,18 @@ pub unsafe fn instantiate<M: Fmi2Model>(
         ));
         Box::into_raw(Box::new(inst)) as fmi2Component
     }));
-    result.unwrap_or(ptr::null_mut())
+    result.unwrap_or_else(|payload| {
+        // A panic while building the model (or its table): log it with a bare logger.
+        Logger::new(callbacks, name.as_deref().unwrap_or(""), &[], false).log(
+            fmi2Fatal,
+            "logStatusFatal",
+            &format!(
+                "fmi2Instantiate: internal error (panic): {}",
+                panic_message(payload.as_ref())
+            ),
+        );
+        ptr::null_mut()
+    })
 }
 
 /// `fmi2FreeInstance`: a NULL or foreign component is ignored.
@@ -253,21 +284,17 @@ pub unsafe fn set_debug_logging<M: Fmi2Model>(
     categories: *const fmi2String,
 ) -> fmi2Status {
     unsafe {
-        gate::<M>(
-            c,
-            Function::SetDebugLogging,
-            |inst| {
-                let ptrs = slice(categories, n_categories, "categories")?;
-                let mut names = Vec::with_capacity(ptrs.len());
-                for (i, p) in ptrs.iter().enumerate() {
-                    if p.is_null() {
-                        return Err(format!("categories[{i}] is NULL"));
-                    }
-                    names.push(CStr::from_ptr(*p));
+        gate::<M>(c, Function::SetDebugLogging, |inst| {
+            let ptrs = slice(categories, n_categories, "categories")?;
+            let mut names = Vec::with_capacity(ptrs.len());
+            for (i, p) in ptrs.iter().enumerate() {
+                if p.is_null() {
+                    return Err(format!("categories[{i}] is NULL"));
                 }
-                inst.set_debug_logging(logging_on != fmi2False, &names)
-            },
-        )
+                names.push(CStr::from_ptr(*p));
+            }
+            inst.set_debug_logging(logging_on != fmi2False, &names)
+        })
     }
 }
 
@@ -280,29 +307,29 @@ pub unsafe fn setup_experiment<M: Fmi2Model>(
     stop_time: fmi2Real,
 ) -> fmi2Status {
     unsafe {
-        gate::<M>(
-            c,
-            Function::SetupExperiment,
-            |inst| {
-                inst.setup_experiment(
-                    (tolerance_defined != fmi2False).then_some(tolerance),
-                    start_time,
-                    (stop_time_defined != fmi2False).then_some(stop_time),
-                )
-            },
-        )
+        gate::<M>(c, Function::SetupExperiment, |inst| {
+            inst.setup_experiment(
+                (tolerance_defined != fmi2False).then_some(tolerance),
+                start_time,
+                (stop_time_defined != fmi2False).then_some(stop_time),
+            )
+        })
     }
 }
 
 pub unsafe fn enter_initialization_mode<M: Fmi2Model>(c: fmi2Component) -> fmi2Status {
     unsafe {
-        gate::<M>(c, Function::EnterInitializationMode, |inst| inst.enter_initialization_mode())
+        gate::<M>(c, Function::EnterInitializationMode, |inst| {
+            inst.enter_initialization_mode()
+        })
     }
 }
 
 pub unsafe fn exit_initialization_mode<M: Fmi2Model>(c: fmi2Component) -> fmi2Status {
     unsafe {
-        gate::<M>(c, Function::ExitInitializationMode, |inst| inst.exit_initialization_mode())
+        gate::<M>(c, Function::ExitInitializationMode, |inst| {
+            inst.exit_initialization_mode()
+        })
     }
 }
 
@@ -321,11 +348,9 @@ pub unsafe fn get_real<M: Fmi2Model>(
     value: *mut fmi2Real,
 ) -> fmi2Status {
     unsafe {
-        gate::<M>(
-            c,
-            Function::GetReal,
-            |inst| inst.get_real(slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?),
-        )
+        gate::<M>(c, Function::GetReal, |inst| {
+            inst.get_real(slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?)
+        })
     }
 }
 
@@ -336,11 +361,9 @@ pub unsafe fn get_integer<M: Fmi2Model>(
     value: *mut fmi2Integer,
 ) -> fmi2Status {
     unsafe {
-        gate::<M>(
-            c,
-            Function::GetInteger,
-            |inst| inst.get_integer(slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?),
-        )
+        gate::<M>(c, Function::GetInteger, |inst| {
+            inst.get_integer(slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?)
+        })
     }
 }
 
@@ -351,11 +374,9 @@ pub unsafe fn get_boolean<M: Fmi2Model>(
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
     unsafe {
-        gate::<M>(
-            c,
-            Function::GetBoolean,
-            |inst| inst.get_boolean(slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?),
-        )
+        gate::<M>(c, Function::GetBoolean, |inst| {
+            inst.get_boolean(slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?)
+        })
     }
 }
 
@@ -368,19 +389,15 @@ pub unsafe fn get_string<M: Fmi2Model>(
     value: *mut fmi2String,
 ) -> fmi2Status {
     unsafe {
-        gate::<M>(
-            c,
-            Function::GetString,
-            |inst| {
-                let vr = slice(vr, nvr, "vr")?;
-                let out = slice_mut(value, nvr, "value")?;
-                let strings = inst.get_string(vr)?;
-                for (o, s) in out.iter_mut().zip(strings) {
-                    *o = s.as_ptr();
-                }
-                Ok(fmi2OK)
-            },
-        )
+        gate::<M>(c, Function::GetString, |inst| {
+            let vr = slice(vr, nvr, "vr")?;
+            let out = slice_mut(value, nvr, "value")?;
+            let strings = inst.get_string(vr)?;
+            for (o, s) in out.iter_mut().zip(strings) {
+                *o = s.as_ptr();
+            }
+            Ok(fmi2OK)
+        })
     }
 }
 
@@ -391,11 +408,9 @@ pub unsafe fn set_real<M: Fmi2Model>(
     value: *const fmi2Real,
 ) -> fmi2Status {
     unsafe {
-        gate::<M>(
-            c,
-            Function::SetReal,
-            |inst| inst.set_real(slice(vr, nvr, "vr")?, slice(value, nvr, "value")?),
-        )
+        gate::<M>(c, Function::SetReal, |inst| {
+            inst.set_real(slice(vr, nvr, "vr")?, slice(value, nvr, "value")?)
+        })
     }
 }
 
@@ -406,11 +421,9 @@ pub unsafe fn set_integer<M: Fmi2Model>(
     value: *const fmi2Integer,
 ) -> fmi2Status {
     unsafe {
-        gate::<M>(
-            c,
-            Function::SetInteger,
-            |inst| inst.set_integer(slice(vr, nvr, "vr")?, slice(value, nvr, "value")?),
-        )
+        gate::<M>(c, Function::SetInteger, |inst| {
+            inst.set_integer(slice(vr, nvr, "vr")?, slice(value, nvr, "value")?)
+        })
     }
 }
 
@@ -421,11 +434,9 @@ pub unsafe fn set_boolean<M: Fmi2Model>(
     value: *const fmi2Boolean,
 ) -> fmi2Status {
     unsafe {
-        gate::<M>(
-            c,
-            Function::SetBoolean,
-            |inst| inst.set_boolean(slice(vr, nvr, "vr")?, slice(value, nvr, "value")?),
-        )
+        gate::<M>(c, Function::SetBoolean, |inst| {
+            inst.set_boolean(slice(vr, nvr, "vr")?, slice(value, nvr, "value")?)
+        })
     }
 }
 
@@ -436,78 +447,69 @@ pub unsafe fn set_string<M: Fmi2Model>(
     value: *const fmi2String,
 ) -> fmi2Status {
     unsafe {
-        gate::<M>(
-            c,
-            Function::SetString,
-            |inst| {
-                let vr = slice(vr, nvr, "vr")?;
-                let values: Vec<Option<&CStr>> = slice(value, nvr, "value")?
-                    .iter()
-                    .map(|p| (!p.is_null()).then(|| CStr::from_ptr(*p)))
-                    .collect();
-                inst.set_string(vr, &values)
-            },
-        )
+        gate::<M>(c, Function::SetString, |inst| {
+            let vr = slice(vr, nvr, "vr")?;
+            let values: Vec<Option<&CStr>> = slice(value, nvr, "value")?
+                .iter()
+                .map(|p| (!p.is_null()).then(|| CStr::from_ptr(*p)))
+                .collect();
+            inst.set_string(vr, &values)
+        })
     }
 }
 
 /// `fmi2GetFMUstate`: a new deep copy when `*state` is NULL, else the copy is written
 /// into the (live) state `*state` points to.
-pub unsafe fn get_fmu_state<M: Fmi2Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe fn get_fmu_state<M: Fmi2Model>(
+    c: fmi2Component,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
     unsafe {
-        gate::<M>(
-            c,
-            Function::GetFmuState,
-            |inst| {
-                let slot = out(state, "FMUstate")?;
-                let snapshot = inst.snapshot();
-                if slot.is_null() {
-                    *slot = Box::into_raw(Box::new(FmuState::new(snapshot, inst.owner()))) as fmi2FMUstate;
-                } else {
-                    fmu_state::<M>(*slot, inst.owner())?.snapshot = snapshot;
-                }
-                inst.event(&format!(
-                    "fmi2GetFMUstate: state {} at t = {:?} s saved",
-                    inst.machine_state(),
-                    inst.layer.time
-                ));
-                Ok(fmi2OK)
-            },
-        )
+        gate::<M>(c, Function::GetFmuState, |inst| {
+            let slot = out(state, "FMUstate")?;
+            let snapshot = inst.snapshot();
+            if slot.is_null() {
+                *slot =
+                    Box::into_raw(Box::new(FmuState::new(snapshot, inst.owner()))) as fmi2FMUstate;
+            } else {
+                fmu_state::<M>(*slot, inst.owner())?.snapshot = snapshot;
+            }
+            inst.event(&format!(
+                "fmi2GetFMUstate: state {} at t = {:?} s saved",
+                inst.machine_state(),
+                inst.layer.time
+            ));
+            Ok(fmi2OK)
+        })
     }
 }
 
 pub unsafe fn set_fmu_state<M: Fmi2Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
     unsafe {
-        gate::<M>(
-            c,
-            Function::SetFmuState,
-            |inst| {
-                let s = fmu_state::<M>(state, inst.owner())?;
-                inst.restore(&s.snapshot)
-            },
-        )
+        gate::<M>(c, Function::SetFmuState, |inst| {
+            let s = fmu_state::<M>(state, inst.owner())?;
+            inst.restore(&s.snapshot)
+        })
     }
 }
 
 /// `fmi2FreeFMUstate`: frees `*state` and sets it to NULL; a NULL `*state` is a no-op.
-pub unsafe fn free_fmu_state<M: Fmi2Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe fn free_fmu_state<M: Fmi2Model>(
+    c: fmi2Component,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
     unsafe {
-        gate::<M>(
-            c,
-            Function::FreeFmuState,
-            |inst| {
-                let slot = out(state, "FMUstate")?;
-                if slot.is_null() {
-                    return Ok(fmi2OK);
-                }
-                fmu_state::<M>(*slot, inst.owner())?;
-                // SAFETY: checked above to be a live `Box<FmuState<M>>` of this FMU.
-                drop(Box::from_raw(*slot as *mut FmuState<M>));
-                *slot = ptr::null_mut();
-                Ok(fmi2OK)
-            },
-        )
+        gate::<M>(c, Function::FreeFmuState, |inst| {
+            let slot = out(state, "FMUstate")?;
+            if slot.is_null() {
+                return Ok(fmi2OK);
+            }
+            fmu_state::<M>(*slot, inst.owner())?;
+            // SAFETY: checked above to be a live `Box<FmuState<M>>` of this FMU.
+            drop(Box::from_raw(*slot as *mut FmuState<M>));
+            *slot = ptr::null_mut();
+            Ok(fmi2OK)
+        })
     }
 }
 
@@ -517,16 +519,12 @@ pub unsafe fn serialized_fmu_state_size<M: Fmi2Model>(
     size: *mut usize,
 ) -> fmi2Status {
     unsafe {
-        gate::<M>(
-            c,
-            Function::SerializedFmuStateSize,
-            |inst| {
-                let size = out(size, "size")?;
-                let s = fmu_state::<M>(state, inst.owner())?;
-                *size = inst.serialize_state(s)?.len();
-                Ok(fmi2OK)
-            },
-        )
+        gate::<M>(c, Function::SerializedFmuStateSize, |inst| {
+            let size = out(size, "size")?;
+            let s = fmu_state::<M>(state, inst.owner())?;
+            *size = inst.serialize_state(s)?.len();
+            Ok(fmi2OK)
+        })
     }
 }
 
@@ -538,23 +536,19 @@ pub unsafe fn serialize_fmu_state<M: Fmi2Model>(
     size: usize,
 ) -> fmi2Status {
     unsafe {
-        gate::<M>(
-            c,
-            Function::SerializeFmuState,
-            |inst| {
-                let s = fmu_state::<M>(state, inst.owner())?;
-                let bytes = inst.serialize_state(s)?;
-                if bytes.len() != size {
-                    return Err(format!(
+        gate::<M>(c, Function::SerializeFmuState, |inst| {
+            let s = fmu_state::<M>(state, inst.owner())?;
+            let bytes = inst.serialize_state(s)?;
+            if bytes.len() != size {
+                return Err(format!(
                         "size = {size} refused: the serialized state has {} bytes (fmi2SerializedFMUstateSize)",
                         bytes.len()
                     ));
-                }
-                let buffer = slice_mut(serialized as *mut u8, size, "serializedState")?;
-                buffer.copy_from_slice(&bytes);
-                Ok(fmi2OK)
-            },
-        )
+            }
+            let buffer = slice_mut(serialized as *mut u8, size, "serializedState")?;
+            buffer.copy_from_slice(&bytes);
+            Ok(fmi2OK)
+        })
     }
 }
 
@@ -567,21 +561,18 @@ pub unsafe fn de_serialize_fmu_state<M: Fmi2Model>(
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
     unsafe {
-        gate::<M>(
-            c,
-            Function::DeSerializeFmuState,
-            |inst| {
-                let slot = out(state, "FMUstate")?;
-                let bytes = slice(serialized as *const u8, size, "serializedState")?;
-                let snapshot = inst.deserialize_state(bytes)?;
-                if slot.is_null() {
-                    *slot = Box::into_raw(Box::new(FmuState::new(snapshot, inst.owner()))) as fmi2FMUstate;
-                } else {
-                    fmu_state::<M>(*slot, inst.owner())?.snapshot = snapshot;
-                }
-                Ok(fmi2OK)
-            },
-        )
+        gate::<M>(c, Function::DeSerializeFmuState, |inst| {
+            let slot = out(state, "FMUstate")?;
+            let bytes = slice(serialized as *const u8, size, "serializedState")?;
+            let snapshot = inst.deserialize_state(bytes)?;
+            if slot.is_null() {
+                *slot =
+                    Box::into_raw(Box::new(FmuState::new(snapshot, inst.owner()))) as fmi2FMUstate;
+            } else {
+                fmu_state::<M>(*slot, inst.owner())?.snapshot = snapshot;
+            }
+            Ok(fmi2OK)
+        })
     }
 }
 
@@ -595,11 +586,9 @@ pub unsafe fn get_directional_derivative<M: Fmi2Model>(
     _dv_unknown: *mut fmi2Real,
 ) -> fmi2Status {
     unsafe {
-        gate::<M>(
-            c,
-            Function::GetDirectionalDerivative,
-            |_| Err("not provided by this FMU (providesDirectionalDerivative=\"false\")".into()),
-        )
+        gate::<M>(c, Function::GetDirectionalDerivative, |_| {
+            Err("not provided by this FMU (providesDirectionalDerivative=\"false\")".into())
+        })
     }
 }
 
@@ -611,11 +600,9 @@ pub unsafe fn set_real_input_derivatives<M: Fmi2Model>(
     _value: *const fmi2Real,
 ) -> fmi2Status {
     unsafe {
-        gate::<M>(
-            c,
-            Function::SetRealInputDerivatives,
-            |_| Err("this FMU cannot interpolate inputs (canInterpolateInputs=\"false\")".into()),
-        )
+        gate::<M>(c, Function::SetRealInputDerivatives, |_| {
+            Err("this FMU cannot interpolate inputs (canInterpolateInputs=\"false\")".into())
+        })
     }
 }
 
@@ -627,11 +614,9 @@ pub unsafe fn get_real_output_derivatives<M: Fmi2Model>(
     _value: *mut fmi2Real,
 ) -> fmi2Status {
     unsafe {
-        gate::<M>(
-            c,
-            Function::GetRealOutputDerivatives,
-            |_| Err("this FMU provides no output derivatives (maxOutputDerivativeOrder=\"0\")".into()),
-        )
+        gate::<M>(c, Function::GetRealOutputDerivatives, |_| {
+            Err("this FMU provides no output derivatives (maxOutputDerivativeOrder=\"0\")".into())
+        })
     }
 }
 
@@ -644,22 +629,18 @@ pub unsafe fn do_step<M: Fmi2Model>(
     _no_set_fmu_state_prior_to_current_point: fmi2Boolean,
 ) -> fmi2Status {
     unsafe {
-        gate::<M>(
-            c,
-            Function::DoStep,
-            |inst| inst.do_step(current_communication_point, communication_step_size),
-        )
+        gate::<M>(c, Function::DoStep, |inst| {
+            inst.do_step(current_communication_point, communication_step_size)
+        })
     }
 }
 
 /// `fmi2CancelStep`: steps are synchronous, so the state machine never allows it.
 pub unsafe fn cancel_step<M: Fmi2Model>(c: fmi2Component) -> fmi2Status {
     unsafe {
-        gate::<M>(
-            c,
-            Function::CancelStep,
-            |_| Err("no asynchronous step is ever in progress".into()),
-        )
+        gate::<M>(c, Function::CancelStep, |_| {
+            Err("no asynchronous step is ever in progress".into())
+        })
     }
 }
 
@@ -681,32 +662,32 @@ fn status_answer<M: Fmi2Model, T>(
     }
 }
 
-pub unsafe fn get_status<M: Fmi2Model>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
+pub unsafe fn get_status<M: Fmi2Model>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Status,
+) -> fmi2Status {
     unsafe {
-        gate::<M>(
-            c,
-            Function::GetStatus,
-            |inst| {
-                let slot = out(value, "value")?;
-                let answer = inst.do_step_status(kind);
-                status_answer(inst, answer, slot)
-            },
-        )
+        gate::<M>(c, Function::GetStatus, |inst| {
+            let slot = out(value, "value")?;
+            let answer = inst.do_step_status(kind);
+            status_answer(inst, answer, slot)
+        })
     }
 }
 
 /// `fmi2GetRealStatus(fmi2LastSuccessfulTime)`: the time the last step reached, s.
-pub unsafe fn get_real_status<M: Fmi2Model>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
+pub unsafe fn get_real_status<M: Fmi2Model>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Real,
+) -> fmi2Status {
     unsafe {
-        gate::<M>(
-            c,
-            Function::GetRealStatus,
-            |inst| {
-                let slot = out(value, "value")?;
-                let answer = inst.real_status(kind);
-                status_answer(inst, answer, slot)
-            },
-        )
+        gate::<M>(c, Function::GetRealStatus, |inst| {
+            let slot = out(value, "value")?;
+            let answer = inst.real_status(kind);
+            status_answer(inst, answer, slot)
+        })
     }
 }
 
@@ -716,15 +697,11 @@ pub unsafe fn get_integer_status<M: Fmi2Model>(
     value: *mut fmi2Integer,
 ) -> fmi2Status {
     unsafe {
-        gate::<M>(
-            c,
-            Function::GetIntegerStatus,
-            |inst| {
-                let slot = out(value, "value")?;
-                let answer = Err(inst.no_such_status("fmi2GetIntegerStatus", kind));
-                status_answer(inst, answer, slot)
-            },
-        )
+        gate::<M>(c, Function::GetIntegerStatus, |inst| {
+            let slot = out(value, "value")?;
+            let answer = Err(inst.no_such_status("fmi2GetIntegerStatus", kind));
+            status_answer(inst, answer, slot)
+        })
     }
 }
 
@@ -734,15 +711,13 @@ pub unsafe fn get_boolean_status<M: Fmi2Model>(
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
     unsafe {
-        gate::<M>(
-            c,
-            Function::GetBooleanStatus,
-            |inst| {
-                let slot = out(value, "value")?;
-                let answer = inst.boolean_status(kind).map(|b| if b { fmi2True } else { fmi2False });
-                status_answer(inst, answer, slot)
-            },
-        )
+        gate::<M>(c, Function::GetBooleanStatus, |inst| {
+            let slot = out(value, "value")?;
+            let answer = inst
+                .boolean_status(kind)
+                .map(|b| if b { fmi2True } else { fmi2False });
+            status_answer(inst, answer, slot)
+        })
     }
 }
 
@@ -752,14 +727,10 @@ pub unsafe fn get_string_status<M: Fmi2Model>(
     value: *mut fmi2String,
 ) -> fmi2Status {
     unsafe {
-        gate::<M>(
-            c,
-            Function::GetStringStatus,
-            |inst| {
-                let slot = out(value, "value")?;
-                let answer = Err(inst.no_such_status("fmi2GetStringStatus", kind));
-                status_answer(inst, answer, slot)
-            },
-        )
+        gate::<M>(c, Function::GetStringStatus, |inst| {
+            let slot = out(value, "value")?;
+            let answer = Err(inst.no_such_status("fmi2GetStringStatus", kind));
+            status_answer(inst, answer, slot)
+        })
     }
 }

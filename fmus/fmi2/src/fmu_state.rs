@@ -152,7 +152,8 @@ pub fn serialize<M: Fmi2Model>(
     id: Identity<'_>,
 ) -> Result<Vec<u8>, FormatError> {
     let mut payload = Vec::new();
-    ciborium::into_writer(snapshot, &mut payload).map_err(|e| FormatError::Encode(e.to_string()))?;
+    ciborium::into_writer(snapshot, &mut payload)
+        .map_err(|e| FormatError::Encode(e.to_string()))?;
     let mut out = Vec::with_capacity(payload.len() + 64);
     out.extend_from_slice(MAGIC);
     out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
@@ -177,10 +178,13 @@ impl<'a> Reader<'a> {
             needed: usize::MAX,
             got: self.bytes.len(),
         })?;
-        let slice = self.bytes.get(self.pos..end).ok_or(FormatError::Truncated {
-            needed: end,
-            got: self.bytes.len(),
-        })?;
+        let slice = self
+            .bytes
+            .get(self.pos..end)
+            .ok_or(FormatError::Truncated {
+                needed: end,
+                got: self.bytes.len(),
+            })?;
         self.pos = end;
         Ok(slice)
     }

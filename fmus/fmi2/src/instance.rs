@@ -12,8 +12,8 @@ use std::ffi::{CStr, CString};
 
 use crate::ffi::{
     fmi2Boolean, fmi2CallbackFunctions, fmi2Discard, fmi2DoStepStatus, fmi2False,
-    fmi2LastSuccessfulTime, fmi2OK, fmi2PendingStatus, fmi2Status, fmi2StatusKind,
-    fmi2Terminated, fmi2True, fmi2Warning,
+    fmi2LastSuccessfulTime, fmi2OK, fmi2PendingStatus, fmi2Status, fmi2StatusKind, fmi2Terminated,
+    fmi2True, fmi2Warning,
 };
 use crate::fmu_state::{self, FmuState, Identity, LayerState, Snapshot};
 use crate::logging::{c_string, Logger, ModelLog};
@@ -74,7 +74,9 @@ impl<M: Fmi2Model> Instance<M> {
         let info = M::model_info();
         let mut index = HashMap::with_capacity(info.variables.len());
         for (i, v) in info.variables.iter().enumerate() {
-            index.entry((v.variable_type(), v.value_reference)).or_insert(i);
+            index
+                .entry((v.variable_type(), v.value_reference))
+                .or_insert(i);
         }
         Self {
             magic: INSTANCE_MAGIC,
@@ -141,7 +143,10 @@ impl<M: Fmi2Model> Instance<M> {
                 expected: ty.name(),
             }
             .to_string()),
-            None => Err(format!("unknown value reference {vr} (no {} variable has it)", ty.name())),
+            None => Err(format!(
+                "unknown value reference {vr} (no {} variable has it)",
+                ty.name()
+            )),
         }
     }
 
@@ -223,7 +228,10 @@ impl<M: Fmi2Model> Instance<M> {
 
     pub fn terminate(&mut self) -> Result<fmi2Status, String> {
         self.layer.machine = MachineState::TERMINATED;
-        self.event(&format!("fmi2Terminate: terminated at t = {:?} s", self.layer.time));
+        self.event(&format!(
+            "fmi2Terminate: terminated at t = {:?} s",
+            self.layer.time
+        ));
         Ok(fmi2OK)
     }
 
@@ -238,18 +246,32 @@ impl<M: Fmi2Model> Instance<M> {
         Ok(fmi2OK)
     }
 
-    pub fn get_real(&mut self, vr: &[ValueReference], out: &mut [f64]) -> Result<fmi2Status, String> {
+    pub fn get_real(
+        &mut self,
+        vr: &[ValueReference],
+        out: &mut [f64],
+    ) -> Result<fmi2Status, String> {
         for (r, o) in vr.iter().zip(out.iter_mut()) {
             let v = self.variable(VariableType::Real, *r)?;
-            *o = self.model.get_real(*r).map_err(|e| Self::model_error(v, e))?;
+            *o = self
+                .model
+                .get_real(*r)
+                .map_err(|e| Self::model_error(v, e))?;
         }
         Ok(fmi2OK)
     }
 
-    pub fn get_integer(&mut self, vr: &[ValueReference], out: &mut [i32]) -> Result<fmi2Status, String> {
+    pub fn get_integer(
+        &mut self,
+        vr: &[ValueReference],
+        out: &mut [i32],
+    ) -> Result<fmi2Status, String> {
         for (r, o) in vr.iter().zip(out.iter_mut()) {
             let v = self.variable(VariableType::Integer, *r)?;
-            *o = self.model.get_integer(*r).map_err(|e| Self::model_error(v, e))?;
+            *o = self
+                .model
+                .get_integer(*r)
+                .map_err(|e| Self::model_error(v, e))?;
         }
         Ok(fmi2OK)
     }
@@ -261,7 +283,10 @@ impl<M: Fmi2Model> Instance<M> {
     ) -> Result<fmi2Status, String> {
         for (r, o) in vr.iter().zip(out.iter_mut()) {
             let v = self.variable(VariableType::Boolean, *r)?;
-            let b = self.model.get_boolean(*r).map_err(|e| Self::model_error(v, e))?;
+            let b = self
+                .model
+                .get_boolean(*r)
+                .map_err(|e| Self::model_error(v, e))?;
             *o = if b { fmi2True } else { fmi2False };
         }
         Ok(fmi2OK)
@@ -272,14 +297,21 @@ impl<M: Fmi2Model> Instance<M> {
         let mut strings = Vec::with_capacity(vr.len());
         for r in vr {
             let v = self.variable(VariableType::String, *r)?;
-            let s = self.model.get_string(*r).map_err(|e| Self::model_error(v, e))?;
+            let s = self
+                .model
+                .get_string(*r)
+                .map_err(|e| Self::model_error(v, e))?;
             strings.push(c_string(&s));
         }
         self.strings = strings;
         Ok(&self.strings)
     }
 
-    pub fn set_real(&mut self, vr: &[ValueReference], values: &[f64]) -> Result<fmi2Status, String> {
+    pub fn set_real(
+        &mut self,
+        vr: &[ValueReference],
+        values: &[f64],
+    ) -> Result<fmi2Status, String> {
         let phase = self.set_phase();
         for (r, x) in vr.iter().zip(values) {
             let v = self.variable(VariableType::Real, *r)?;
@@ -307,7 +339,11 @@ impl<M: Fmi2Model> Instance<M> {
         Ok(fmi2OK)
     }
 
-    pub fn set_integer(&mut self, vr: &[ValueReference], values: &[i32]) -> Result<fmi2Status, String> {
+    pub fn set_integer(
+        &mut self,
+        vr: &[ValueReference],
+        values: &[i32],
+    ) -> Result<fmi2Status, String> {
         let phase = self.set_phase();
         for (r, x) in vr.iter().zip(values) {
             let v = self.variable(VariableType::Integer, *r)?;
@@ -456,9 +492,9 @@ impl<M: Fmi2Model> Instance<M> {
                 );
                 Ok(fmi2Discard)
             }
-            StepOutcome::Failed { reason } => Err(format!(
-                "step from {t:?} s to {end:?} s failed: {reason}"
-            )),
+            StepOutcome::Failed { reason } => {
+                Err(format!("step from {t:?} s to {end:?} s failed: {reason}"))
+            }
         }
     }
 

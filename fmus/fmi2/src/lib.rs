@@ -17,6 +17,11 @@
 //! - modelDescription.xml, the GUID and documentation/index.html generated from the
 //!   table ([`description`]).
 
+// Panics are caught at every entry point; with panic = "abort" one would take the
+// master's process down instead.
+#[cfg(panic = "abort")]
+compile_error!("castfmu-fmi2 needs panic = \"unwind\" (the default): entry points catch panics");
+
 pub mod description;
 pub mod entry;
 mod export;

@@ -200,13 +200,18 @@ mod tests {
     use crate::ffi::fmi2OK;
 
     fn cats() -> Vec<LogCategory> {
-        ["logEvents", "logStatusError", "logStatusDiscard", "logSolver"]
-            .iter()
-            .map(|n| LogCategory {
-                name: n.to_string(),
-                description: String::new(),
-            })
-            .collect()
+        [
+            "logEvents",
+            "logStatusError",
+            "logStatusDiscard",
+            "logSolver",
+        ]
+        .iter()
+        .map(|n| LogCategory {
+            name: n.to_string(),
+            description: String::new(),
+        })
+        .collect()
     }
 
     #[test]

@@ -70,7 +70,17 @@ pub trait Log {
 /// A model that the FMI 2.0 co-simulation layer can expose.
 ///
 /// The model value itself *is* the FMU state: `Clone` is the deep copy behind
-/// `fmi2GetFMUstate`, serde is the payload of the serialized FMU state.
+/// `fmi2GetFMUstate`, serde is the payload of the serialized FMU state (CBOR, so every
+/// serde feature works; f64 round-trips exactly).
+///
+/// Rules the layer relies on:
+/// - all state lives in the value: no mutable statics, no thread-locals (an
+///   immutable table behind a `OnceLock` for [`Fmi2Model::model_info`] is fine);
+/// - no threads that outlive a call (no global rayon pool): masters such as fmpy
+///   unload the library after `fmi2FreeInstance`, and a thread still running its code
+///   would crash the process; scoped threads or a pool owned by the value are fine;
+/// - errors are values (`Err`, [`StepOutcome::Failed`]); a panic is caught, but it
+///   ends the instance with fmi2Fatal.
 pub trait Fmi2Model: Clone + Send + Serialize + DeserializeOwned + 'static {
     /// The variable table (built once); modelDescription.xml is generated from it.
     fn model_info() -> &'static ModelInfo;

@@ -209,8 +209,13 @@ impl Function {
             // Freeing is allowed even after fmi2Fatal (the standard allows no call
             // there, but refusing to free would only leak the instance).
             FreeInstance => with(ALIVE, &[S::ERROR, S::FATAL]),
-            SetDebugLogging | Reset | SetFmuState | FreeFmuState | SerializedFmuStateSize
-            | SerializeFmuState | DeSerializeFmuState => with(ALIVE, &[S::ERROR]),
+            SetDebugLogging
+            | Reset
+            | SetFmuState
+            | FreeFmuState
+            | SerializedFmuStateSize
+            | SerializeFmuState
+            | DeSerializeFmuState => with(ALIVE, &[S::ERROR]),
             GetFmuState => with(ALIVE, &[S::ERROR]),
             SetupExperiment | EnterInitializationMode => StateMask::of(&[S::INSTANTIATED]),
             ExitInitializationMode => StateMask::of(&[S::INITIALIZATION_MODE]),
@@ -261,7 +266,13 @@ mod tests {
     fn do_step_only_in_step_complete() {
         let m = Function::DoStep.allowed();
         assert!(m.contains(S::STEP_COMPLETE));
-        for s in [S::INSTANTIATED, S::INITIALIZATION_MODE, S::TERMINATED, S::ERROR, S::FATAL] {
+        for s in [
+            S::INSTANTIATED,
+            S::INITIALIZATION_MODE,
+            S::TERMINATED,
+            S::ERROR,
+            S::FATAL,
+        ] {
             assert!(!m.contains(s), "{s}");
         }
         assert_eq!(m.names(), "StepComplete");
@@ -269,10 +280,20 @@ mod tests {
 
     #[test]
     fn after_error_only_recovery_and_debug_getters() {
-        for f in [Function::GetReal, Function::Reset, Function::FreeInstance, Function::SetFmuState] {
+        for f in [
+            Function::GetReal,
+            Function::Reset,
+            Function::FreeInstance,
+            Function::SetFmuState,
+        ] {
             assert!(f.allowed().contains(S::ERROR), "{}", f.name());
         }
-        for f in [Function::DoStep, Function::SetReal, Function::Terminate, Function::GetStatus] {
+        for f in [
+            Function::DoStep,
+            Function::SetReal,
+            Function::Terminate,
+            Function::GetStatus,
+        ] {
             assert!(!f.allowed().contains(S::ERROR), "{}", f.name());
         }
     }

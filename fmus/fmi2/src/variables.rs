@@ -264,7 +264,9 @@ impl ScalarVariable {
             return Err(format!("{what} is a constant and can never be set"));
         }
         if self.causality == Causality::Independent {
-            return Err(format!("{what} is the independent variable and can never be set"));
+            return Err(format!(
+                "{what} is the independent variable and can never be set"
+            ));
         }
         let input = self.causality == Causality::Input;
         let initial = self.effective_initial();
@@ -283,8 +285,12 @@ impl ScalarVariable {
             Ok(())
         } else {
             let when = match phase {
-                SetPhase::Instantiated => "before initialization (only initial exact/approx and inputs)",
-                SetPhase::Initialization => "in initialization mode (only initial exact and inputs)",
+                SetPhase::Instantiated => {
+                    "before initialization (only initial exact/approx and inputs)"
+                }
+                SetPhase::Initialization => {
+                    "in initialization mode (only initial exact and inputs)"
+                }
                 SetPhase::StepMode => "in step mode (only tunable parameters and inputs)",
             };
             Err(format!("{what} may not be set {when}"))
@@ -295,11 +301,26 @@ impl ScalarVariable {
 /// The log categories the layer itself emits; always declared in modelDescription.xml
 /// and always accepted by `fmi2SetDebugLogging`, in addition to the model's own.
 pub const LAYER_LOG_CATEGORIES: [(&str, &str); 6] = [
-    ("logEvents", "Life-cycle events: instantiation, initialization, reset, FMU states"),
-    ("logStatusWarning", "Messages of functions returning fmi2Warning"),
-    ("logStatusDiscard", "Messages of functions returning fmi2Discard (a step not completed)"),
-    ("logStatusError", "Messages of functions returning fmi2Error (logged unless switched off explicitly)"),
-    ("logStatusFatal", "Messages of functions returning fmi2Fatal (logged unless switched off explicitly)"),
+    (
+        "logEvents",
+        "Life-cycle events: instantiation, initialization, reset, FMU states",
+    ),
+    (
+        "logStatusWarning",
+        "Messages of functions returning fmi2Warning",
+    ),
+    (
+        "logStatusDiscard",
+        "Messages of functions returning fmi2Discard (a step not completed)",
+    ),
+    (
+        "logStatusError",
+        "Messages of functions returning fmi2Error (logged unless switched off explicitly)",
+    ),
+    (
+        "logStatusFatal",
+        "Messages of functions returning fmi2Fatal (logged unless switched off explicitly)",
+    ),
     ("logAll", "Every category"),
 ];
 
@@ -347,7 +368,9 @@ impl ModelInfo {
                 .model_identifier
                 .chars()
                 .all(|c| c.is_ascii_alphanumeric() || c == '_')
-            && !self.model_identifier.starts_with(|c: char| c.is_ascii_digit());
+            && !self
+                .model_identifier
+                .starts_with(|c: char| c.is_ascii_digit());
         if !id_ok {
             problems.push(format!(
                 "modelIdentifier `{}` must be a C identifier",
@@ -446,9 +469,11 @@ impl ModelInfo {
             }
         }
         if let Some(d) = &self.default_experiment {
-            let finite = d.start_time.is_finite() && d.stop_time.is_finite() && d.step_size.is_finite();
+            let finite =
+                d.start_time.is_finite() && d.stop_time.is_finite() && d.step_size.is_finite();
             if !finite || d.stop_time <= d.start_time || d.step_size <= 0.0 {
-                problems.push("DefaultExperiment needs finite start < stop and a positive step".into());
+                problems
+                    .push("DefaultExperiment needs finite start < stop and a positive step".into());
             }
         }
         if problems.is_empty() {

@@ -59,19 +59,49 @@ const _: sys::fmi2GetBooleanStatusTYPE = Some(cooling::fmi2GetBooleanStatus);
 const _: sys::fmi2GetStringStatusTYPE = Some(cooling::fmi2GetStringStatus);
 
 /// The callback types are the header's, so a master's struct is ours.
-const _: sys::fmi2CallbackLogger = None::<unsafe extern "C" fn(ffi::fmi2ComponentEnvironment, ffi::fmi2String, ffi::fmi2Status, ffi::fmi2String, ffi::fmi2String, ...)>;
-const _: ffi::fmi2CallbackLogger = None::<unsafe extern "C" fn(sys::fmi2ComponentEnvironment, sys::fmi2String, sys::fmi2Status, sys::fmi2String, sys::fmi2String, ...)>;
+const _: sys::fmi2CallbackLogger = None::<
+    unsafe extern "C" fn(
+        ffi::fmi2ComponentEnvironment,
+        ffi::fmi2String,
+        ffi::fmi2Status,
+        ffi::fmi2String,
+        ffi::fmi2String,
+        ...
+    ),
+>;
+const _: ffi::fmi2CallbackLogger = None::<
+    unsafe extern "C" fn(
+        sys::fmi2ComponentEnvironment,
+        sys::fmi2String,
+        sys::fmi2Status,
+        sys::fmi2String,
+        sys::fmi2String,
+        ...
+    ),
+>;
 
 #[test]
 fn callback_struct_has_the_header_layout() {
-    assert_eq!(size_of::<ffi::fmi2CallbackFunctions>(), size_of::<sys::fmi2CallbackFunctions>());
-    assert_eq!(align_of::<ffi::fmi2CallbackFunctions>(), align_of::<sys::fmi2CallbackFunctions>());
-    assert_eq!(offset_of!(ffi::fmi2CallbackFunctions, logger), offset_of!(sys::fmi2CallbackFunctions, logger));
+    assert_eq!(
+        size_of::<ffi::fmi2CallbackFunctions>(),
+        size_of::<sys::fmi2CallbackFunctions>()
+    );
+    assert_eq!(
+        align_of::<ffi::fmi2CallbackFunctions>(),
+        align_of::<sys::fmi2CallbackFunctions>()
+    );
+    assert_eq!(
+        offset_of!(ffi::fmi2CallbackFunctions, logger),
+        offset_of!(sys::fmi2CallbackFunctions, logger)
+    );
     assert_eq!(
         offset_of!(ffi::fmi2CallbackFunctions, allocateMemory),
         offset_of!(sys::fmi2CallbackFunctions, allocateMemory)
     );
-    assert_eq!(offset_of!(ffi::fmi2CallbackFunctions, freeMemory), offset_of!(sys::fmi2CallbackFunctions, freeMemory));
+    assert_eq!(
+        offset_of!(ffi::fmi2CallbackFunctions, freeMemory),
+        offset_of!(sys::fmi2CallbackFunctions, freeMemory)
+    );
     assert_eq!(
         offset_of!(ffi::fmi2CallbackFunctions, stepFinished),
         offset_of!(sys::fmi2CallbackFunctions, stepFinished)
@@ -93,8 +123,14 @@ fn enumeration_values_are_the_header_values() {
     assert_eq!(ffi::fmi2ModelExchange, sys::fmi2Type_fmi2ModelExchange);
     assert_eq!(ffi::fmi2CoSimulation, sys::fmi2Type_fmi2CoSimulation);
     assert_eq!(ffi::fmi2DoStepStatus, sys::fmi2StatusKind_fmi2DoStepStatus);
-    assert_eq!(ffi::fmi2PendingStatus, sys::fmi2StatusKind_fmi2PendingStatus);
-    assert_eq!(ffi::fmi2LastSuccessfulTime, sys::fmi2StatusKind_fmi2LastSuccessfulTime);
+    assert_eq!(
+        ffi::fmi2PendingStatus,
+        sys::fmi2StatusKind_fmi2PendingStatus
+    );
+    assert_eq!(
+        ffi::fmi2LastSuccessfulTime,
+        sys::fmi2StatusKind_fmi2LastSuccessfulTime
+    );
     assert_eq!(ffi::fmi2Terminated, sys::fmi2StatusKind_fmi2Terminated);
     assert_eq!(ffi::fmi2True as u32, sys::fmi2True);
     assert_eq!(ffi::fmi2False as u32, sys::fmi2False);

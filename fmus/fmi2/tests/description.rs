@@ -26,8 +26,14 @@ fn xml_is_well_formed_and_complete() {
     assert_eq!(root.tag_name().name(), "fmiModelDescription");
     assert_eq!(root.attribute("fmiVersion"), Some("2.0"));
     assert_eq!(root.attribute("guid"), Some(guid(info()).as_str()));
-    assert_eq!(root.attribute("variableNamingConvention"), Some("structured"));
-    assert!(root.attribute("generationTool").unwrap().starts_with("castfmu-fmi2 "));
+    assert_eq!(
+        root.attribute("variableNamingConvention"),
+        Some("structured")
+    );
+    assert!(root
+        .attribute("generationTool")
+        .unwrap()
+        .starts_with("castfmu-fmi2 "));
 
     let child = |name: &str| {
         root.children()
@@ -57,7 +63,15 @@ fn xml_is_well_formed_and_complete() {
         .filter(|n| n.has_tag_name("Category"))
         .map(|n| n.attribute("name").unwrap())
         .collect();
-    for c in ["logEvents", "logStatusWarning", "logStatusDiscard", "logStatusError", "logStatusFatal", "logAll", "logSolver"] {
+    for c in [
+        "logEvents",
+        "logStatusWarning",
+        "logStatusDiscard",
+        "logStatusError",
+        "logStatusFatal",
+        "logAll",
+        "logSolver",
+    ] {
         assert!(categories.contains(&c), "{c}");
     }
     let de = child("DefaultExperiment");
@@ -70,18 +84,37 @@ fn xml_is_well_formed_and_complete() {
     assert_eq!(vars.len(), info().variables.len());
     for (node, v) in vars.iter().zip(&info().variables) {
         assert_eq!(node.attribute("name"), Some(v.name.as_str()));
-        assert_eq!(node.attribute("valueReference"), Some(v.value_reference.to_string().as_str()));
+        assert_eq!(
+            node.attribute("valueReference"),
+            Some(v.value_reference.to_string().as_str())
+        );
         assert_eq!(node.attribute("causality"), Some(v.causality.name()));
         let typed = node.children().find(|n| n.is_element()).unwrap();
         assert_eq!(typed.tag_name().name(), v.variable_type().name());
         assert_eq!(typed.attribute("unit"), v.unit());
     }
     // Escaping: the label's description has <, & and quotes, and reads back intact.
-    let label = vars.iter().find(|n| n.attribute("name") == Some("body.label")).unwrap();
-    assert_eq!(label.attribute("description"), Some("A name for the body <free text & \"quotes\">"));
+    let label = vars
+        .iter()
+        .find(|n| n.attribute("name") == Some("body.label"))
+        .unwrap();
+    assert_eq!(
+        label.attribute("description"),
+        Some("A name for the body <free text & \"quotes\">")
+    );
     // Exact reals: the start values read back to the same bits.
-    let sigma = vars.iter().find(|n| n.attribute("name") == Some("sigma")).unwrap();
-    let start: f64 = sigma.children().find(|n| n.is_element()).unwrap().attribute("start").unwrap().parse().unwrap();
+    let sigma = vars
+        .iter()
+        .find(|n| n.attribute("name") == Some("sigma"))
+        .unwrap();
+    let start: f64 = sigma
+        .children()
+        .find(|n| n.is_element())
+        .unwrap()
+        .attribute("start")
+        .unwrap()
+        .parse()
+        .unwrap();
     assert_eq!(start.to_bits(), 5.670_374_419e-8f64.to_bits());
 }
 
@@ -100,8 +133,18 @@ fn model_structure_lists_outputs_and_initial_unknowns() {
             .map(|n| n.attribute("index").unwrap().parse().unwrap())
             .collect()
     };
-    let position = |name: &str| info().variables.iter().position(|v| v.name == name).unwrap() + 1;
-    assert_eq!(indices("Outputs"), vec![position("body.T"), position("body.Q")]);
+    let position = |name: &str| {
+        info()
+            .variables
+            .iter()
+            .position(|v| v.name == name)
+            .unwrap()
+            + 1
+    };
+    assert_eq!(
+        indices("Outputs"),
+        vec![position("body.T"), position("body.Q")]
+    );
     assert_eq!(
         indices("InitialUnknowns"),
         vec![position("body.T"), position("body.Q"), position("body.tau")]
@@ -112,7 +155,8 @@ fn model_structure_lists_outputs_and_initial_unknowns() {
 fn fmi_schema_reads_it_strictly() {
     use fmi_schema::traits::FmiModelDescription;
     let xml = model_description_xml(info());
-    let md = fmi_schema::fmi2::Fmi2ModelDescription::deserialize(&xml).expect("fmi-schema accepts it");
+    let md =
+        fmi_schema::fmi2::Fmi2ModelDescription::deserialize(&xml).expect("fmi-schema accepts it");
     assert_eq!(md.model_name, "Cooling");
     assert_eq!(md.guid, guid(info()));
     assert_eq!(md.model_variables.variables.len(), info().variables.len());
@@ -140,7 +184,11 @@ fn documentation_lists_every_variable() {
     let html = documentation_html(info());
     assert!(html.starts_with("<!DOCTYPE html>"));
     for v in &info().variables {
-        assert!(html.contains(&format!("<code>{}</code>", v.name)), "{}", v.name);
+        assert!(
+            html.contains(&format!("<code>{}</code>", v.name)),
+            "{}",
+            v.name
+        );
     }
     assert!(html.contains("W/(m2.K)"));
     assert!(html.contains("A name for the body &lt;free text &amp; &quot;quotes&quot;&gt;"));
@@ -154,7 +202,12 @@ fn validation_names_the_defects() {
     if let castfmu_fmi2::VariableKind::Real { unit, .. } = &mut bad.variables[2].kind {
         *unit = Some("furlong".into());
     }
-    bad.variables[6].kind = castfmu_fmi2::VariableKind::Real { unit: None, start: Some(1.0), min: None, max: None };
+    bad.variables[6].kind = castfmu_fmi2::VariableKind::Real {
+        unit: None,
+        start: Some(1.0),
+        min: None,
+        max: None,
+    };
     let e = bad.validate().unwrap_err();
     let text = e.problems.join("\n");
     assert!(text.contains("duplicate variable name `body.T0`"), "{text}");

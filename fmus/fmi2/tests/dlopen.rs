@@ -3,10 +3,10 @@
 //! exported, and 200 load/instantiate/step/free/unload cycles neither leak memory nor
 //! leave the library mapped (fmpy unloads it in fmi2FreeInstance).
 
-mod support;
 #[allow(dead_code)]
 #[path = "../examples/cooling.rs"]
 mod cooling;
+mod support;
 
 use std::path::PathBuf;
 
@@ -18,7 +18,11 @@ fn library() -> PathBuf {
     let exe = std::env::current_exe().unwrap();
     let dir = exe.parent().unwrap().parent().unwrap().join("examples");
     let lib = dir.join("libcooling.so");
-    assert!(lib.exists(), "{} missing: run `cargo test -p castfmu-fmi2` (it builds the examples)", lib.display());
+    assert!(
+        lib.exists(),
+        "{} missing: run `cargo test -p castfmu-fmi2` (it builds the examples)",
+        lib.display()
+    );
     lib
 }
 
@@ -48,8 +52,14 @@ fn every_common_and_co_simulation_function_is_exported() {
         ("fmi2Instantiate", b.fmi2Instantiate.is_ok()),
         ("fmi2FreeInstance", b.fmi2FreeInstance.is_ok()),
         ("fmi2SetupExperiment", b.fmi2SetupExperiment.is_ok()),
-        ("fmi2EnterInitializationMode", b.fmi2EnterInitializationMode.is_ok()),
-        ("fmi2ExitInitializationMode", b.fmi2ExitInitializationMode.is_ok()),
+        (
+            "fmi2EnterInitializationMode",
+            b.fmi2EnterInitializationMode.is_ok(),
+        ),
+        (
+            "fmi2ExitInitializationMode",
+            b.fmi2ExitInitializationMode.is_ok(),
+        ),
         ("fmi2Terminate", b.fmi2Terminate.is_ok()),
         ("fmi2Reset", b.fmi2Reset.is_ok()),
         ("fmi2GetReal", b.fmi2GetReal.is_ok()),
@@ -63,12 +73,24 @@ fn every_common_and_co_simulation_function_is_exported() {
         ("fmi2GetFMUstate", b.fmi2GetFMUstate.is_ok()),
         ("fmi2SetFMUstate", b.fmi2SetFMUstate.is_ok()),
         ("fmi2FreeFMUstate", b.fmi2FreeFMUstate.is_ok()),
-        ("fmi2SerializedFMUstateSize", b.fmi2SerializedFMUstateSize.is_ok()),
+        (
+            "fmi2SerializedFMUstateSize",
+            b.fmi2SerializedFMUstateSize.is_ok(),
+        ),
         ("fmi2SerializeFMUstate", b.fmi2SerializeFMUstate.is_ok()),
         ("fmi2DeSerializeFMUstate", b.fmi2DeSerializeFMUstate.is_ok()),
-        ("fmi2GetDirectionalDerivative", b.fmi2GetDirectionalDerivative.is_ok()),
-        ("fmi2SetRealInputDerivatives", b.fmi2SetRealInputDerivatives.is_ok()),
-        ("fmi2GetRealOutputDerivatives", b.fmi2GetRealOutputDerivatives.is_ok()),
+        (
+            "fmi2GetDirectionalDerivative",
+            b.fmi2GetDirectionalDerivative.is_ok(),
+        ),
+        (
+            "fmi2SetRealInputDerivatives",
+            b.fmi2SetRealInputDerivatives.is_ok(),
+        ),
+        (
+            "fmi2GetRealOutputDerivatives",
+            b.fmi2GetRealOutputDerivatives.is_ok(),
+        ),
         ("fmi2DoStep", b.fmi2DoStep.is_ok()),
         ("fmi2CancelStep", b.fmi2CancelStep.is_ok()),
         ("fmi2GetStatus", b.fmi2GetStatus.is_ok()),
@@ -90,26 +112,59 @@ fn cycle(lib: &std::path::Path, guid: &std::ffi::CStr) -> f64 {
     let log = support::Capture::new();
     let callbacks = log.callbacks();
     // The binding's callbacks struct is bindgen's; ours has the same layout (abi.rs).
-    let callbacks_ptr = &callbacks as *const ffi::fmi2CallbackFunctions as *const fmi_sys::fmi2::fmi2CallbackFunctions;
+    let callbacks_ptr = &callbacks as *const ffi::fmi2CallbackFunctions
+        as *const fmi_sys::fmi2::fmi2CallbackFunctions;
     let b = unsafe { Fmi2Binding::new(lib) }.unwrap();
     let t;
     unsafe {
-        let c = (b.fmi2Instantiate.as_ref().unwrap())(c"cycle".as_ptr(), ffi::fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), callbacks_ptr, 0, 1);
+        let c = (b.fmi2Instantiate.as_ref().unwrap())(
+            c"cycle".as_ptr(),
+            ffi::fmi2CoSimulation,
+            guid.as_ptr(),
+            std::ptr::null(),
+            callbacks_ptr,
+            0,
+            1,
+        );
         assert!(!c.is_null(), "{:#?}", log.records());
-        assert_eq!((b.fmi2SetupExperiment.as_ref().unwrap())(c, 0, 0.0, 0.0, 0, 0.0), ffi::fmi2OK);
-        assert_eq!((b.fmi2EnterInitializationMode.as_ref().unwrap())(c), ffi::fmi2OK);
-        assert_eq!((b.fmi2ExitInitializationMode.as_ref().unwrap())(c), ffi::fmi2OK);
+        assert_eq!(
+            (b.fmi2SetupExperiment.as_ref().unwrap())(c, 0, 0.0, 0.0, 0, 0.0),
+            ffi::fmi2OK
+        );
+        assert_eq!(
+            (b.fmi2EnterInitializationMode.as_ref().unwrap())(c),
+            ffi::fmi2OK
+        );
+        assert_eq!(
+            (b.fmi2ExitInitializationMode.as_ref().unwrap())(c),
+            ffi::fmi2OK
+        );
         let mut s = std::ptr::null_mut();
-        assert_eq!((b.fmi2GetFMUstate.as_ref().unwrap())(c, &mut s), ffi::fmi2OK);
+        assert_eq!(
+            (b.fmi2GetFMUstate.as_ref().unwrap())(c, &mut s),
+            ffi::fmi2OK
+        );
         let mut size = 0;
-        assert_eq!((b.fmi2SerializedFMUstateSize.as_ref().unwrap())(c, s, &mut size), ffi::fmi2OK);
+        assert_eq!(
+            (b.fmi2SerializedFMUstateSize.as_ref().unwrap())(c, s, &mut size),
+            ffi::fmi2OK
+        );
         for i in 0..5 {
-            assert_eq!((b.fmi2DoStep.as_ref().unwrap())(c, i as f64, 1.0, 1), ffi::fmi2OK);
+            assert_eq!(
+                (b.fmi2DoStep.as_ref().unwrap())(c, i as f64, 1.0, 1),
+                ffi::fmi2OK
+            );
         }
-        assert_eq!((b.fmi2FreeFMUstate.as_ref().unwrap())(c, &mut s), ffi::fmi2OK);
+        assert_eq!(
+            (b.fmi2FreeFMUstate.as_ref().unwrap())(c, &mut s),
+            ffi::fmi2OK
+        );
         let vr = cooling::vr::T;
         let mut v = 0.0;
-        assert_eq!((b.fmi2GetReal.as_ref().unwrap())(c, &vr, 1, &mut v), ffi::fmi2OK);
+        assert_eq!(
+            (b.fmi2GetReal.as_ref().unwrap())(c, &vr, 1, &mut v),
+            ffi::fmi2OK
+        );
         t = v;
         assert_eq!((b.fmi2Terminate.as_ref().unwrap())(c), ffi::fmi2OK);
         (b.fmi2FreeInstance.as_ref().unwrap())(c);
@@ -135,5 +190,8 @@ fn load_instantiate_free_unload_cycles_without_growth() {
     assert!(!mapped(&lib));
     // Allocator noise is well below 2 MiB; a leaked instance or mapping per cycle is not
     // (an instance with its index is ~10 KiB, a mapping of the library ~4 MiB).
-    assert!(after <= before + 2048, "RSS grew from {before} KiB to {after} KiB over 200 cycles");
+    assert!(
+        after <= before + 2048,
+        "RSS grew from {before} KiB to {after} KiB over 200 cycles"
+    );
 }

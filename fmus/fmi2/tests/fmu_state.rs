@@ -25,10 +25,15 @@ fn get_state(f: &Fmu) -> fmi2FMUstate {
 
 fn serialize(f: &Fmu, s: fmi2FMUstate) -> Vec<u8> {
     let mut size = 0usize;
-    assert_eq!(unsafe { cooling::fmi2SerializedFMUstateSize(f.c, s, &mut size) }, fmi2OK);
+    assert_eq!(
+        unsafe { cooling::fmi2SerializedFMUstateSize(f.c, s, &mut size) },
+        fmi2OK
+    );
     let mut bytes = vec![0u8; size];
     assert_eq!(
-        unsafe { cooling::fmi2SerializeFMUstate(f.c, s, bytes.as_mut_ptr() as *mut fmi2Byte, size) },
+        unsafe {
+            cooling::fmi2SerializeFMUstate(f.c, s, bytes.as_mut_ptr() as *mut fmi2Byte, size)
+        },
         fmi2OK
     );
     bytes
@@ -37,7 +42,12 @@ fn serialize(f: &Fmu, s: fmi2FMUstate) -> Vec<u8> {
 fn deserialize(f: &Fmu, bytes: &[u8]) -> (fmi2Status, fmi2FMUstate) {
     let mut s: fmi2FMUstate = ptr::null_mut();
     let status = unsafe {
-        cooling::fmi2DeSerializeFMUstate(f.c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut s)
+        cooling::fmi2DeSerializeFMUstate(
+            f.c,
+            bytes.as_ptr() as *const fmi2Byte,
+            bytes.len(),
+            &mut s,
+        )
     };
     (status, s)
 }
@@ -48,7 +58,10 @@ fn drive(f: &Fmu, t0: f64, n: usize) -> Vec<f64> {
     (0..n)
         .flat_map(|i| {
             let t = t0 + i as f64 * h;
-            assert_eq!(f.set_real(vr::T_AMB, 300.0 + 20.0 * (0.1 * t).sin()), fmi2OK);
+            assert_eq!(
+                f.set_real(vr::T_AMB, 300.0 + 20.0 * (0.1 * t).sin()),
+                fmi2OK
+            );
             assert_eq!(f.do_step(t, h), fmi2OK, "{:#?}", f.log.records());
             [f.real(vr::T), f.real(vr::Q)]
         })
@@ -121,11 +134,19 @@ fn wrong_size_for_serialize_is_refused() {
     let f = Fmu::initialized("size");
     let s = get_state(&f);
     let mut size = 0;
-    assert_eq!(unsafe { cooling::fmi2SerializedFMUstateSize(f.c, s, &mut size) }, fmi2OK);
+    assert_eq!(
+        unsafe { cooling::fmi2SerializedFMUstateSize(f.c, s, &mut size) },
+        fmi2OK
+    );
     let mut buf = vec![0u8; size + 10];
-    let status = unsafe { cooling::fmi2SerializeFMUstate(f.c, s, buf.as_mut_ptr() as *mut fmi2Byte, size + 10) };
+    let status = unsafe {
+        cooling::fmi2SerializeFMUstate(f.c, s, buf.as_mut_ptr() as *mut fmi2Byte, size + 10)
+    };
     assert_eq!(status, fmi2Error);
-    assert!(f.log.has(&format!("size = {} refused: the serialized state has {size} bytes", size + 10)));
+    assert!(f.log.has(&format!(
+        "size = {} refused: the serialized state has {size} bytes",
+        size + 10
+    )));
 }
 
 /// Each bad blob is refused with fmi2Error and a log line saying which defect.
@@ -159,10 +180,22 @@ fn foreign_truncated_wrong_version_and_corrupted_blobs_are_refused() {
         ("truncated", good[..good.len() - 5].to_vec(), "truncated:"),
         ("header only", good[..10].to_vec(), "truncated:"),
         ("empty", Vec::new(), "truncated: 8 bytes needed, 0 given"),
-        ("garbage", b"not a state at all".to_vec(), "not a serialized FMU state of castfmu"),
-        ("version", version, "format version 9, this FMU reads version 1"),
+        (
+            "garbage",
+            b"not a state at all".to_vec(),
+            "not a serialized FMU state of castfmu",
+        ),
+        (
+            "version",
+            version,
+            "format version 9, this FMU reads version 1",
+        ),
         ("corrupted", corrupted, "corrupted: checksum"),
-        ("foreign", foreign, "foreign: serialized by model `cooling` GUID {"),
+        (
+            "foreign",
+            foreign,
+            "foreign: serialized by model `cooling` GUID {",
+        ),
         ("trailing", trailing, "1 bytes after the end"),
     ];
     for (what, blob, needle) in cases {
@@ -170,7 +203,9 @@ fn foreign_truncated_wrong_version_and_corrupted_blobs_are_refused() {
         let (status, st) = deserialize(&f, &blob);
         assert_eq!(status, fmi2Error, "{what}");
         assert!(st.is_null(), "{what}");
-        let r = f.log.find("fmi2DeSerializeFMUstate: serialized FMU state refused: ");
+        let r = f
+            .log
+            .find("fmi2DeSerializeFMUstate: serialized FMU state refused: ");
         assert!(r.message.contains(needle), "{what}: {}", r.message);
         assert_eq!(r.status, fmi2Error);
         // The instance is in Error; a good blob still restores it (the standard's
@@ -188,7 +223,11 @@ fn crc32(bytes: &[u8]) -> u32 {
     for &b in bytes {
         crc ^= u32::from(b);
         for _ in 0..8 {
-            crc = if crc & 1 != 0 { (crc >> 1) ^ 0xEDB8_8320 } else { crc >> 1 };
+            crc = if crc & 1 != 0 {
+                (crc >> 1) ^ 0xEDB8_8320
+            } else {
+                crc >> 1
+            };
         }
     }
     !crc

@@ -14,7 +14,18 @@ use support::Fmu;
 
 fn set_debug_logging(f: &Fmu, on: bool, categories: &[&std::ffi::CStr]) -> fmi2Status {
     let ptrs: Vec<fmi2String> = categories.iter().map(|c| c.as_ptr()).collect();
-    unsafe { cooling::fmi2SetDebugLogging(f.c, on as fmi2Boolean, ptrs.len(), if ptrs.is_empty() { ptr::null() } else { ptrs.as_ptr() }) }
+    unsafe {
+        cooling::fmi2SetDebugLogging(
+            f.c,
+            on as fmi2Boolean,
+            ptrs.len(),
+            if ptrs.is_empty() {
+                ptr::null()
+            } else {
+                ptrs.as_ptr()
+            },
+        )
+    }
 }
 
 #[test]
@@ -24,7 +35,10 @@ fn every_message_is_passed_with_the_format_percent_s() {
     // format, vsnprintf would read random memory or print something else.
     let label = c"%s %n %d 100%";
     let vr_label = vr::LABEL;
-    assert_eq!(unsafe { cooling::fmi2SetString(f.c, &vr_label, 1, &label.as_ptr()) }, fmi2OK);
+    assert_eq!(
+        unsafe { cooling::fmi2SetString(f.c, &vr_label, 1, &label.as_ptr()) },
+        fmi2OK
+    );
     assert_eq!(f.setup(0.0, None), fmi2OK);
     assert_eq!(f.enter(), fmi2OK);
     assert_eq!(f.exit(), fmi2OK);
@@ -52,14 +66,19 @@ fn events_only_with_logging_on() {
     let loud = Fmu::new("loud");
     assert_eq!(loud.setup(0.0, None), fmi2OK);
     assert_eq!(loud.enter(), fmi2OK);
-    let r = loud.log.find("fmi2EnterInitializationMode: initialization mode");
+    let r = loud
+        .log
+        .find("fmi2EnterInitializationMode: initialization mode");
     assert_eq!((r.status, r.category.as_str()), (fmi2OK, "logEvents"));
 }
 
 #[test]
 fn categories_filter_debug_messages() {
     let f = Fmu::new("cats");
-    assert_eq!(unsafe { cooling::fmi2SetBoolean(f.c, &vr::LOG_SUBSTEPS, 1, &fmi2True) }, fmi2OK);
+    assert_eq!(
+        unsafe { cooling::fmi2SetBoolean(f.c, &vr::LOG_SUBSTEPS, 1, &fmi2True) },
+        fmi2OK
+    );
     assert_eq!(set_debug_logging(&f, true, &[c"logSolver"]), fmi2OK);
     f.log.clear(); // the instantiation event, logged before the switch
     assert_eq!(f.setup(0.0, None), fmi2OK);
@@ -67,7 +86,10 @@ fn categories_filter_debug_messages() {
     assert_eq!(f.exit(), fmi2OK);
     assert_eq!(f.do_step(0.0, 2.0), fmi2OK);
     let records = f.log.records();
-    assert!(records.iter().all(|r| r.category == "logSolver"), "{records:#?}");
+    assert!(
+        records.iter().all(|r| r.category == "logSolver"),
+        "{records:#?}"
+    );
     let r = f.log.find("fmi2DoStep: 4 sub-steps of 0.5 s from t = 0 s");
     assert_eq!(r.status, fmi2OK);
 
@@ -78,7 +100,9 @@ fn categories_filter_debug_messages() {
 
     // An undeclared category is refused with the declared ones listed.
     assert_eq!(set_debug_logging(&f, true, &[c"logNonsense"]), fmi2Error);
-    let r = f.log.find("fmi2SetDebugLogging: unknown log category \"logNonsense\" (declared: logEvents,");
+    let r = f
+        .log
+        .find("fmi2SetDebugLogging: unknown log category \"logNonsense\" (declared: logEvents,");
     assert!(r.message.contains("logSolver"));
 }
 
@@ -98,7 +122,9 @@ fn model_warnings_make_the_status_a_warning() {
     assert_eq!(f.setup(0.0, None), fmi2OK);
     assert_eq!(f.enter(), fmi2OK);
     assert_eq!(f.exit(), fmi2Warning);
-    let r = f.log.find("fmi2ExitInitializationMode: surface.h = 0 W/(m2.K): the body never cools");
+    let r = f
+        .log
+        .find("fmi2ExitInitializationMode: surface.h = 0 W/(m2.K): the body never cools");
     assert_eq!((r.status, r.category.as_str()), (fmi2Warning, "logSolver"));
     // fmi2Warning leaves the instance usable.
     assert_eq!(f.do_step(0.0, 1.0), fmi2OK);

@@ -48,13 +48,21 @@ fn variable_step_sizes_are_accepted() {
 fn do_step_before_initialization() {
     let f = Fmu::new("early");
     assert_eq!(f.do_step(0.0, 1.0), fmi2Error);
-    let r = f.log.find("fmi2DoStep: illegal call sequence in state Instantiated");
+    let r = f
+        .log
+        .find("fmi2DoStep: illegal call sequence in state Instantiated");
     assert_eq!(r.status, fmi2Error);
     assert_eq!(r.category, "logStatusError");
-    assert!(r.message.contains("(allowed: StepComplete)"), "{}", r.message);
+    assert!(
+        r.message.contains("(allowed: StepComplete)"),
+        "{}",
+        r.message
+    );
     // The instance is in Error now: only what the standard allows after fmi2Error.
     assert_eq!(f.enter(), fmi2Error);
-    assert!(f.log.has("fmi2EnterInitializationMode: illegal call sequence in state Error"));
+    assert!(f
+        .log
+        .has("fmi2EnterInitializationMode: illegal call sequence in state Error"));
 }
 
 #[test]
@@ -73,9 +81,15 @@ fn unknown_value_reference_and_wrong_type() {
 #[test]
 fn nan_infinite_and_out_of_range_parameters() {
     for (value, needle) in [
-        (f64::NAN, "`surface.h` = NaN refused: not a finite number (allowed: [0.0, +inf] W/(m2.K))"),
+        (
+            f64::NAN,
+            "`surface.h` = NaN refused: not a finite number (allowed: [0.0, +inf] W/(m2.K))",
+        ),
         (f64::INFINITY, "`surface.h` = inf refused"),
-        (-1.0, "`surface.h` = -1.0 refused: outside the allowed range [0.0, +inf] W/(m2.K)"),
+        (
+            -1.0,
+            "`surface.h` = -1.0 refused: outside the allowed range [0.0, +inf] W/(m2.K)",
+        ),
     ] {
         let f = Fmu::new("nan");
         assert_eq!(f.set_real(vr::H, value), fmi2Error);
@@ -89,7 +103,9 @@ fn nan_infinite_and_out_of_range_parameters() {
     let vr_label = vr::LABEL;
     let s = unsafe { cooling::fmi2SetString(f.c, &vr_label, 1, &empty.as_ptr()) };
     assert_eq!(s, fmi2Error);
-    assert!(f.log.has("fmi2SetString: `body.label` (vr 11): the label may not be empty"));
+    assert!(f
+        .log
+        .has("fmi2SetString: `body.label` (vr 11): the label may not be empty"));
 }
 
 #[test]
@@ -114,7 +130,11 @@ fn causality_and_variability_rules_of_setters() {
             assert_eq!(f.exit(), fmi2OK);
         }
         assert_eq!(f.set_real(vr::T, 1.0), fmi2Error);
-        assert!(f.log.has("`body.T` (causality output"), "{:#?}", f.log.records());
+        assert!(
+            f.log.has("`body.T` (causality output"),
+            "{:#?}",
+            f.log.records()
+        );
     }
     // A constant and a calculated parameter, even before initialization.
     let f = Fmu::new("constant");
@@ -143,7 +163,9 @@ fn wrong_communication_point() {
     assert_eq!(f.do_step(1.0 + 4e-16, 1.0), fmi2OK);
     // ... a skip or a rewind is not.
     assert_eq!(f.do_step(5.0, 1.0), fmi2Error);
-    assert!(f.log.has("fmi2DoStep: currentCommunicationPoint = 5.0 s refused: this instance is at t = 2.0"));
+    assert!(f
+        .log
+        .has("fmi2DoStep: currentCommunicationPoint = 5.0 s refused: this instance is at t = 2.0"));
 }
 
 #[test]
@@ -169,7 +191,9 @@ fn terminate_twice() {
     let f = Fmu::initialized("twice");
     assert_eq!(f.terminate(), fmi2OK);
     assert_eq!(f.terminate(), fmi2Error);
-    assert!(f.log.has("fmi2Terminate: illegal call sequence in state Terminated"));
+    assert!(f
+        .log
+        .has("fmi2Terminate: illegal call sequence in state Terminated"));
 }
 
 #[test]
@@ -178,14 +202,22 @@ fn calls_after_an_error() {
     assert_eq!(f.do_step(0.0, -1.0), fmi2Error);
     // Refused after fmi2Error: stepping, setting, terminating, status queries.
     assert_eq!(f.do_step(0.0, 1.0), fmi2Error);
-    assert!(f.log.has("fmi2DoStep: illegal call sequence in state Error"));
+    assert!(f
+        .log
+        .has("fmi2DoStep: illegal call sequence in state Error"));
     assert_eq!(f.set_real(vr::H, 10.0), fmi2Error);
     assert_eq!(f.terminate(), fmi2Error);
     let mut b = 0;
-    assert_eq!(unsafe { cooling::fmi2GetBooleanStatus(f.c, fmi2Terminated, &mut b) }, fmi2Error);
+    assert_eq!(
+        unsafe { cooling::fmi2GetBooleanStatus(f.c, fmi2Terminated, &mut b) },
+        fmi2Error
+    );
     // Allowed: getters for debugging, debug logging, reset.
     assert_eq!(f.get_real(vr::T).0, fmi2OK);
-    assert_eq!(unsafe { cooling::fmi2SetDebugLogging(f.c, fmi2True, 0, std::ptr::null()) }, fmi2OK);
+    assert_eq!(
+        unsafe { cooling::fmi2SetDebugLogging(f.c, fmi2True, 0, std::ptr::null()) },
+        fmi2OK
+    );
     assert_eq!(f.reset(), fmi2OK);
     // And after the reset a full run works again.
     assert_eq!(f.setup(0.0, None), fmi2OK);
@@ -217,7 +249,10 @@ fn reset_restores_start_values() {
     let fresh = Fmu::initialized("fresh");
     let a = f.run(0.0, 5.0, 4);
     let b = fresh.run(0.0, 5.0, 4);
-    assert_eq!(a.iter().map(|x| x.to_bits()).collect::<Vec<_>>(), b.iter().map(|x| x.to_bits()).collect::<Vec<_>>());
+    assert_eq!(
+        a.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+        b.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
+    );
 }
 
 #[test]
@@ -225,7 +260,9 @@ fn panic_becomes_fatal_with_the_message_logged() {
     let f = Fmu::initialized("panic");
     assert_eq!(f.set_integer(vr::FAULT, 1), fmi2OK);
     assert_eq!(f.do_step(0.0, 1.0), fmi2Fatal);
-    let r = f.log.find("fmi2DoStep: internal error (panic): injected fault in block at t = 0");
+    let r = f
+        .log
+        .find("fmi2DoStep: internal error (panic): injected fault in block at t = 0");
     assert_eq!(r.status, fmi2Fatal);
     assert_eq!(r.category, "logStatusFatal");
     // Fatal: nothing but freeing (done by Drop, which must not crash).
@@ -239,7 +276,9 @@ fn model_failure_is_an_error() {
     let f = Fmu::initialized("fail");
     assert_eq!(f.set_integer(vr::FAULT, 2), fmi2OK);
     assert_eq!(f.do_step(0.0, 1.0), fmi2Error);
-    assert!(f.log.has("fmi2DoStep: step from 0.0 s to 1.0 s failed: injected failure"));
+    assert!(f
+        .log
+        .has("fmi2DoStep: step from 0.0 s to 1.0 s failed: injected failure"));
 }
 
 #[test]
@@ -252,25 +291,38 @@ fn discard_reports_the_last_successful_time() {
     assert_eq!(f.exit(), fmi2OK);
     assert_eq!(f.do_step(0.0, 1.0), fmi2OK);
     assert_eq!(f.do_step(1.0, 10.0), fmi2Discard);
-    let r = f.log.find("fmi2DoStep: step from 1.0 s to 11.0 s discarded at 3.0 s");
+    let r = f
+        .log
+        .find("fmi2DoStep: step from 1.0 s to 11.0 s discarded at 3.0 s");
     assert_eq!(r.status, fmi2Discard);
     assert_eq!(r.category, "logStatusDiscard");
     assert!(r.message.contains("solver.maxSubsteps = 4"));
     let mut t = f64::NAN;
-    assert_eq!(unsafe { cooling::fmi2GetRealStatus(f.c, fmi2LastSuccessfulTime, &mut t) }, fmi2OK);
+    assert_eq!(
+        unsafe { cooling::fmi2GetRealStatus(f.c, fmi2LastSuccessfulTime, &mut t) },
+        fmi2OK
+    );
     assert_eq!(t, 3.0);
     let mut b = 7;
-    assert_eq!(unsafe { cooling::fmi2GetBooleanStatus(f.c, fmi2Terminated, &mut b) }, fmi2OK);
+    assert_eq!(
+        unsafe { cooling::fmi2GetBooleanStatus(f.c, fmi2Terminated, &mut b) },
+        fmi2OK
+    );
     assert_eq!(b, fmi2False);
     let mut s = 99;
-    assert_eq!(unsafe { cooling::fmi2GetStatus(f.c, fmi2DoStepStatus, &mut s) }, fmi2OK);
+    assert_eq!(
+        unsafe { cooling::fmi2GetStatus(f.c, fmi2DoStepStatus, &mut s) },
+        fmi2OK
+    );
     assert_eq!(s, fmi2Discard);
     // The state is consistent at the reached time.
     let exact = Cooling::analytic(600.0, 300.0, Cooling::instantiate().tau(), 3.0);
     assert!((f.real(vr::T) - exact).abs() < 1e-9);
     // StepFailed: no further step, but terminate is allowed.
     assert_eq!(f.do_step(3.0, 1.0), fmi2Error);
-    assert!(f.log.has("fmi2DoStep: illegal call sequence in state StepFailed"));
+    assert!(f
+        .log
+        .has("fmi2DoStep: illegal call sequence in state StepFailed"));
 }
 
 #[test]
@@ -287,11 +339,18 @@ fn unsupported_functions_refuse_with_a_reason() {
     assert!(f.log.has("canInterpolateInputs"));
     let f = Fmu::initialized("unsupported3");
     assert_eq!(unsafe { cooling::fmi2CancelStep(f.c) }, fmi2Error);
-    assert!(f.log.has("fmi2CancelStep: illegal call sequence in state StepComplete"));
+    assert!(f
+        .log
+        .has("fmi2CancelStep: illegal call sequence in state StepComplete"));
     let f = Fmu::initialized("unsupported4");
     let mut p: fmi2String = std::ptr::null();
-    assert_eq!(unsafe { cooling::fmi2GetStringStatus(f.c, fmi2PendingStatus, &mut p) }, fmi2Discard);
-    assert!(f.log.has("fmi2GetStringStatus: fmi2PendingStatus (1) is not available"));
+    assert_eq!(
+        unsafe { cooling::fmi2GetStringStatus(f.c, fmi2PendingStatus, &mut p) },
+        fmi2Discard
+    );
+    assert!(f
+        .log
+        .has("fmi2GetStringStatus: fmi2PendingStatus (1) is not available"));
     // fmi2Discard of a status query leaves the instance usable.
     assert_eq!(f.do_step(0.0, 1.0), fmi2OK);
 }
@@ -302,15 +361,29 @@ fn null_pointers_are_refused_without_a_crash() {
         let null = std::ptr::null_mut();
         assert_eq!(cooling::fmi2DoStep(null, 0.0, 1.0, fmi2True), fmi2Error);
         assert_eq!(cooling::fmi2Terminate(null), fmi2Error);
-        assert_eq!(cooling::fmi2GetReal(null, std::ptr::null(), 0, std::ptr::null_mut()), fmi2Error);
+        assert_eq!(
+            cooling::fmi2GetReal(null, std::ptr::null(), 0, std::ptr::null_mut()),
+            fmi2Error
+        );
         cooling::fmi2FreeInstance(null);
         let f = Fmu::initialized("nulls");
-        assert_eq!(cooling::fmi2GetReal(f.c, std::ptr::null(), 1, std::ptr::null_mut()), fmi2Error);
-        assert!(f.log.has("fmi2GetReal: argument vr is NULL (with 1 elements)"));
+        assert_eq!(
+            cooling::fmi2GetReal(f.c, std::ptr::null(), 1, std::ptr::null_mut()),
+            fmi2Error
+        );
+        assert!(f
+            .log
+            .has("fmi2GetReal: argument vr is NULL (with 1 elements)"));
         // nvr = 0 with NULL arrays is a legal no-op.
         let g = Fmu::initialized("nulls2");
-        assert_eq!(cooling::fmi2GetReal(g.c, std::ptr::null(), 0, std::ptr::null_mut()), fmi2OK);
-        assert_eq!(cooling::fmi2GetFMUstate(g.c, std::ptr::null_mut()), fmi2Error);
+        assert_eq!(
+            cooling::fmi2GetReal(g.c, std::ptr::null(), 0, std::ptr::null_mut()),
+            fmi2OK
+        );
+        assert_eq!(
+            cooling::fmi2GetFMUstate(g.c, std::ptr::null_mut()),
+            fmi2Error
+        );
         assert!(g.log.has("fmi2GetFMUstate: argument FMUstate is NULL"));
         // An FMU state pointer is not a component.
         let h = Fmu::initialized("nulls3");
@@ -338,14 +411,38 @@ fn instantiate_refuses_a_wrong_guid_type_or_name() {
         let log = support::Capture::new();
         let cb = log.callbacks();
         let g = support::guid();
-        let c = cooling::fmi2Instantiate(c"me".as_ptr(), fmi2ModelExchange, g.as_ptr(), std::ptr::null(), &cb, 0, 0);
+        let c = cooling::fmi2Instantiate(
+            c"me".as_ptr(),
+            fmi2ModelExchange,
+            g.as_ptr(),
+            std::ptr::null(),
+            &cb,
+            0,
+            0,
+        );
         assert!(c.is_null());
         assert!(log.has("co-simulation only"));
-        let c = cooling::fmi2Instantiate(std::ptr::null(), fmi2CoSimulation, g.as_ptr(), std::ptr::null(), &cb, 0, 0);
+        let c = cooling::fmi2Instantiate(
+            std::ptr::null(),
+            fmi2CoSimulation,
+            g.as_ptr(),
+            std::ptr::null(),
+            &cb,
+            0,
+            0,
+        );
         assert!(c.is_null());
         assert!(log.has("instanceName is NULL"));
         // No callbacks at all: works, logs nothing.
-        let c = cooling::fmi2Instantiate(c"quiet".as_ptr(), fmi2CoSimulation, g.as_ptr(), std::ptr::null(), std::ptr::null(), 0, 1);
+        let c = cooling::fmi2Instantiate(
+            c"quiet".as_ptr(),
+            fmi2CoSimulation,
+            g.as_ptr(),
+            std::ptr::null(),
+            std::ptr::null(),
+            0,
+            1,
+        );
         assert!(!c.is_null());
         assert_eq!(cooling::fmi2DoStep(c, 0.0, 1.0, 0), fmi2Error);
         cooling::fmi2FreeInstance(c);
@@ -359,7 +456,10 @@ fn strings_booleans_and_integers() {
     let vr_bool = vr::LOG_SUBSTEPS;
     unsafe {
         let value = c"a 100% \"odd\" label";
-        assert_eq!(cooling::fmi2SetString(f.c, &vr_label, 1, &value.as_ptr()), fmi2OK);
+        assert_eq!(
+            cooling::fmi2SetString(f.c, &vr_label, 1, &value.as_ptr()),
+            fmi2OK
+        );
         assert_eq!(cooling::fmi2SetBoolean(f.c, &vr_bool, 1, &fmi2True), fmi2OK);
         assert_eq!(f.setup(0.0, None), fmi2OK);
         assert_eq!(f.enter(), fmi2OK);
@@ -374,6 +474,8 @@ fn strings_booleans_and_integers() {
         assert_eq!(cooling::fmi2GetInteger(f.c, &vr_max, 1, &mut i), fmi2OK);
         assert_eq!(i, 1000);
         assert_eq!(f.set_integer(vr::MAX_SUBSTEPS, 0), fmi2Error);
-        assert!(f.log.has("`solver.maxSubsteps` = 0 refused: outside the allowed range [1, 1000000]"));
+        assert!(f
+            .log
+            .has("`solver.maxSubsteps` = 0 refused: outside the allowed range [1, 1000000]"));
     }
 }

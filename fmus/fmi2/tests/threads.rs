@@ -20,7 +20,10 @@ fn run(name: &str, h_coefficient: f64, steps: usize) -> Vec<u64> {
     let mut out = Vec::with_capacity(steps);
     for i in 0..steps {
         let t = i as f64 * 0.25;
-        assert_eq!(f.set_real(vr::T_AMB, 300.0 + (t * h_coefficient).sin()), fmi2OK);
+        assert_eq!(
+            f.set_real(vr::T_AMB, 300.0 + (t * h_coefficient).sin()),
+            fmi2OK
+        );
         assert_eq!(f.do_step(t, 0.25), fmi2OK);
         out.push(f.real(vr::T).to_bits());
     }

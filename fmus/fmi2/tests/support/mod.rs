@@ -35,7 +35,14 @@ extern "C" {
     );
 }
 
-type Sink = unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, *const c_char);
+type Sink = unsafe extern "C" fn(
+    *mut c_void,
+    *const c_char,
+    c_int,
+    *const c_char,
+    *const c_char,
+    *const c_char,
+);
 
 #[repr(C)]
 struct Environment {
@@ -157,12 +164,20 @@ impl Fmu {
     }
 
     pub fn new(name: &str) -> Self {
-        Self::try_new(name, &guid(), true).unwrap_or_else(|log| panic!("instantiate failed: {:?}", log.records()))
+        Self::try_new(name, &guid(), true)
+            .unwrap_or_else(|log| panic!("instantiate failed: {:?}", log.records()))
     }
 
     pub fn setup(&self, start: f64, stop: Option<f64>) -> fmi2Status {
         unsafe {
-            cooling::fmi2SetupExperiment(self.c, fmi2False, 0.0, start, stop.is_some() as i32, stop.unwrap_or(0.0))
+            cooling::fmi2SetupExperiment(
+                self.c,
+                fmi2False,
+                0.0,
+                start,
+                stop.is_some() as i32,
+                stop.unwrap_or(0.0),
+            )
         }
     }
 
@@ -219,7 +234,12 @@ impl Fmu {
     pub fn run(&self, t: f64, h: f64, n: usize) -> Vec<f64> {
         (0..n)
             .map(|i| {
-                assert_eq!(self.do_step(t + i as f64 * h, h), fmi2OK, "{:#?}", self.log.records());
+                assert_eq!(
+                    self.do_step(t + i as f64 * h, h),
+                    fmi2OK,
+                    "{:#?}",
+                    self.log.records()
+                );
                 self.real(cooling::vr::T)
             })
             .collect()
