@@ -154,15 +154,14 @@ unsafe fn fmu_state<'a, M: Fmi2Model>(
     }
     // SAFETY: by the FMI contract `p` came from fmi2GetFMUstate/fmi2DeSerializeFMUstate,
     // so the two u64 tags at the front of the repr(C) `FmuState` are readable.
-    let [magic, tag] = unsafe { ptr::read(p as *const [u64; 2]) };
-    let _ = magic;
-    // SAFETY: as above; the tags are checked before anything else is touched.
+    let [_, tag] = unsafe { ptr::read(p as *const [u64; 2]) };
+    if tag != owner {
+        return Err("argument FMUstate is not an FMU state of this FMU".into());
+    }
+    // SAFETY: the owner tag says it is an `FmuState<M>`; its magic is checked next.
     let state = unsafe { &mut *(p as *mut FmuState<M>) };
-    if tag != owner || !state.is_live_for(owner) {
-        return Err(
-            "argument FMUstate is not a live FMU state of this FMU (freed, or of another FMU)"
-                .into(),
-        );
+    if !state.is_live_for(owner) {
+        return Err("argument FMUstate is not a live FMU state of this FMU (freed?)".into());
     }
     Ok(state)
 }

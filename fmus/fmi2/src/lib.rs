@@ -16,6 +16,29 @@
 //!   ([`fmu_state`]);
 //! - modelDescription.xml, the GUID and documentation/index.html generated from the
 //!   table ([`description`]).
+//!
+//! # Using it
+//! ```ignore
+//! #[derive(Clone, serde::Serialize, serde::Deserialize)]
+//! struct MyModel { /* parameters and state */ }
+//!
+//! impl castfmu_fmi2::Fmi2Model for MyModel {
+//!     fn model_info() -> &'static castfmu_fmi2::ModelInfo { /* OnceLock of the table */ }
+//!     fn instantiate() -> Self { /* start values */ }
+//!     fn get_real(&self, vr: u32) -> Result<f64, castfmu_fmi2::VariableError> { /* ... */ }
+//!     fn set_real(&mut self, vr: u32, v: f64, phase: castfmu_fmi2::SetPhase)
+//!         -> Result<(), castfmu_fmi2::VariableError> { /* ... */ }
+//!     fn exit_initialization(&mut self, t0: f64, log: &mut dyn castfmu_fmi2::Log)
+//!         -> Result<(), String> { /* validate, build the solver */ }
+//!     fn do_step(&mut self, t: f64, h: f64, log: &mut dyn castfmu_fmi2::Log)
+//!         -> castfmu_fmi2::StepOutcome { /* sub-step to t + h */ }
+//! }
+//!
+//! castfmu_fmi2::export_fmi2!(MyModel); // once, in the cdylib
+//! ```
+//! Packaging writes [`model_description_xml`] and [`documentation_html`] of
+//! `MyModel::model_info()`; `fmi2Instantiate` accepts only the [`guid`] of that table.
+//! `examples/cooling.rs` is a complete model (and the fixture of the tests).
 
 // Panics are caught at every entry point; with panic = "abort" one would take the
 // master's process down instead.
