@@ -2,7 +2,7 @@
 # Installs everything castfmu needs on a fresh machine of this kind (Debian 12, rustup
 # toolchain, CPython 3.11). Idempotent: a second run only checks.
 #  - Debian: unzip for inspecting FMUs, binutils (readelf) for the glibc check,
-#    libclang-dev for bindgen (fmi-sys)
+#    libclang-dev for bindgen (fmi-sys), fonts-dejavu-core (the font of the PNG pictures)
 #  - Python venv .venv: fmpy (FMI master + validator), pytest, ziglang (a linker that
 #    targets glibc 2.28, so the FMU binaries load on older Linux)
 #  - cargo-zigbuild: drives cargo with zig as the linker
@@ -12,6 +12,8 @@ cd "$(dirname "$0")/.."
 need_apt=()
 command -v readelf >/dev/null || need_apt+=(binutils)
 command -v unzip >/dev/null || need_apt+=(unzip)
+# castfmu embeds DejaVu Sans for the text of its PNG pictures (master/build.rs)
+[ -f /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf ] || need_apt+=(fonts-dejavu-core)
 # fmi-sys (FMI 2.0 C types, used by the importer and the header check) runs bindgen
 dpkg -s libclang-dev >/dev/null 2>&1 || need_apt+=(libclang-dev)
 if [ ${#need_apt[@]} -gt 0 ]; then

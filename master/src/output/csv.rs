@@ -257,6 +257,22 @@ mod tests {
     }
 
     #[test]
+    fn reads_what_fmpy_writes() {
+        // fmpy's write_csv: quoted names, Python's repr of each float.
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("fmpy.csv");
+        let text = "\"time\",\"body.T\",\"body.Q\"\n0.0,600.0,0.0\n0.30000000000000004,1e-07,nan\n2.5,-inf,1.7976931348623157e+308\n";
+        std::fs::write(&path, text).unwrap();
+        let s = read_time_series(&path).unwrap();
+        assert_eq!(s.names, ["body.T", "body.Q"]);
+        assert_eq!(s.time, [0.0, 0.1 + 0.2, 2.5]);
+        assert_eq!(s.rows[1][0], 1e-7);
+        assert!(s.rows[1][1].is_nan());
+        assert_eq!(s.rows[2], [f64::NEG_INFINITY, f64::MAX]);
+        assert_eq!(s.column("body.T").unwrap()[0], 600.0);
+    }
+
+    #[test]
     fn nan_survives() {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("nan.csv");
