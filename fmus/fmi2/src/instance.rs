@@ -164,7 +164,11 @@ impl<M: Fmi2Model> Instance<M> {
             VariableError::Invalid(m) | VariableError::NotSettable(m) => {
                 format!("`{}` (vr {}): {m}", v.name, v.value_reference)
             }
-            other => other.to_string(),
+            // The layer found the variable in the table, so the model is missing a case.
+            VariableError::UnknownReference(_) | VariableError::WrongType { .. } => format!(
+                "`{}` (vr {}) is in the variable table, but the model does not handle it ({e})",
+                v.name, v.value_reference
+            ),
         }
     }
 

@@ -243,6 +243,57 @@ impl ScalarVariable {
         }
     }
 
+    /// Checks causality, variability, initial and type against the FMI 2.0 tables
+    /// (section 2.2.7): which combinations exist and which `initial` each allows.
+    pub fn check_combination(&self) -> Result<(), String> {
+        use Causality as C;
+        use Variability as V;
+        let combination_ok = match self.causality {
+            C::Parameter | C::CalculatedParameter => {
+                matches!(self.variability, V::Fixed | V::Tunable)
+            }
+            C::Input => matches!(self.variability, V::Discrete | V::Continuous),
+            C::Output => matches!(self.variability, V::Constant | V::Discrete | V::Continuous),
+            C::Local => true,
+            C::Independent => self.variability == V::Continuous,
+        };
+        if !combination_ok {
+            return Err(format!(
+                "causality {} with variability {} is not allowed",
+                self.causality.name(),
+                self.variability.name()
+            ));
+        }
+        if self.variability == V::Continuous && self.variable_type() != VariableType::Real {
+            return Err(format!(
+                "variability continuous is only for Real, not {}",
+                self.variable_type().name()
+            ));
+        }
+        let Some(initial) = self.initial else {
+            return Ok(());
+        };
+        let allowed: &[Initial] = match (self.causality, self.variability) {
+            (C::Input | C::Independent, _) => &[],
+            (_, V::Constant) => &[Initial::Exact],
+            (C::Parameter, _) => &[Initial::Exact],
+            (C::CalculatedParameter, _) | (C::Local, V::Fixed | V::Tunable) => {
+                &[Initial::Calculated, Initial::Approx]
+            }
+            (C::Output | C::Local, _) => &[Initial::Calculated, Initial::Exact, Initial::Approx],
+        };
+        if allowed.contains(&initial) {
+            Ok(())
+        } else {
+            Err(format!(
+                "initial {} is not allowed for causality {} with variability {}",
+                initial.name(),
+                self.causality.name(),
+                self.variability.name()
+            ))
+        }
+    }
+
     /// Whether the standard lets a master set this variable in `phase`
     /// (FMI 2.0.4 section 4.2.4, footnotes of `fmi2SetXXX`):
     /// - Instantiated: a non-constant variable with initial exact or approx, and inputs;
@@ -392,6 +443,9 @@ impl ModelInfo {
                         v.variable_type().name()
                     ));
                 }
+            }
+            if let Err(why) = v.check_combination() {
+                problems.push(format!("`{}`: {why}", v.name));
             }
             let initial = v.effective_initial();
             let needs_start = matches!(v.causality, Causality::Parameter | Causality::Input)

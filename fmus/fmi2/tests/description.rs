@@ -208,9 +208,19 @@ fn validation_names_the_defects() {
         min: None,
         max: None,
     };
+    bad.variables[7].variability = castfmu_fmi2::Variability::Fixed;
+    bad.variables[1].initial = Some(castfmu_fmi2::Initial::Exact);
     let e = bad.validate().unwrap_err();
     let text = e.problems.join("\n");
     assert!(text.contains("duplicate variable name `body.T0`"), "{text}");
     assert!(text.contains("undeclared unit `furlong`"), "{text}");
     assert!(text.contains("`body.T` has initial calculated"), "{text}");
+    assert!(
+        text.contains("`body.Q`: causality output with variability fixed is not allowed"),
+        "{text}"
+    );
+    assert!(
+        text.contains("initial exact is not allowed for causality input"),
+        "{text}"
+    );
 }
