@@ -52,7 +52,7 @@ unsafe fn instance<'a, M: Fmi2Model>(c: fmi2Component) -> Option<&'a mut Instanc
     }
     // SAFETY: by the FMI contract `c` came from fmi2Instantiate of an FMU, so at least
     // the two u64 tags at the front of the repr(C) `Instance` are readable.
-    let [magic, owner] = unsafe { ptr::read(c as *const [u64; 2]) };
+    let [magic, owner] = unsafe { ptr::read_unaligned(c as *const [u64; 2]) };
     if magic != INSTANCE_MAGIC || owner != owner_tag(&M::model_info().model_identifier) {
         return None;
     }
@@ -154,7 +154,7 @@ unsafe fn fmu_state<'a, M: Fmi2Model>(
     }
     // SAFETY: by the FMI contract `p` came from fmi2GetFMUstate/fmi2DeSerializeFMUstate,
     // so the two u64 tags at the front of the repr(C) `FmuState` are readable.
-    let [_, tag] = unsafe { ptr::read(p as *const [u64; 2]) };
+    let [_, tag] = unsafe { ptr::read_unaligned(p as *const [u64; 2]) };
     if tag != owner {
         return Err("argument FMUstate is not an FMU state of this FMU".into());
     }

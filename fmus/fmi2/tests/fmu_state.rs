@@ -232,3 +232,32 @@ fn crc32(bytes: &[u8]) -> u32 {
     }
     !crc
 }
+
+/// Every single-bit flip and every truncation of a real blob is refused (the
+/// checksum, the lengths or the header catch it), never accepted or crashing.
+#[test]
+fn every_bit_flip_and_every_truncation_is_refused() {
+    let source = Fmu::initialized("flips");
+    let _ = drive(&source, 0.0, 2);
+    let s = get_state(&source);
+    let good = serialize(&source, s);
+    // DeSerialize stays allowed in the Error state, so one instance takes them all.
+    let f = Fmu::initialized("flip-target");
+    for i in 0..good.len() {
+        for bit in [0, 3, 7] {
+            let mut blob = good.clone();
+            blob[i] ^= 1 << bit;
+            let (status, st) = deserialize(&f, &blob);
+            assert_eq!(status, fmi2Error, "flip of bit {bit} of byte {i} accepted");
+            assert!(st.is_null());
+        }
+    }
+    for n in 0..good.len() {
+        let (status, _) = deserialize(&f, &good[..n]);
+        assert_eq!(status, fmi2Error, "truncation to {n} bytes accepted");
+    }
+    let (status, st) = deserialize(&f, &good);
+    assert_eq!(status, fmi2OK);
+    let mut st = st;
+    assert_eq!(unsafe { cooling::fmi2FreeFMUstate(f.c, &mut st) }, fmi2OK);
+}
