@@ -1,1 +1,346 @@
+//! Casting.fmu: the casting-scale model of PHYSICS.md part A behind the generic
+//! FMI 2.0 co-simulation layer.
+//!
+//! This crate is thin on purpose: the variable table is generated from the core's
+//! parameter registry ([`castfmu_core::casting_params`], variable name = scene key)
+//! plus the outputs declared in [`outputs`]; get/set map value references onto the
+//! one [`CastingConfig`] struct that scene files fill too, and `fmi2DoStep` calls
+//! [`CastingSimulation::advance`], the same function `castfmu run` calls, so that a
+//! run through the FMU and a native run agree bit for bit on the same step grid.
 
+pub mod outputs;
+pub mod units;
+
+use castfmu_core::{
+    casting_params, CastingConfig, CastingSimulation, ParamKind, ParamSpec, ParamValue,
+};
+use castfmu_fmi2::model::{
+    Fmi2Model, Log, LogLevel, SetPhase, StepOutcome, ValueReference, VariableError,
+};
+use castfmu_fmi2::variables::{
+    Causality, DefaultExperiment, Initial, LogCategory, ModelInfo, ScalarVariable, Variability,
+    VariableKind,
+};
+use serde::{Deserialize, Serialize};
+
+use outputs::{Output, WINDOW_NX, WINDOW_NY};
+
+/// Value references of parameters start here: `PARAMETER_VR_BASE + index` in
+/// [`fmu_params`].
+pub const PARAMETER_VR_BASE: ValueReference = 1000;
+
+/// The registry keys the FMU does not expose: the window's sampling grid is the
+/// structure of the FMU's outputs (`window.T[i,j]`), fixed at
+/// [`WINDOW_NX`] × [`WINDOW_NY`] in modelDescription.xml.
+const STRUCTURAL_KEYS: [&str; 2] = ["window.nx", "window.ny"];
+
+/// The parameters the FMU exposes, in value-reference order.
+pub fn fmu_params() -> &'static [&'static ParamSpec] {
+    static PARAMS: std::sync::OnceLock<Vec<&'static ParamSpec>> = std::sync::OnceLock::new();
+    PARAMS.get_or_init(|| {
+        casting_params()
+            .iter()
+            .filter(|p| !STRUCTURAL_KEYS.contains(&p.key))
+            .collect()
+    })
+}
+
+/// The configuration the FMU starts from: the registry defaults (the A356 plate)
+/// with the window grid of the FMU's outputs.
+pub fn start_config() -> CastingConfig {
+    let mut config = CastingConfig::default();
+    config.window.nx = WINDOW_NX as u32;
+    config.window.ny = WINDOW_NY as u32;
+    config
+}
+
+/// The Casting model: its configuration (the parameters) and, after
+/// initialization, the simulation. The whole value is the FMU state.
+#[derive(Clone, Serialize, Deserialize)]
+pub struct CastingModel {
+    config: CastingConfig,
+    simulation: Option<CastingSimulation>,
+    /// Internal sub-steps taken by the last `fmi2DoStep`.
+    substeps: i32,
+    /// `fmi2SetupExperiment`'s start time: the simulation counts from 0, outputs that
+    /// are instants (the end of solidification) add this.
+    start_time: f64,
+}
+
+impl CastingModel {
+    fn param(vr: ValueReference) -> Option<&'static ParamSpec> {
+        let index = vr.checked_sub(PARAMETER_VR_BASE)? as usize;
+        fmu_params().get(index).copied()
+    }
+
+    fn set_param(
+        &mut self,
+        vr: ValueReference,
+        value: ParamValue,
+        phase: SetPhase,
+    ) -> Result<(), VariableError> {
+        let spec = Self::param(vr).ok_or(VariableError::UnknownReference(vr))?;
+        if phase == SetPhase::StepMode {
+            return Err(VariableError::NotSettable(format!(
+                "`{}` is a fixed parameter: set it before fmi2ExitInitializationMode",
+                spec.key
+            )));
+        }
+        spec.apply(&mut self.config, value)
+            .map_err(|e| VariableError::Invalid(e.to_string()))
+    }
+
+    fn wrong_type(vr: ValueReference, expected: &'static str) -> VariableError {
+        let name = Self::param(vr)
+            .map(|p| p.key.to_string())
+            .or_else(|| Output::from_vr(vr).map(|o| o.name()))
+            .unwrap_or_default();
+        if name.is_empty() {
+            VariableError::UnknownReference(vr)
+        } else {
+            VariableError::WrongType { name, vr, expected }
+        }
+    }
+}
+
+fn param_variable(index: usize, spec: &ParamSpec) -> ScalarVariable {
+    let defaults = start_config();
+    let start = (spec.get)(&defaults);
+    let kind = match (spec.kind, start) {
+        (
+            ParamKind::Real {
+                min,
+                max,
+                zero_is_preset,
+                ..
+            },
+            ParamValue::Real(s),
+        ) => {
+            VariableKind::Real {
+                unit: units::fmi_unit(spec.unit),
+                start: Some(s),
+                // 0 = "from preset" lies outside a positive range: declare no min then.
+                min: (!zero_is_preset).then_some(min),
+                max: Some(max),
+            }
+        }
+        (ParamKind::Integer { min, max, .. }, ParamValue::Integer(s)) => VariableKind::Integer {
+            start: Some(s),
+            min: Some(min),
+            max: Some(max),
+        },
+        (_, ParamValue::Boolean(s)) => VariableKind::Boolean { start: Some(s) },
+        // The registry's getter returns the kind it declares (castfmu-core tests it).
+        (_, other) => unreachable!("parameter {} returned {other:?}", spec.key),
+    };
+    ScalarVariable {
+        name: spec.key.to_string(),
+        value_reference: PARAMETER_VR_BASE + index as ValueReference,
+        description: param_description(spec),
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(Initial::Exact),
+        kind,
+    }
+}
+
+/// The registry's description plus the meaning of enumeration codes.
+fn param_description(spec: &ParamSpec) -> String {
+    match spec.kind {
+        ParamKind::Integer { meanings, .. } if !meanings.is_empty() => {
+            let codes: Vec<String> = meanings.iter().map(|(c, m)| format!("{c} = {m}")).collect();
+            format!("{} ({})", spec.description, codes.join(", "))
+        }
+        ParamKind::Real {
+            zero_is_preset: true,
+            ..
+        } => {
+            format!("{} (0 = from preset)", spec.description)
+        }
+        _ => spec.description.to_string(),
+    }
+}
+
+fn build_model_info() -> ModelInfo {
+    let mut variables: Vec<ScalarVariable> = fmu_params()
+        .iter()
+        .enumerate()
+        .map(|(i, p)| param_variable(i, p))
+        .collect();
+    variables.extend(Output::all().map(|o| o.variable()));
+    ModelInfo {
+        model_name: "Casting".into(),
+        model_identifier: "Casting".into(),
+        description: "Casting-scale solidification of an A356 plate: energy with latent heat, \
+                      multicomponent mushy zone (lever rule or Scheil), eutectic plateau; \
+                      cooling rate, thermal gradient, solidification time, Niyama criterion \
+                      and a sampling window of the temperature field (PHYSICS.md part A)"
+            .into(),
+        version: env!("CARGO_PKG_VERSION").into(),
+        units: units::declared_units(&variables),
+        log_categories: vec![LogCategory {
+            name: "logSolver".into(),
+            description: "Solver progress: sub-steps, Newton iterations, step-size cuts".into(),
+        }],
+        default_experiment: Some(DefaultExperiment {
+            start_time: 0.0,
+            stop_time: CastingConfig::default().time.end,
+            tolerance: None,
+            step_size: 1.0,
+        }),
+        variables,
+    }
+}
+
+impl Fmi2Model for CastingModel {
+    fn model_info() -> &'static ModelInfo {
+        static INFO: std::sync::OnceLock<ModelInfo> = std::sync::OnceLock::new();
+        INFO.get_or_init(build_model_info)
+    }
+
+    fn instantiate() -> Self {
+        Self {
+            config: start_config(),
+            simulation: None,
+            substeps: 0,
+            start_time: 0.0,
+        }
+    }
+
+    fn get_real(&self, vr: ValueReference) -> Result<f64, VariableError> {
+        if let Some(spec) = Self::param(vr) {
+            return (spec.get)(&self.config)
+                .as_real()
+                .ok_or_else(|| Self::wrong_type(vr, "Real"));
+        }
+        match Output::from_vr(vr) {
+            Some(output) if output.is_real() => Ok(match &self.simulation {
+                Some(sim) => output.value(sim, self.start_time),
+                None => output.initial_value(&self.config),
+            }),
+            Some(_) => Err(Self::wrong_type(vr, "Real")),
+            None => Err(VariableError::UnknownReference(vr)),
+        }
+    }
+
+    fn set_real(
+        &mut self,
+        vr: ValueReference,
+        value: f64,
+        phase: SetPhase,
+    ) -> Result<(), VariableError> {
+        match Self::param(vr).map(|p| p.kind) {
+            Some(ParamKind::Real { .. }) => self.set_param(vr, ParamValue::Real(value), phase),
+            _ => Err(Self::wrong_type(vr, "Real")),
+        }
+    }
+
+    fn get_integer(&self, vr: ValueReference) -> Result<i32, VariableError> {
+        if let Some(spec) = Self::param(vr) {
+            return (spec.get)(&self.config)
+                .as_integer()
+                .ok_or_else(|| Self::wrong_type(vr, "Integer"));
+        }
+        match Output::from_vr(vr) {
+            Some(Output::Substeps) => Ok(self.substeps),
+            _ => Err(Self::wrong_type(vr, "Integer")),
+        }
+    }
+
+    fn set_integer(
+        &mut self,
+        vr: ValueReference,
+        value: i32,
+        phase: SetPhase,
+    ) -> Result<(), VariableError> {
+        match Self::param(vr).map(|p| p.kind) {
+            Some(ParamKind::Integer { .. }) => {
+                self.set_param(vr, ParamValue::Integer(value), phase)
+            }
+            _ => Err(Self::wrong_type(vr, "Integer")),
+        }
+    }
+
+    fn get_boolean(&self, vr: ValueReference) -> Result<bool, VariableError> {
+        if let Some(spec) = Self::param(vr) {
+            return (spec.get)(&self.config)
+                .as_boolean()
+                .ok_or_else(|| Self::wrong_type(vr, "Boolean"));
+        }
+        match Output::from_vr(vr) {
+            Some(Output::FullySolid) => Ok(self
+                .simulation
+                .as_ref()
+                .is_some_and(|sim| sim.totals().fully_solid)),
+            _ => Err(Self::wrong_type(vr, "Boolean")),
+        }
+    }
+
+    fn set_boolean(
+        &mut self,
+        vr: ValueReference,
+        value: bool,
+        phase: SetPhase,
+    ) -> Result<(), VariableError> {
+        match Self::param(vr).map(|p| p.kind) {
+            Some(ParamKind::Boolean) => self.set_param(vr, ParamValue::Boolean(value), phase),
+            _ => Err(Self::wrong_type(vr, "Boolean")),
+        }
+    }
+
+    fn exit_initialization(&mut self, start_time: f64, log: &mut dyn Log) -> Result<(), String> {
+        self.config.validate().map_err(|e| e.to_string())?;
+        let sim = CastingSimulation::new(&self.config).map_err(|e| e.to_string())?;
+        self.start_time = start_time;
+        let n = self.config.numerics();
+        log.log(
+            LogLevel::Info,
+            "logSolver",
+            &format!(
+                "Casting initialised at t = {start_time} s: {} × {} cells, internal Δt ≤ {} s, \
+                 tolerance {} K",
+                n.nx, n.ny, n.dt, n.tolerance
+            ),
+        );
+        self.simulation = Some(sim);
+        Ok(())
+    }
+
+    fn do_step(&mut self, current: f64, h: f64, log: &mut dyn Log) -> StepOutcome {
+        let Some(sim) = self.simulation.as_mut() else {
+            return StepOutcome::Failed {
+                reason: "the simulation was not built: fmi2ExitInitializationMode did not succeed"
+                    .into(),
+            };
+        };
+        match sim.advance(h) {
+            Ok(report) => {
+                self.substeps = i32::try_from(report.substeps).unwrap_or(i32::MAX);
+                if report.substeps > 1 || report.halvings > 0 {
+                    log.log(
+                        LogLevel::Info,
+                        "logSolver",
+                        &format!(
+                            "t = {current} s + {h} s: {} sub-steps, {} halvings, {} Newton \
+                             iterations",
+                            report.substeps, report.halvings, report.newton_iterations
+                        ),
+                    );
+                }
+                StepOutcome::Completed
+            }
+            Err(error) => StepOutcome::Discarded {
+                reached_time: error.reached_time(),
+                reason: format!(
+                    "the step from t = {current} s by {h} s could not be completed accurately: \
+                     {error}; the state is kept at t = {} s (fmi2LastSuccessfulTime): retry with \
+                     a smaller communication step or set time.dt",
+                    error.reached_time()
+                ),
+            },
+        }
+    }
+}
+
+#[cfg(feature = "fmu")]
+castfmu_fmi2::export_fmi2!(CastingModel);

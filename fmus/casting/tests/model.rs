@@ -1,0 +1,182 @@
+//! The Casting model through the `Fmi2Model` trait (the C ABI is tested on the packed
+//! FMU in the workspace's `tests/` crate).
+
+use castfmu_core::{CastingConfig, CastingSimulation};
+use castfmu_fmi2::model::{Fmi2Model, Log, LogLevel, SetPhase, StepOutcome, VariableError};
+use castfmu_fmi2::variables::{Causality, VariableKind};
+use casting::outputs::{Output, WINDOW_NX, WINDOW_NY};
+use casting::{fmu_params, start_config, CastingModel, PARAMETER_VR_BASE};
+
+#[derive(Default)]
+struct Collect(Vec<String>);
+impl Log for Collect {
+    fn log(&mut self, _level: LogLevel, category: &'static str, message: &str) {
+        self.0.push(format!("[{category}] {message}"));
+    }
+}
+
+fn vr_of(name: &str) -> u32 {
+    CastingModel::model_info()
+        .variables
+        .iter()
+        .find(|v| v.name == name)
+        .unwrap_or_else(|| panic!("no variable {name}"))
+        .value_reference
+}
+
+/// A small, fast configuration: a coarse plate for a few seconds.
+fn coarse(model: &mut CastingModel) {
+    let set_i = |m: &mut CastingModel, name: &str, v: i32| {
+        m.set_integer(vr_of(name), v, SetPhase::Instantiated)
+            .unwrap()
+    };
+    set_i(model, "mesh.nx", 6);
+    set_i(model, "mesh.ny", 40);
+}
+
+#[test]
+fn the_variable_table_is_valid_fmi() {
+    let info = CastingModel::model_info();
+    info.validate()
+        .expect("variable table breaks an FMI 2.0 rule");
+    let outputs = info
+        .variables
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .count();
+    // 13 scalars and the 11 × 21 window.
+    assert_eq!(outputs, 13 + WINDOW_NX * WINDOW_NY);
+    assert_eq!(
+        info.variables
+            .iter()
+            .filter(|v| v.causality == Causality::Parameter)
+            .count(),
+        fmu_params().len()
+    );
+}
+
+#[test]
+fn parameter_start_values_are_the_scene_defaults() {
+    let model = CastingModel::instantiate();
+    let defaults = start_config();
+    for (i, spec) in fmu_params().iter().enumerate() {
+        let vr = PARAMETER_VR_BASE + i as u32;
+        let var = CastingModel::model_info()
+            .variables
+            .iter()
+            .find(|v| v.value_reference == vr && v.causality == Causality::Parameter)
+            .unwrap();
+        assert_eq!(var.name, spec.key);
+        match &var.kind {
+            VariableKind::Real { start, .. } => {
+                assert_eq!(*start, (spec.get)(&defaults).as_real());
+                assert_eq!(Some(model.get_real(vr).unwrap()), *start);
+            }
+            VariableKind::Integer { start, .. } => {
+                assert_eq!(*start, (spec.get)(&defaults).as_integer());
+                assert_eq!(Some(model.get_integer(vr).unwrap()), *start);
+            }
+            VariableKind::Boolean { start } => {
+                assert_eq!(*start, (spec.get)(&defaults).as_boolean());
+            }
+            VariableKind::String { .. } => panic!("no string parameters expected"),
+        }
+    }
+}
+
+#[test]
+fn an_impossible_value_is_refused_with_name_value_range_and_unit() {
+    let mut model = CastingModel::instantiate();
+    let err = model
+        .set_real(vr_of("alloy.k_l"), -3.0, SetPhase::Instantiated)
+        .unwrap_err();
+    let VariableError::Invalid(msg) = err else {
+        panic!("{err:?}")
+    };
+    assert!(
+        msg.contains("alloy.k_l") && msg.contains("-3") && msg.contains("W/(m.K)"),
+        "{msg}"
+    );
+    // the refused value did not replace the start value
+    assert_eq!(
+        model.get_real(vr_of("alloy.k_l")).unwrap(),
+        CastingConfig::default().alloy.k_l
+    );
+
+    let err = model
+        .set_real(vr_of("initial.temperature"), -1.0, SetPhase::Instantiated)
+        .unwrap_err();
+    assert!(err.to_string().contains("initial.temperature"), "{err}");
+    // a Real setter on an Integer parameter, and an output, are refused
+    assert!(model
+        .set_real(vr_of("mesh.nx"), 4.0, SetPhase::Instantiated)
+        .is_err());
+    assert!(model
+        .set_real(vr_of("probe.T"), 4.0, SetPhase::Instantiated)
+        .is_err());
+    assert!(matches!(
+        model.get_real(999_999),
+        Err(VariableError::UnknownReference(999_999))
+    ));
+}
+
+#[test]
+fn fixed_parameters_cannot_change_in_step_mode() {
+    let mut model = CastingModel::instantiate();
+    coarse(&mut model);
+    model
+        .exit_initialization(0.0, &mut Collect::default())
+        .unwrap();
+    let err = model
+        .set_real(vr_of("alloy.k_l"), 90.0, SetPhase::StepMode)
+        .unwrap_err();
+    assert!(err.to_string().contains("alloy.k_l"), "{err}");
+}
+
+/// The FMU calls the same `advance` as the native run: identical bits.
+#[test]
+fn stepping_through_the_model_equals_the_native_simulation() {
+    let mut model = CastingModel::instantiate();
+    coarse(&mut model);
+    let mut log = Collect::default();
+    model.exit_initialization(0.0, &mut log).unwrap();
+
+    let mut config = start_config();
+    config.mesh.nx = Some(6);
+    config.mesh.ny = Some(40);
+    let mut native = CastingSimulation::new(&config).unwrap();
+
+    let mut t = 0.0;
+    for _ in 0..5 {
+        assert_eq!(model.do_step(t, 2.0, &mut log), StepOutcome::Completed);
+        native.advance(2.0).unwrap();
+        t += 2.0;
+        let probe = native.probe();
+        assert_eq!(
+            model.get_real(vr_of("probe.T")).unwrap().to_bits(),
+            probe.temperature.to_bits()
+        );
+        let window = native.window_temperature();
+        assert_eq!(
+            model.get_real(vr_of("window.T[11,21]")).unwrap().to_bits(),
+            window[WINDOW_NX * WINDOW_NY - 1].to_bits()
+        );
+    }
+    assert!(model.get_integer(vr_of("solver.substeps")).unwrap() >= 1);
+    // cooling has started at the chill: the probe is below the initial temperature
+    assert!(model.get_real(vr_of("probe.T")).unwrap() <= start_config().initial.temperature);
+}
+
+#[test]
+fn outputs_before_initialization_are_the_initial_state() {
+    let model = CastingModel::instantiate();
+    let t0 = start_config().initial.temperature;
+    assert_eq!(model.get_real(vr_of("probe.T")).unwrap(), t0);
+    assert_eq!(model.get_real(vr_of("window.T[6,11]")).unwrap(), t0);
+    // 958 K is above the A356 liquidus (≈ 885 K): all liquid
+    assert_eq!(model.get_real(vr_of("probe.liquid_fraction")).unwrap(), 1.0);
+    assert!(matches!(
+        Output::from_vr(vr_of("casting.fully_solid")),
+        Some(Output::FullySolid)
+    ));
+}
