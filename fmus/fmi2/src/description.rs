@@ -52,6 +52,14 @@ fn attr(out: &mut String, name: &str, value: &str) {
     let _ = write!(out, " {name}=\"{}\"", xml_escape(value));
 }
 
+/// Attributes one per line (for the two elements with many), so that a change of one
+/// is one line of a diff.
+fn attr_lines(out: &mut String, indent: &str, pairs: &[(&str, &str)]) {
+    for (name, value) in pairs {
+        let _ = write!(out, "\n{indent}{name}=\"{}\"", xml_escape(value));
+    }
+}
+
 /// The 1-based indices (ModelVariables order) of the outputs and of the initial
 /// unknowns, as FMI 2.0 section 2.2.8 defines them for co-simulation: every output,
 /// and as initial unknowns the outputs with initial approx or calculated plus every
@@ -140,35 +148,42 @@ fn write_variable(out: &mut String, index: usize, v: &ScalarVariable) {
 fn xml_with_guid(info: &ModelInfo, guid: &str) -> String {
     let mut out = String::new();
     out.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<fmiModelDescription");
-    attr(&mut out, "fmiVersion", "2.0");
-    attr(&mut out, "modelName", &info.model_name);
-    attr(&mut out, "guid", guid);
+    let mut root = vec![
+        ("fmiVersion", "2.0"),
+        ("modelName", info.model_name.as_str()),
+        ("guid", guid),
+    ];
     if !info.description.is_empty() {
-        attr(&mut out, "description", &info.description);
+        root.push(("description", &info.description));
     }
     if !info.version.is_empty() {
-        attr(&mut out, "version", &info.version);
+        root.push(("version", &info.version));
     }
-    attr(&mut out, "generationTool", GENERATION_TOOL);
-    attr(&mut out, "variableNamingConvention", "structured");
-    attr(&mut out, "numberOfEventIndicators", "0");
+    root.extend([
+        ("generationTool", GENERATION_TOOL),
+        ("variableNamingConvention", "structured"),
+        ("numberOfEventIndicators", "0"),
+    ]);
+    attr_lines(&mut out, "  ", &root);
     out.push_str(">\n  <CoSimulation");
-    for (name, value) in [
-        ("modelIdentifier", info.model_identifier.as_str()),
-        ("needsExecutionTool", "false"),
-        ("canHandleVariableCommunicationStepSize", "true"),
-        ("canInterpolateInputs", "false"),
-        ("maxOutputDerivativeOrder", "0"),
-        // (sic) the attribute is spelled this way in the FMI 2.0 schema
-        ("canRunAsynchronuously", "false"),
-        ("canBeInstantiatedOnlyOncePerProcess", "false"),
-        ("canNotUseMemoryManagementFunctions", "true"),
-        ("canGetAndSetFMUstate", "true"),
-        ("canSerializeFMUstate", "true"),
-        ("providesDirectionalDerivative", "false"),
-    ] {
-        attr(&mut out, name, value);
-    }
+    attr_lines(
+        &mut out,
+        "    ",
+        &[
+            ("modelIdentifier", info.model_identifier.as_str()),
+            ("needsExecutionTool", "false"),
+            ("canHandleVariableCommunicationStepSize", "true"),
+            ("canInterpolateInputs", "false"),
+            ("maxOutputDerivativeOrder", "0"),
+            // (sic) the attribute is spelled this way in the FMI 2.0 schema
+            ("canRunAsynchronuously", "false"),
+            ("canBeInstantiatedOnlyOncePerProcess", "false"),
+            ("canNotUseMemoryManagementFunctions", "true"),
+            ("canGetAndSetFMUstate", "true"),
+            ("canSerializeFMUstate", "true"),
+            ("providesDirectionalDerivative", "false"),
+        ],
+    );
     out.push_str("/>\n");
 
     if !info.units.is_empty() {
