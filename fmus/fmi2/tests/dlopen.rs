@@ -13,6 +13,10 @@ use std::path::PathBuf;
 use castfmu_fmi2::ffi;
 use fmi_sys::fmi2::Fmi2Binding;
 
+/// The tests of this file load the same library; the unload checks need them one at a
+/// time.
+static LIBRARY_LOCK: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
 fn library() -> PathBuf {
     // .../target/<profile>/deps/dlopen-<hash> → .../target/<profile>/examples/
     let exe = std::env::current_exe().unwrap();
@@ -43,6 +47,7 @@ fn rss_kib() -> u64 {
 
 #[test]
 fn every_common_and_co_simulation_function_is_exported() {
+    let _one_at_a_time = LIBRARY_LOCK.lock().unwrap_or_else(|e| e.into_inner());
     let lib = library();
     let b = unsafe { Fmi2Binding::new(&lib) }.unwrap();
     let missing: Vec<&str> = [
@@ -175,6 +180,7 @@ fn cycle(lib: &std::path::Path, guid: &std::ffi::CStr) -> f64 {
 
 #[test]
 fn load_instantiate_free_unload_cycles_without_growth() {
+    let _one_at_a_time = LIBRARY_LOCK.lock().unwrap_or_else(|e| e.into_inner());
     let lib = library();
     let guid = support::guid();
     let first = cycle(&lib, &guid);
