@@ -18,6 +18,6 @@ pub mod verification;
 
 pub use params::{casting_params, find_param, ParamKind, ParamSpec, ParamValue};
 pub use preset::Preset;
-pub use scene::{CastingConfig, ConfigError, Numerics, WallKind};
+pub use scene::{CastingConfig, ConfigError, Numerics, OutputConfig, WallKind};
 pub use solidification::Microsegregation;
 pub use thermal::{CastingSimulation, Fields, Probe, StepError, StepReport, Totals};

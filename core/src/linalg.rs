@@ -6,14 +6,25 @@
 //! Everything runs sequentially (`Par::Seq`): no thread pool inside the FMU, and
 //! bit-reproducible results whatever the caller.
 //!
+//! Two factorisations, chosen by [`JacobianSolver::new`]:
+//! * [`BandLu`]: a banded LU without pivoting, the unknowns ordered along the
+//!   shorter mesh axis so the half bandwidth is `min(nx, ny)`; cost n·b² per
+//!   factorisation, the fastest for the strips and plates we run (b ≤ 64);
+//! * [`FivePointLu`]: faer's sparse LU (COLAMD fill-reducing ordering, partial
+//!   pivoting) for wide meshes, where fill-reduction beats the band.
+//!
 //! The Jacobian `J = V/Δt + A D` (A the conductance matrix, D = diag(dT/dH) ≥ 0) is
 //! not symmetric but column diagonally dominant, so LU with partial pivoting is
 //! stable on it; a Cholesky factorisation would need D > 0, which fails on the
 //! eutectic and pure-metal plateaus (dT/dH = 0).
 
+//! Pivoting is not needed in [`BandLu`]: Gaussian elimination on a strictly
+//! column diagonally dominant matrix is stable without it and keeps the dominance
+//! (Wilkinson), and J is strictly so because V/Δt > 0.
+
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::mat::MatMut;
-use faer::sparse::linalg::lu::{factorize_symbolic_lu, NumericLu, SymbolicLu};
+use faer::sparse::linalg::lu::{factorize_symbolic_lu, LuSymbolicParams, NumericLu, SymbolicLu};
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMat};
 use faer::{Conj, Par};
 use thiserror::Error;
@@ -76,7 +87,7 @@ impl FivePointLu {
         }
         let nnz = row_idx.len();
         let symbolic = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, row_idx);
-        let lu_symbolic = factorize_symbolic_lu(symbolic.as_ref(), Default::default())
+        let lu_symbolic = factorize_symbolic_lu(symbolic.as_ref(), LuSymbolicParams::default())
             .map_err(|e| LinalgError::Factorization(format!("{e:?}")))?;
         let factor_mem = MemBuffer::try_new(
             lu_symbolic.factorize_numeric_lu_scratch::<f64>(Par::Seq, Default::default()),
@@ -138,6 +149,158 @@ impl FivePointLu {
     }
 }
 
+/// Largest half bandwidth for which the band LU is used.
+pub const MAX_BAND: usize = 64;
+
+/// Banded LU (no pivoting) of a five-point matrix, unknowns ordered along the
+/// shorter axis.
+#[derive(Debug, Clone)]
+pub struct BandLu {
+    n: usize,
+    bw: usize,
+    /// Cell index → band position.
+    perm: Vec<usize>,
+    /// Row-major band storage: row r holds columns r − bw ..= r + bw.
+    a: Vec<f64>,
+    work: Vec<f64>,
+}
+
+impl BandLu {
+    /// For an `nx × ny` mesh (cell `j*nx + i`).
+    pub fn new(nx: usize, ny: usize) -> Self {
+        let n = nx * ny;
+        let (bw, perm) = if nx <= ny {
+            (nx, (0..n).collect())
+        } else {
+            (ny, (0..n).map(|k| (k % nx) * ny + k / nx).collect())
+        };
+        Self {
+            n,
+            bw,
+            perm,
+            a: vec![0.0; n * (2 * bw + 1)],
+            work: vec![0.0; n],
+        }
+    }
+
+    /// Zeroes all entries.
+    pub fn clear(&mut self) {
+        self.a.iter_mut().for_each(|v| *v = 0.0);
+    }
+
+    /// Sets entry (row cell, column cell); they must be equal or mesh neighbours.
+    #[inline]
+    pub fn set(&mut self, row: usize, col: usize, v: f64) {
+        let (r, c) = (self.perm[row], self.perm[col]);
+        let w = 2 * self.bw + 1;
+        self.a[r * w + c + self.bw - r] = v;
+    }
+
+    /// Factorises in place and solves `J x = rhs` (rhs in cell order, overwritten).
+    pub fn factorize_and_solve(&mut self, rhs: &mut [f64]) -> Result<(), LinalgError> {
+        let (n, bw) = (self.n, self.bw);
+        let w = 2 * bw + 1;
+        let a = &mut self.a;
+        for k in 0..n {
+            let piv = a[k * w + bw];
+            if !(piv.is_finite() && piv.abs() > 0.0) {
+                return Err(LinalgError::Factorization(format!(
+                    "zero or non-finite pivot {piv} at row {k}"
+                )));
+            }
+            let end = (k + bw + 1).min(n);
+            let len = end - k - 1;
+            let (top, rest) = a.split_at_mut((k + 1) * w);
+            let urow = &top[k * w + bw + 1..k * w + bw + 1 + len];
+            for i in k + 1..end {
+                let base = (i - k - 1) * w;
+                let off = base + k + bw - i; // column k in row i
+                let l = rest[off] / piv;
+                rest[off] = l;
+                if l != 0.0 {
+                    let row = &mut rest[off + 1..off + 1 + len];
+                    for (x, u) in row.iter_mut().zip(urow) {
+                        *x -= l * u;
+                    }
+                }
+            }
+        }
+        let y = &mut self.work;
+        for (k, &p) in self.perm.iter().enumerate() {
+            y[p] = rhs[k];
+        }
+        for i in 0..n {
+            let lo = i.saturating_sub(bw);
+            let mut s = y[i];
+            for j in lo..i {
+                s -= a[i * w + j + bw - i] * y[j];
+            }
+            y[i] = s;
+        }
+        for i in (0..n).rev() {
+            let hi = (i + bw + 1).min(n);
+            let mut s = y[i];
+            for j in i + 1..hi {
+                s -= a[i * w + j + bw - i] * y[j];
+            }
+            y[i] = s / a[i * w + bw];
+        }
+        for (k, &p) in self.perm.iter().enumerate() {
+            rhs[k] = y[p];
+        }
+        Ok(())
+    }
+}
+
+/// The Jacobian factorisation of a mesh: band or sparse.
+#[derive(Debug)]
+pub enum JacobianSolver {
+    /// Banded LU (narrow meshes).
+    Band(BandLu),
+    /// faer sparse LU (wide meshes).
+    Sparse(Box<FivePointLu>),
+}
+
+impl JacobianSolver {
+    /// Band LU when `min(nx, ny) <= MAX_BAND`, else faer's sparse LU.
+    pub fn new(nx: usize, ny: usize) -> Result<Self, LinalgError> {
+        if nx.min(ny) <= MAX_BAND {
+            Ok(JacobianSolver::Band(BandLu::new(nx, ny)))
+        } else {
+            Ok(JacobianSolver::Sparse(Box::new(FivePointLu::new(nx, ny)?)))
+        }
+    }
+
+    /// Starts a new fill: the band factorisation works in place, so its fill-in
+    /// must be zeroed (the sparse values are all overwritten by `set`).
+    pub fn begin(&mut self) {
+        if let JacobianSolver::Band(b) = self {
+            b.clear();
+        }
+    }
+
+    /// Sets entry (row cell, column cell), a diagonal or a mesh neighbour.
+    #[inline]
+    pub fn set(&mut self, row: usize, col: usize, v: f64) {
+        match self {
+            JacobianSolver::Band(b) => b.set(row, col, v),
+            JacobianSolver::Sparse(s) => {
+                let (rows, range) = s.column(col);
+                let pos = range.start + rows.iter().position(|&r| r == row).unwrap_or(0);
+                s.values[pos] = v;
+            }
+        }
+    }
+
+    /// Factorises and solves in place.
+    pub fn factorize_and_solve(&mut self, rhs: &mut [f64]) -> Result<(), LinalgError> {
+        match self {
+            JacobianSolver::Band(b) => b.factorize_and_solve(rhs),
+            JacobianSolver::Sparse(s) => s.factorize_and_solve(rhs),
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -170,6 +333,47 @@ mod tests {
         for k in 0..nx * ny {
             // Direct solve of a well-conditioned 12×12 system: round-off only.
             assert!((b[k] - x_true[k]).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn band_and_sparse_agree() {
+        for (nx, ny) in [(3, 5), (6, 2), (1, 4), (4, 1)] {
+            let n = nx * ny;
+            let mut band = JacobianSolver::Band(BandLu::new(nx, ny));
+            let mut sparse =
+                JacobianSolver::Sparse(Box::new(FivePointLu::new(nx, ny).expect("lu")));
+            band.begin();
+            for k in 0..n {
+                let (i, j) = (k % nx, k / nx);
+                let mut nb = vec![];
+                if i > 0 {
+                    nb.push(k - 1)
+                }
+                if i + 1 < nx {
+                    nb.push(k + 1)
+                }
+                if j > 0 {
+                    nb.push(k - nx)
+                }
+                if j + 1 < ny {
+                    nb.push(k + nx)
+                }
+                for s in [&mut band, &mut sparse] {
+                    s.set(k, k, 5.0 + k as f64 * 0.01);
+                    for &r in &nb {
+                        s.set(r, k, -1.0 - 0.02 * r as f64);
+                    }
+                }
+            }
+            let b0: Vec<f64> = (0..n).map(|k| (k as f64 * 0.7).cos()).collect();
+            let (mut x1, mut x2) = (b0.clone(), b0.clone());
+            band.factorize_and_solve(&mut x1).expect("band");
+            sparse.factorize_and_solve(&mut x2).expect("sparse");
+            for k in 0..n {
+                // Two direct solves of a diagonally dominant system: round-off apart.
+                assert!((x1[k] - x2[k]).abs() < 1e-12, "{nx}x{ny} {k}");
+            }
         }
     }
 }

@@ -311,9 +311,9 @@ pub struct BoundaryConfig {
 }
 
 /// Plate defaults: see scenes/a356-plate-thermal.toml for the reasoning.
-pub const PLATE_CHILL_HTC: f64 = 1500.0;
+pub const PLATE_CHILL_HTC: f64 = 3000.0;
 /// Weak side cooling of the plate (W/(m² K)).
-pub const PLATE_SIDE_HTC: f64 = 40.0;
+pub const PLATE_SIDE_HTC: f64 = 50.0;
 
 impl Default for BoundaryConfig {
     fn default() -> Self {
@@ -438,6 +438,63 @@ pub struct CastingConfig {
     pub probe: ProbeConfig,
     /// `[window]`.
     pub window: WindowConfig,
+    /// `[output]`: what a native run writes and when (not an FMU parameter: an FMU's
+    /// outputs are sampled by its master).
+    pub output: OutputConfig,
+}
+
+/// `[output]` of a scene: the communication grid and the pictures of `castfmu run`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct OutputConfig {
+    /// Interval of the CSV rows, the communication step of the run (s); None ⇒
+    /// `time.end / 200`. An fmpy run with `output_interval` equal to it takes the
+    /// same internal sub-steps.
+    pub interval: Option<f64>,
+    /// Times (s) of the temperature and liquid-fraction PNG maps (the end of the run
+    /// always gets one).
+    pub pictures: Vec<f64>,
+    /// A VTK frame every this many intervals.
+    pub fields_every: u32,
+}
+
+impl Default for OutputConfig {
+    fn default() -> Self {
+        Self {
+            interval: None,
+            pictures: Vec::new(),
+            fields_every: 10,
+        }
+    }
+}
+
+impl OutputConfig {
+    /// Checks the output keys: positive finite interval and picture times, at least
+    /// one interval per frame.
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        let refuse = |key: &str, value: f64, range: &str, unit: &str| ConfigError::OutOfRange {
+            key: key.to_string(),
+            value: format_number(value),
+            range: range.to_string(),
+            unit: unit.to_string(),
+        };
+        if let Some(dt) = self.interval {
+            if !(dt.is_finite() && dt > 0.0) {
+                return Err(refuse("output.interval", dt, "(0, time.end]", "s"));
+            }
+        }
+        if let Some(&t) = self
+            .pictures
+            .iter()
+            .find(|t| !(t.is_finite() && **t >= 0.0))
+        {
+            return Err(refuse("output.pictures", t, "[0, time.end]", "s"));
+        }
+        if self.fields_every == 0 {
+            return Err(refuse("output.fields_every", 0.0, "[1, 2^32)", "intervals"));
+        }
+        Ok(())
+    }
 }
 
 /// The numerical choices after the preset has been applied.
@@ -488,6 +545,7 @@ impl CastingConfig {
         for spec in casting_params() {
             spec.check((spec.get)(self))?;
         }
+        self.output.validate()?;
         let inconsistent = |key: &str, value: f64, reason: String| ConfigError::Inconsistent {
             key: key.to_string(),
             value: format_number(value),

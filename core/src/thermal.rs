@@ -36,7 +36,7 @@
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-use crate::linalg::FivePointLu;
+use crate::linalg::JacobianSolver;
 use crate::mesh::Mesh;
 use crate::scene::{CastingConfig, ConfigError, Numerics, WallConfig, WallKind};
 use crate::solidification::{Alloy, EnthalpyTable};
@@ -167,7 +167,7 @@ pub struct Fields<'a> {
 /// Solver scratch: never serialised, rebuilt lazily (same pattern ⇒ same
 /// symbolic factorisation ⇒ bit-identical continuation). Cloning drops it.
 #[derive(Default)]
-struct Scratch(Option<Box<FivePointLu>>);
+struct Scratch(Option<Box<JacobianSolver>>);
 
 impl Clone for Scratch {
     fn clone(&self) -> Self {
@@ -464,15 +464,24 @@ impl CastingSimulation {
             .collect()
     }
 
+    /// Σ V H (J/m), Neumaier-compensated so that the energy balance of a few
+    /// small steps is not drowned in the round-off of a large total.
     fn total_enthalpy(&self) -> f64 {
         let m = &self.mesh;
-        let mut s = 0.0;
+        let (mut s, mut comp) = (0.0f64, 0.0f64);
         for j in 0..m.ny {
             for i in 0..m.nx {
-                s += m.volume(i, j) * self.enthalpy[m.index(i, j)];
+                let x = m.volume(i, j) * self.enthalpy[m.index(i, j)];
+                let t = s + x;
+                comp += if s.abs() >= x.abs() {
+                    (s - t) + x
+                } else {
+                    (x - t) + s
+                };
+                s = t;
             }
         }
-        s
+        s + comp
     }
 
     /// Casting-wide totals.
@@ -732,7 +741,7 @@ impl CastingSimulation {
         let n = self.mesh.len();
         let (nx, ny) = (self.mesh.nx, self.mesh.ny);
         if self.scratch.0.is_none() {
-            let lu = FivePointLu::new(nx, ny).map_err(|e| e.to_string())?;
+            let lu = JacobianSolver::new(nx, ny).map_err(|e| e.to_string())?;
             self.scratch.0 = Some(Box::new(lu));
         }
         let c = self.conductances();
@@ -754,31 +763,25 @@ impl CastingSimulation {
             let Some(lu) = self.scratch.0.as_deref_mut() else {
                 return Err("solver scratch missing".into());
             };
-            // J_ik = ∂R_i/∂H_k: column k scales by dT/dH_k.
-            for k in 0..n {
-                let (i, j) = (k % nx, k / nx);
-                let v = self.mesh.volume(i, j);
-                let (rows, range) = lu.column(k);
-                let rows: [usize; 5] = {
-                    let mut r = [usize::MAX; 5];
-                    r[..rows.len()].copy_from_slice(rows);
-                    r
-                };
-                for (slot, p) in range.enumerate() {
-                    let row = rows[slot];
-                    let g = if row == k {
-                        lu.values[p] = v / dt + c.sum[k] * dtdh[k];
-                        continue;
-                    } else if row + 1 == k {
-                        c.gx[j * (nx - 1) + i - 1]
-                    } else if row == k + 1 {
-                        c.gx[j * (nx - 1) + i]
-                    } else if row + nx == k {
-                        c.gy[(j - 1) * nx + i]
-                    } else {
-                        c.gy[j * nx + i]
-                    };
-                    lu.values[p] = -g * dtdh[k];
+            // J_ik = ∂R_i/∂H_k = V_i/Δt δ_ik + (S_i δ_ik − G_ik) dT/dH_k.
+            lu.begin();
+            for j in 0..ny {
+                for i in 0..nx {
+                    let k = self.mesh.index(i, j);
+                    let d = dtdh[k];
+                    lu.set(k, k, self.mesh.volume(i, j) / dt + c.sum[k] * d);
+                    if i > 0 {
+                        lu.set(k - 1, k, -c.gx[j * (nx - 1) + i - 1] * d);
+                    }
+                    if i + 1 < nx {
+                        lu.set(k + 1, k, -c.gx[j * (nx - 1) + i] * d);
+                    }
+                    if j > 0 {
+                        lu.set(k - nx, k, -c.gy[(j - 1) * nx + i] * d);
+                    }
+                    if j + 1 < ny {
+                        lu.set(k + nx, k, -c.gy[j * nx + i] * d);
+                    }
                 }
             }
             for k in 0..n {

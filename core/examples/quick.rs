@@ -1,0 +1,79 @@
+//! Developer check: Stefan at the presets and the plate at a preset.
+//! `cargo run --release -p castfmu-core --example quick -- [stefan|plate] [preset]`
+use castfmu_core::verification::*;
+use castfmu_core::Preset;
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let what = args.get(1).map(String::as_str).unwrap_or("stefan");
+    let preset = match args.get(2).map(String::as_str) {
+        Some("fast") => Preset::Fast,
+        Some("accurate") => Preset::Accurate,
+        _ => Preset::Balanced,
+    };
+    match what {
+        "stefan" => {
+            for p in Preset::ALL {
+                let r = run_stefan_preset(p).expect("stefan");
+                println!("{:9} nx={:4} dt={:.4} front={:.5} exact={:.5} err={:.3e} wall={:.3}s energy={:.1e}",
+                    p.name(), r.nx, r.dt, r.front, r.exact, r.error, r.wall_time, r.energy_balance_error);
+            }
+        }
+        "space" => {
+            for nx in [50, 100, 200, 400, 800] {
+                let r = run_stefan(Some(nx), Some(0.002)).expect("stefan");
+                println!("nx={nx} err={:.4e} wall={:.2}", r.error, r.wall_time);
+            }
+        }
+        "time" => {
+            for dt in [2.0, 1.0, 0.5, 0.25, 0.125] {
+                let r = run_stefan(Some(2000), Some(dt)).expect("stefan");
+                println!(
+                    "dt={dt} err={:.4e} signed={:.4e} wall={:.2}",
+                    r.error,
+                    (r.front - r.exact) / r.exact,
+                    r.wall_time
+                );
+            }
+        }
+        "big" => {
+            let mut cfg = plate_config().expect("cfg");
+            cfg.mesh.nx = Some(args[2].parse().expect("nx"));
+            cfg.mesh.ny = Some(args[3].parse().expect("ny"));
+            cfg.time.dt = Some(args[4].parse().expect("dt"));
+            let t = std::time::Instant::now();
+            let mut sim = castfmu_core::CastingSimulation::new(&cfg).expect("new");
+            println!("setup {:.2}s", t.elapsed().as_secs_f64());
+            for _ in 0..3 {
+                let r = sim.advance(cfg.time.dt.unwrap_or(1.0));
+                println!(
+                    "{:?} {:.2}s {:?}",
+                    r,
+                    t.elapsed().as_secs_f64(),
+                    sim.totals().energy_balance_error
+                );
+            }
+        }
+        "htc" => {
+            let chill: f64 = args[3].parse().expect("chill");
+            let side: f64 = args[4].parse().expect("side");
+            let mut cfg = plate_config().expect("cfg");
+            cfg.preset = preset;
+            cfg.boundary.bottom.htc = chill;
+            cfg.boundary.left.htc = side;
+            cfg.boundary.right.htc = side;
+            let r = run_plate_config(&cfg, 1.0).expect("plate");
+            println!(
+                "chill {chill} side {side}: rates {:?} t_solid {:.1} wall {:.2} it {}",
+                r.cooling_rate_range,
+                r.totals.solidification_end_time,
+                r.wall_time,
+                r.newton_iterations
+            );
+        }
+        _ => {
+            let r = run_plate(preset, 1.0).expect("plate");
+            println!("{:?}", r);
+        }
+    }
+}
