@@ -341,7 +341,7 @@ pub struct TimeConfig {
 impl Default for TimeConfig {
     fn default() -> Self {
         Self {
-            end: 2000.0,
+            end: 3000.0,
             dt: None,
             stop_when_solid: true,
         }

@@ -11,9 +11,17 @@
 
 use std::path::{Path, PathBuf};
 
-use anyhow::{bail, Context as _};
+use std::time::Instant;
 
+use anyhow::{anyhow, bail, Context as _};
+use castfmu_core::{CastingConfig, CastingSimulation, Preset};
+
+use crate::output::csv::TimeSeriesWriter;
+use crate::output::field::StructuredField;
+use crate::output::png::{write_curves, write_field_map, Curve, CurveStyle, FieldMapStyle};
+use crate::output::progress::Progress;
 use crate::output::summary::Summary;
+use crate::output::vtk::{FieldSeries, VtkEncoding};
 
 /// What `castfmu run` was asked to do.
 #[derive(Debug, Clone)]
@@ -47,12 +55,417 @@ pub fn run(opts: &RunOptions) -> anyhow::Result<Summary> {
 }
 
 /// Runs a scene whose TOML text has been read from `opts.scene`.
-fn run_scene(opts: &RunOptions, _scene_toml: &str) -> anyhow::Result<Summary> {
-    bail!(
-        "`castfmu run` is not wired to the solver yet: it reads `{}` but cannot simulate it \
-         (the thermal solver lands in castfmu-core; see issue 2)",
-        opts.scene.display()
-    )
+fn run_scene(opts: &RunOptions, scene_toml: &str) -> anyhow::Result<Summary> {
+    let scene = opts.scene.display().to_string();
+    let mut config = CastingConfig::from_toml_str(scene_toml)
+        .map_err(|e| anyhow!("scene file `{scene}`: {e}"))?;
+    if let Some(name) = &opts.preset {
+        config.preset = parse_preset(name)?;
+        config
+            .validate()
+            .map_err(|e| anyhow!("scene file `{scene}` with --preset {name}: {e}"))?;
+    }
+    let out_dir = opts.out_dir();
+    std::fs::create_dir_all(&out_dir)
+        .with_context(|| format!("cannot create output directory `{}`", out_dir.display()))?;
+
+    let wall = Instant::now();
+    let mut sim = CastingSimulation::new(&config).map_err(|e| anyhow!("scene `{scene}`: {e}"))?;
+    let mut writer = RunWriter::create(&out_dir, &config, &sim)?;
+    let progress = Progress::start("casting", config.time.end);
+    let plan = OutputPlan::new(&config);
+
+    let mut steps = 0u64;
+    let mut failure = None;
+    while let Some(h) = plan.next_step(sim.time(), sim.totals().fully_solid) {
+        match sim.advance(h) {
+            Ok(report) => steps += report.substeps as u64,
+            Err(e) => {
+                failure = Some(e);
+                break;
+            }
+        }
+        progress.set_time(sim.time());
+        writer.record(&sim, &plan)?;
+    }
+    progress.finish();
+    // Whatever happened, everything computed so far is written out.
+    let summary = writer.finish(&sim, opts, &config, steps, wall.elapsed().as_secs_f64())?;
+    if let Some(e) = failure {
+        summary.write_json(&out_dir.join("summary.json"))?;
+        bail!(
+            "the run of `{scene}` stopped at t = {} s: {} — the results up to that time are in \
+             `{}`; a smaller time.dt or a finer mesh may get through",
+            e.reached_time(),
+            e.message(),
+            out_dir.display()
+        );
+    }
+    Ok(summary)
+}
+
+fn parse_preset(name: &str) -> anyhow::Result<Preset> {
+    Preset::ALL
+        .into_iter()
+        .find(|p| p.name() == name)
+        .ok_or_else(|| anyhow!("unknown preset `{name}`: use fast, balanced or accurate"))
+}
+
+/// When to stop and when to write: the communication grid of the run.
+///
+/// The run advances by `interval` (the last step shortened to land on `time.end`),
+/// the same grid fmpy uses with `output_interval = interval`, so the FMU and the
+/// native run take identical sub-steps.
+struct OutputPlan {
+    end: f64,
+    interval: f64,
+    stop_when_solid: bool,
+    /// Times of the PNG field maps, ascending.
+    pictures: Vec<f64>,
+    /// Write a VTK frame every this many intervals.
+    fields_every: usize,
+}
+
+impl OutputPlan {
+    fn new(config: &CastingConfig) -> Self {
+        let end = config.time.end;
+        let out = &config.output;
+        let mut pictures: Vec<f64> = out.pictures.iter().copied().filter(|&t| t <= end).collect();
+        pictures.sort_by(f64::total_cmp);
+        Self {
+            end,
+            interval: out.interval.unwrap_or(end / 200.0).min(end),
+            stop_when_solid: config.time.stop_when_solid,
+            pictures,
+            fields_every: out.fields_every.max(1) as usize,
+        }
+    }
+
+    /// The next communication step from `t`, or `None` when the run is over.
+    fn next_step(&self, t: f64, fully_solid: bool) -> Option<f64> {
+        // Relative slack so that a step landing within rounding of the end ends the run.
+        let remaining = self.end - t;
+        if remaining <= 1e-9 * self.end.max(1.0) || (self.stop_when_solid && fully_solid) {
+            return None;
+        }
+        Some(self.interval.min(remaining))
+    }
+}
+
+/// Everything a run writes: probes.csv, the VTK series, PNG maps and curves.
+struct RunWriter {
+    out_dir: PathBuf,
+    csv: TimeSeriesWriter,
+    vtk: FieldSeries,
+    x_edges: Vec<f64>,
+    y_edges: Vec<f64>,
+    intervals: usize,
+    /// Time of the last VTK frame written (s).
+    last_frame_time: f64,
+    next_picture: usize,
+    files: Vec<PathBuf>,
+    /// Probe history for the curve plot.
+    time: Vec<f64>,
+    probe_temperature: Vec<f64>,
+    probe_liquid_fraction: Vec<f64>,
+}
+
+/// The time-series columns: the FMU's output names, so CSVs of a native run and of an
+/// fmpy run of Casting.fmu compare column by column.
+const SERIES: [&str; 9] = [
+    "probe.T",
+    "probe.liquid_fraction",
+    "probe.cooling_rate",
+    "probe.gradient",
+    "probe.solidification_time",
+    "probe.niyama",
+    "casting.solid_fraction",
+    "casting.enthalpy",
+    "casting.boundary_heat_in",
+];
+
+fn series_values(sim: &CastingSimulation) -> [f64; 9] {
+    let p = sim.probe();
+    let t = sim.totals();
+    [
+        p.temperature,
+        p.liquid_fraction,
+        p.cooling_rate,
+        p.gradient,
+        p.solidification_time,
+        p.niyama,
+        t.solid_fraction,
+        t.enthalpy,
+        t.boundary_heat_in,
+    ]
+}
+
+/// (cell array name, picture title, unit) of every field written.
+const FIELDS: [(&str, &str, &str); 6] = [
+    ("T", "Temperature T", "K"),
+    ("liquid_fraction", "Liquid fraction g_l", "1"),
+    ("cooling_rate", "Cooling rate -dT/dt", "K/s"),
+    ("gradient", "Thermal gradient G", "K/m"),
+    ("solidification_time", "Local solidification time", "s"),
+    ("niyama", "Niyama G/sqrt(-dT/dt)", "K^0.5 s^0.5/m"),
+];
+
+impl RunWriter {
+    fn create(
+        out_dir: &Path,
+        _config: &CastingConfig,
+        sim: &CastingSimulation,
+    ) -> anyhow::Result<Self> {
+        let mesh = sim.mesh();
+        let csv_path = out_dir.join("probes.csv");
+        let mut writer = Self {
+            out_dir: out_dir.to_path_buf(),
+            csv: TimeSeriesWriter::create(&csv_path, &SERIES)?,
+            vtk: FieldSeries::create(&out_dir.join("fields"), "casting", VtkEncoding::Base64)?,
+            x_edges: mesh.x_faces.clone(),
+            y_edges: mesh.y_faces.clone(),
+            intervals: 0,
+            last_frame_time: f64::NEG_INFINITY,
+            next_picture: 0,
+            files: Vec::new(),
+            time: Vec::new(),
+            probe_temperature: Vec::new(),
+            probe_liquid_fraction: Vec::new(),
+        };
+        writer.write_row(sim)?;
+        writer.write_frame(sim)?;
+        Ok(writer)
+    }
+
+    fn write_row(&mut self, sim: &CastingSimulation) -> anyhow::Result<()> {
+        let values = series_values(sim);
+        self.csv.write_row(sim.time(), &values)?;
+        self.time.push(sim.time());
+        self.probe_temperature.push(values[0]);
+        self.probe_liquid_fraction.push(values[1]);
+        Ok(())
+    }
+
+    /// Writes a VTK frame of the current fields.
+    fn write_frame(&mut self, sim: &CastingSimulation) -> anyhow::Result<()> {
+        let arrays = field_arrays(&self.x_edges, &self.y_edges, sim);
+        self.vtk.write_step(sim.time(), &arrays.field())?;
+        self.last_frame_time = sim.time();
+        Ok(())
+    }
+
+    /// After each communication step: a CSV row, VTK frames and pictures when due.
+    fn record(&mut self, sim: &CastingSimulation, plan: &OutputPlan) -> anyhow::Result<()> {
+        self.write_row(sim)?;
+        self.intervals += 1;
+        if self.intervals % plan.fields_every == 0 {
+            self.write_frame(sim)?;
+        }
+        while self
+            .next_picture_time(plan)
+            .is_some_and(|t| sim.time() >= t - 1e-9 * plan.end.max(1.0))
+        {
+            self.write_maps(sim, &format!("t{:06.1}", sim.time()))?;
+            self.next_picture += 1;
+        }
+        Ok(())
+    }
+
+    fn next_picture_time(&self, plan: &OutputPlan) -> Option<f64> {
+        plan.pictures.get(self.next_picture).copied()
+    }
+
+    /// Temperature and liquid-fraction maps at the current time.
+    fn write_maps(&mut self, sim: &CastingSimulation, tag: &str) -> anyhow::Result<()> {
+        let arrays = field_arrays(&self.x_edges, &self.y_edges, sim);
+        let field = arrays.field();
+        let mut written = Vec::new();
+        for (name, title, unit) in &FIELDS[..2] {
+            let path = self.out_dir.join(format!("{name}_{tag}.png"));
+            let range = (*name == "liquid_fraction").then_some((0.0, 1.0));
+            let style = FieldMapStyle {
+                title,
+                unit,
+                time: Some(sim.time()),
+                range,
+                ..Default::default()
+            };
+            write_field_map(&path, &field, name, &style)?;
+            written.push(path);
+        }
+        self.files.extend(written);
+        Ok(())
+    }
+
+    /// The last frame, the end-of-run maps, the probe curves and the summary.
+    fn finish(
+        mut self,
+        sim: &CastingSimulation,
+        opts: &RunOptions,
+        config: &CastingConfig,
+        steps: u64,
+        wall_time: f64,
+    ) -> anyhow::Result<Summary> {
+        if self.last_frame_time < sim.time() {
+            self.write_frame(sim)?;
+        }
+        self.write_maps(sim, "final")?;
+        // Foundry maps at the end: where and how fast each cell solidified.
+        let arrays = field_arrays(&self.x_edges, &self.y_edges, sim);
+        let field = arrays.field();
+        let mut maps = Vec::new();
+        for (name, title, unit) in &FIELDS[2..] {
+            let path = self.out_dir.join(format!("{name}_final.png"));
+            let style = FieldMapStyle {
+                title,
+                unit,
+                time: Some(sim.time()),
+                ..Default::default()
+            };
+            // A field with no finite value yet (Niyama before any cell solidified) has
+            // nothing to draw; that is not an error of the run.
+            if write_field_map(&path, &field, name, &style).is_ok() {
+                maps.push(path);
+            }
+        }
+        self.files.extend(maps);
+        let curves_path = self.out_dir.join("probe_temperature.png");
+        write_curves(
+            &curves_path,
+            &self.time,
+            &[Curve {
+                label: "probe.T (K)",
+                y: &self.probe_temperature,
+            }],
+            &CurveStyle {
+                title: "Temperature at the probe",
+                y_label: "T (K)",
+                ..Default::default()
+            },
+        )?;
+        let fraction_path = self.out_dir.join("probe_liquid_fraction.png");
+        write_curves(
+            &fraction_path,
+            &self.time,
+            &[Curve {
+                label: "probe.liquid_fraction",
+                y: &self.probe_liquid_fraction,
+            }],
+            &CurveStyle {
+                title: "Liquid fraction at the probe",
+                y_label: "g_l (1)",
+                ..Default::default()
+            },
+        )?;
+        self.files.push(curves_path);
+        self.files.push(fraction_path);
+        self.files.push(self.csv.finish()?);
+        self.files.push(self.vtk.pvd_path());
+
+        let totals = sim.totals();
+        let mut summary = Summary {
+            scene: opts.scene.clone(),
+            preset: config.preset.name().to_string(),
+            end_time: sim.time(),
+            steps,
+            wall_time,
+            metrics: Vec::new(),
+            files: Vec::new(),
+        };
+        let n = config.numerics();
+        summary.metric(
+            "cells",
+            (n.nx * n.ny) as f64,
+            "1",
+            &format!("{} × {} finite volumes", n.nx, n.ny),
+        );
+        summary.metric("dt", n.dt, "s", "internal time step (upper bound)");
+        summary.metric(
+            "solid_fraction",
+            totals.solid_fraction,
+            "1",
+            "solid volume fraction of the casting",
+        );
+        summary.metric(
+            "solidification_end",
+            totals.solidification_end_time,
+            "s",
+            "time the last liquid disappeared (-1: not yet)",
+        );
+        summary.metric(
+            "min_niyama",
+            totals.min_niyama,
+            "K^0.5 s^0.5/m",
+            "lowest Niyama value (-1: none evaluated)",
+        );
+        summary.metric(
+            "energy_balance_error",
+            totals.energy_balance_error,
+            "1",
+            "(enthalpy change - boundary heat in) / heat in",
+        );
+        summary.metric(
+            "min_temperature",
+            totals.min_temperature,
+            "K",
+            "coldest cell at the end",
+        );
+        summary.metric(
+            "max_temperature",
+            totals.max_temperature,
+            "K",
+            "hottest cell at the end",
+        );
+        summary.files = self
+            .files
+            .iter()
+            .map(|p| {
+                p.strip_prefix(&self.out_dir)
+                    .map(Path::to_path_buf)
+                    .unwrap_or_else(|_| p.clone())
+            })
+            .collect();
+        summary.write_json(&self.out_dir.join("summary.json"))?;
+        Ok(summary)
+    }
+}
+
+/// The fields of `sim` on the mesh with edges `x_edges` × `y_edges`.
+fn field_arrays<'s>(
+    x_edges: &'s [f64],
+    y_edges: &'s [f64],
+    sim: &'s CastingSimulation,
+) -> FieldArrays<'s> {
+    let f = sim.fields();
+    FieldArrays {
+        x_edges,
+        y_edges,
+        arrays: [
+            (FIELDS[0].0, f.temperature),
+            (FIELDS[1].0, f.liquid_fraction),
+            (FIELDS[2].0, f.cooling_rate),
+            (FIELDS[3].0, f.gradient),
+            (FIELDS[4].0, f.solidification_time),
+            (FIELDS[5].0, f.niyama),
+        ],
+    }
+}
+
+/// The borrowed arrays of one frame and the [`StructuredField`] view over them.
+struct FieldArrays<'s> {
+    x_edges: &'s [f64],
+    y_edges: &'s [f64],
+    arrays: [(&'static str, &'s [f64]); 6],
+}
+
+impl FieldArrays<'_> {
+    fn field(&self) -> StructuredField<'_> {
+        StructuredField {
+            x_edges: self.x_edges,
+            y_edges: self.y_edges,
+            cell_arrays: &self.arrays,
+        }
+    }
 }
 
 #[cfg(test)]
