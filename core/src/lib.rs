@@ -7,6 +7,10 @@
 //! `window_temperature`, `totals`, `fields`), [`verification`] (Stefan/Neumann and
 //! plate benchmarks the CLI times).
 
+// Index loops over several parallel cell arrays read like the formulas they
+// implement (R_i, J_ik); iterator zips of 4–6 slices would not.
+#![allow(clippy::needless_range_loop)]
+
 pub mod linalg;
 pub mod mesh;
 pub mod params;
