@@ -36,6 +36,15 @@ fn main() {
                 );
             }
         }
+        "lambda" => {
+            let cfg = stefan_config().expect("cfg");
+            let p = NeumannProblem::from_config(&cfg);
+            println!(
+                "lambda {:.6} s(end) {:.6} m",
+                neumann_lambda(&p).expect("l"),
+                stefan_front(&p, cfg.time.end).expect("s")
+            );
+        }
         "big" => {
             let mut cfg = plate_config().expect("cfg");
             cfg.mesh.nx = Some(args[2].parse().expect("nx"));

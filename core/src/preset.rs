@@ -15,7 +15,7 @@
 //! |----------|--------------------|-----|---------------|---------------------------|
 //! | fast     | 60                 | 25  | 1e-3          | 5 × 60 cells, Δt ≈ 11.8 s |
 //! | balanced | 150                | 12  | 1e-4          | 13 × 150, Δt ≈ 0.91 s     |
-//! | accurate | 400                | 4   | 1e-5          | 35 × 400, Δt ≈ 0.043 s    |
+//! | accurate | 300                | 8   | 1e-5          | 26 × 300, Δt ≈ 0.15 s     |
 //!
 //! Explicit `mesh.nx`, `mesh.ny`, `mesh.grading_*`, `time.dt`, `solver.tolerance`
 //! always win over the preset.
@@ -64,8 +64,8 @@ impl Preset {
                 tolerance: 1e-4,
             },
             Preset::Accurate => PresetRule {
-                cells_long: 400,
-                fourier: 4.0,
+                cells_long: 300,
+                fourier: 8.0,
                 tolerance: 1e-5,
             },
         }

@@ -271,6 +271,8 @@ pub struct CastingSimulation {
     t_solid: Vec<f64>,
     solidification_time: Vec<f64>,
     niyama: Vec<f64>,
+    /// ∂H/∂t of the last accepted sub-step (J/(m³ s)), the Newton predictor.
+    enthalpy_rate: Vec<f64>,
     initial_enthalpy: f64,
     boundary_heat_in: f64,
     solidification_end_time: f64,
@@ -339,6 +341,7 @@ impl CastingSimulation {
             ],
             solidification_time: vec![-1.0; n],
             niyama: vec![-1.0; n],
+            enthalpy_rate: vec![0.0; n],
             initial_enthalpy: 0.0,
             boundary_heat_in: 0.0,
             solidification_end_time: -1.0,
@@ -747,7 +750,14 @@ impl CastingSimulation {
         let c = self.conductances();
         let tol = self.numerics.tolerance;
         let max_it = self.numerics.max_iterations;
-        let mut h = self.enthalpy.clone();
+        // Predictor: the last sub-step's rate ∂H/∂t extrapolated (a starting guess
+        // only; the converged solution does not depend on it beyond the tolerance).
+        let mut h: Vec<f64> = self
+            .enthalpy
+            .iter()
+            .zip(&self.enthalpy_rate)
+            .map(|(h, r)| h + dt * r)
+            .collect();
         let mut t = vec![0.0; n];
         let mut dtdh = vec![0.0; n];
         let mut flow = vec![0.0; n];
@@ -861,6 +871,7 @@ impl CastingSimulation {
         );
         let old_h = std::mem::replace(&mut self.enthalpy, new_h);
         for k in 0..old_h.len() {
+            self.enthalpy_rate[k] = (self.enthalpy[k] - old_h[k]) / dt;
             let s = self.table.state(self.enthalpy[k]);
             self.cooling_rate[k] = -(s.temperature - self.temperature[k]) / dt;
             self.temperature[k] = s.temperature;

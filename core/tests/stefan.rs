@@ -33,7 +33,7 @@ fn erf_reference_values() {
 #[test]
 fn stefan_accurate_within_one_percent() {
     let r = run_stefan_preset(Preset::Accurate).expect("run");
-    // Must-show criterion: front within 1 % at the accurate preset (measured 0.33 %).
+    // Must-show criterion: front within 1 % at the accurate preset (measured 0.50 %).
     assert!(r.error < 0.01, "{r:?}");
     // Conservative FV: energy balance to round-off (1e-9 leaves 6 orders of margin).
     assert!(r.energy_balance_error.abs() < 1e-9, "{r:?}");
