@@ -29,6 +29,21 @@
 //! fluxes: the balance is exact, and the correction is the Newton residual
 //! (≤ tolerance).
 //!
+//! # Outputs per cell
+//! * cooling rate `Ṫ = −(T^{n+1} − T^n)/Δt` of the last sub-step (K/s);
+//! * thermal gradient `G = |∇T|` from flux-continuous face temperatures (K/m);
+//! * local solidification time `t_f`: from the moment H drops below the liquidus
+//!   enthalpy to the moment it reaches the fully-solid enthalpy (end of the
+//!   eutectic plateau), both crossing times interpolated linearly in H inside the
+//!   sub-step (s; −1 until the cell is solid);
+//! * Niyama criterion `Ny = G/√Ṫ`, evaluated once, in the sub-step in which the
+//!   cell passes the threshold temperature `T_sol + 0.1 (T_liq − T_sol)` (the
+//!   usual choice: near the end of solidification, where feeding stops; T_sol is
+//!   the end-of-solidification temperature). Units K^0.5 s^0.5 m^-1; the foundry's
+//!   (°C·s)^0.5/mm is 1e-3 of it ([`NIYAMA_SI_PER_FOUNDRY_UNIT`]), so the classic
+//!   critical value ≈ 1 (°C·s)^0.5/mm is 1000 in SI. −1 until evaluated. For a pure
+//!   metal the threshold is the end of the plateau.
+//!
 //! Boundary faces: insulated (G_b = 0); fixed temperature, `G_b = A_f / (Δ/2κ_P)`;
 //! heat-transfer coefficient h to an ambient, `G_b = A_f / (1/h + Δ/2κ_P)`
 //! (half-cell resistance in series with the film).
@@ -40,6 +55,9 @@ use crate::linalg::JacobianSolver;
 use crate::mesh::Mesh;
 use crate::scene::{CastingConfig, ConfigError, Numerics, WallConfig, WallKind};
 use crate::solidification::{Alloy, EnthalpyTable};
+
+/// One foundry Niyama unit (°C·s)^0.5/mm in SI K^0.5 s^0.5 m^-1.
+pub const NIYAMA_SI_PER_FOUNDRY_UNIT: f64 = 1000.0;
 
 /// Halvings of a sub-step after a Newton failure before giving up (Δt / 1024).
 const MAX_HALVINGS: u32 = 10;

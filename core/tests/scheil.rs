@@ -59,6 +59,7 @@ fn scheil_eutectic_fraction_al7si() {
     // The table holds the closed form at its plateau node (round-off).
     assert!((table.eutectic_fraction() - exact).abs() < 1e-12);
     let g = simulated_eutectic_fraction(&mut cfg);
+    println!("Scheil g_E: simulated {g:.5}, closed form {exact:.5}");
     // Must-show: within 2 %. The first step on the plateau has already frozen part
     // of the eutectic (≈ cooling power × Δt / (ρs L) ≈ 0.1 %), so g ≤ g_E.
     assert!(
@@ -75,6 +76,7 @@ fn lever_rule_eutectic_fraction_al7si() {
     let table = EnthalpyTable::new(&cfg.alloy.to_alloy());
     assert!((table.eutectic_fraction() - exact).abs() < 1e-12);
     let g = simulated_eutectic_fraction(&mut cfg);
+    println!("lever g_E: simulated {g:.5}, closed form {exact:.5}");
     assert!(
         (g - exact).abs() / exact < 0.02,
         "simulated {g}, exact {exact}"
