@@ -43,12 +43,14 @@ pub enum ConfigError {
         reason: String,
     },
     /// A scene file that does not parse or has an unknown key or a wrong type.
-    #[error("scene line {line}, column {column}: {message}")]
+    #[error("scene line {line}, column {column}{}: {message}", if key.is_empty() { String::new() } else { format!(", key {key}") })]
     Parse {
         /// 1-based line.
         line: usize,
         /// 1-based column.
         column: usize,
+        /// Dotted key at that place (e.g. `boundary.bottom.htc`), empty if unknown.
+        key: String,
         /// The parser's message (names the key).
         message: String,
     },
@@ -520,13 +522,12 @@ impl CastingConfig {
     /// Parses a TOML scene; errors carry the line, the column and the key.
     pub fn from_toml_str(text: &str) -> Result<Self, ConfigError> {
         let cfg: CastingConfig = toml::from_str(text).map_err(|e| {
-            let (line, column) = e
-                .span()
-                .map(|s| line_column(text, s.start))
-                .unwrap_or((0, 0));
+            let offset = e.span().map(|s| s.start);
+            let (line, column) = offset.map(|o| line_column(text, o)).unwrap_or((0, 0));
             ConfigError::Parse {
                 line,
                 column,
+                key: offset.map(|o| key_at(text, o)).unwrap_or_default(),
                 message: e.message().trim().to_string(),
             }
         })?;
@@ -635,6 +636,37 @@ impl CastingConfig {
                 .unwrap_or(self.preset.rule().tolerance),
             max_iterations: self.solver.max_iterations as usize,
         }
+    }
+}
+
+/// Dotted key of the `key = value` line at a byte offset, prefixed by the last
+/// `[table]` header above it (best effort, for error messages).
+fn key_at(text: &str, offset: usize) -> String {
+    let offset = offset.min(text.len());
+    let start = text[..offset].rfind('\n').map_or(0, |p| p + 1);
+    let line = text[start..].lines().next().unwrap_or("");
+    let table = text[..start]
+        .lines()
+        .rev()
+        .map(str::trim)
+        .find(|l| l.starts_with('['))
+        .map(|l| l.trim_matches(|c| c == '[' || c == ']').trim().to_string());
+    let line = line.trim();
+    if line.starts_with('[') {
+        return line
+            .trim_matches(|c| c == '[' || c == ']')
+            .trim()
+            .to_string();
+    }
+    match line.split_once('=') {
+        Some((k, _)) => {
+            let k = k.trim().trim_matches('"');
+            match table {
+                Some(t) if !t.is_empty() => format!("{t}.{k}"),
+                _ => k.to_string(),
+            }
+        }
+        None => String::new(),
     }
 }
 

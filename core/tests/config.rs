@@ -106,6 +106,15 @@ fn toml_errors_carry_line_and_key() {
         .expect_err("bad kind")
         .to_string();
     assert!(msg.contains("line 2") && msg.contains("radiative"), "{msg}");
+    assert!(msg.contains("key boundary.bottom.kind"), "{msg}");
+    let text = "[domain]\nwidth = \"wide\"\n";
+    let msg = CastingConfig::from_toml_str(text)
+        .expect_err("type")
+        .to_string();
+    assert!(
+        msg.starts_with("scene line 2, column 9, key domain.width: "),
+        "{msg}"
+    );
     // A parsed but out-of-range value is reported by validation with its key.
     let msg = CastingConfig::from_toml_str("[alloy]\nk_s = -1\n")
         .expect_err("range")

@@ -116,3 +116,12 @@ fn meshes_from_4x40_to_200x2000() {
     c.time.dt = Some(0.01);
     check(&c, 0.01, 1);
 }
+
+#[test]
+fn graded_mesh_conserves_energy() {
+    // Cells refined towards the chill (last/first = 5) and towards the centre plane.
+    let mut c = plate();
+    c.mesh.grading_y = Some(5.0);
+    c.mesh.grading_x = Some(0.5);
+    check(&c, 20.0, 40);
+}
