@@ -5,10 +5,15 @@
 use std::fmt;
 
 use anyhow::bail;
+use castfmu_core::verification::{
+    observed_order, run_plate, run_stefan, run_stefan_preset, stefan_config, StefanResult,
+};
+use castfmu_core::Preset;
 
 /// One row of a benchmark table.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BenchRow {
+    /// Preset name, or the study the row belongs to (`space`, `time`).
     pub preset: String,
     /// Mesh as `nx×ny`.
     pub mesh: String,
@@ -16,8 +21,10 @@ pub struct BenchRow {
     pub dt: f64,
     /// Error measure of the case (relative, unless the case says otherwise).
     pub error: f64,
-    /// Wall time (s).
+    /// Median wall time over the repeats (s).
     pub wall_time: f64,
+    /// Observed order of convergence against the previous row of the same study.
+    pub order: Option<f64>,
 }
 
 /// A benchmark's result.
@@ -27,6 +34,8 @@ pub struct BenchTable {
     /// What `error` measures, e.g. "front position, relative to Neumann's solution".
     pub error_meaning: String,
     pub rows: Vec<BenchRow>,
+    /// Further lines printed under the table (ratios, ranges, notes).
+    pub notes: Vec<String>,
 }
 
 impl fmt::Display for BenchTable {
@@ -34,32 +43,162 @@ impl fmt::Display for BenchTable {
         writeln!(f, "benchmark {}: error = {}", self.name, self.error_meaning)?;
         writeln!(
             f,
-            "{:<10} {:>10} {:>12} {:>12} {:>10}",
-            "preset", "mesh", "dt (s)", "error", "wall (s)"
+            "{:<10} {:>10} {:>12} {:>12} {:>10} {:>7}",
+            "preset", "mesh", "dt (s)", "error", "wall (s)", "order"
         )?;
         for r in &self.rows {
+            let order = r.order.map_or(String::new(), |o| format!("{o:.2}"));
             writeln!(
                 f,
-                "{:<10} {:>10} {:>12.4e} {:>12.4e} {:>10.3}",
-                r.preset, r.mesh, r.dt, r.error, r.wall_time
+                "{:<10} {:>10} {:>12.4e} {:>12.4e} {:>10.3} {:>7}",
+                r.preset, r.mesh, r.dt, r.error, r.wall_time, order
             )?;
+        }
+        for n in &self.notes {
+            writeln!(f, "{n}")?;
         }
         Ok(())
     }
 }
 
 /// Benchmarks `castfmu bench` knows.
-pub const BENCHMARKS: &[&str] = &["stefan"];
+pub const BENCHMARKS: &[&str] = &["stefan", "plate"];
 
 /// Runs benchmark `name` at every preset.
 pub fn bench(name: &str) -> anyhow::Result<BenchTable> {
-    if !BENCHMARKS.contains(&name) {
-        bail!(
+    match name {
+        "stefan" => stefan(),
+        "plate" => plate(),
+        _ => bail!(
             "unknown benchmark `{name}`; known: {}",
             BENCHMARKS.join(", ")
-        );
+        ),
     }
-    bail!("`castfmu bench {name}` is not wired to the solver yet (see issue 2)")
+}
+
+/// Median of the wall times of `repeats` runs of `run` (these machines are noisy);
+/// the other results are those of the last run (the solver is deterministic).
+fn median_run<T>(
+    repeats: usize,
+    mut run: impl FnMut() -> anyhow::Result<T>,
+    wall: impl Fn(&T) -> f64,
+) -> anyhow::Result<(T, f64)> {
+    let mut times = Vec::with_capacity(repeats);
+    let mut last = None;
+    for _ in 0..repeats.max(1) {
+        let r = run()?;
+        times.push(wall(&r));
+        last = Some(r);
+    }
+    times.sort_by(f64::total_cmp);
+    let median = times[times.len() / 2];
+    // repeats.max(1) ≥ 1 iterations ran, so `last` is set.
+    Ok((last.expect("at least one run"), median))
+}
+
+/// Stefan/Neumann: every preset, then a space study (fine fixed Δt) and a time study
+/// (fine fixed mesh), each row with the observed order against the previous one.
+fn stefan() -> anyhow::Result<BenchTable> {
+    let mut rows = Vec::new();
+    let row = |label: &str, r: &StefanResult, wall: f64, order: Option<f64>| BenchRow {
+        preset: label.to_string(),
+        mesh: format!("{}×1", r.nx),
+        dt: r.dt,
+        error: r.error,
+        wall_time: wall,
+        order,
+    };
+    for preset in Preset::ALL {
+        let (r, wall) = median_run(3, || Ok(run_stefan_preset(preset)?), |r| r.wall_time)?;
+        rows.push(row(preset.name(), &r, wall, None));
+    }
+    let config = stefan_config()?;
+    let length = config.domain.width.max(config.domain.height);
+    // Space: Δt small enough that the time error is far below the space error.
+    let mut previous: Option<StefanResult> = None;
+    for nx in [25, 50, 100, 200] {
+        let (r, wall) = median_run(1, || Ok(run_stefan(Some(nx), Some(0.01))?), |r| r.wall_time)?;
+        let order = previous
+            .map(|p| observed_order(p.error, r.error, length / p.nx as f64, length / r.nx as f64));
+        rows.push(row("space", &r, wall, order));
+        previous = Some(r);
+    }
+    // Time: a fine mesh; the order is measured on the time error alone, the front's
+    // distance to a run on the same mesh with a 20× smaller step than the finest
+    // (the analytic error there is floored by the space error of the mesh).
+    let fine_nx = 400;
+    let reference = run_stefan(Some(fine_nx), Some(0.025))?.front;
+    let mut previous: Option<(f64, f64)> = None;
+    for dt in [4.0, 2.0, 1.0, 0.5] {
+        let (r, wall) = median_run(
+            1,
+            || Ok(run_stefan(Some(fine_nx), Some(dt))?),
+            |r| r.wall_time,
+        )?;
+        let time_error = (r.front - reference).abs();
+        let order = previous.map(|(e, h)| observed_order(e, time_error, h, r.dt));
+        rows.push(row("time", &r, wall, order));
+        previous = Some((time_error, r.dt));
+    }
+    Ok(BenchTable {
+        name: "stefan".into(),
+        error_meaning: "front position at time.end, relative to Neumann's two-phase solution"
+            .into(),
+        rows,
+        notes: vec![
+            "order: observed convergence order against the previous row of the same study; \
+             space: Δt = 0.01 s fixed, order of the error against Neumann's solution; \
+             time: 400 cells fixed, order of the distance to the same mesh at Δt = 0.025 s"
+                .into(),
+        ],
+    })
+}
+
+/// The conduction-only A356 plate to complete solidification at every preset; the
+/// error is the time of complete solidification relative to the accurate preset.
+fn plate() -> anyhow::Result<BenchTable> {
+    let h = 2.0;
+    let mut results = Vec::new();
+    for preset in Preset::ALL {
+        let repeats = if preset == Preset::Accurate { 1 } else { 3 };
+        let (r, wall) = median_run(repeats, || Ok(run_plate(preset, h)?), |r| r.wall_time)?;
+        results.push((preset, r, wall));
+    }
+    let reference = results
+        .iter()
+        .find(|(p, ..)| *p == Preset::Accurate)
+        .map(|(_, r, _)| r.totals.solidification_end_time)
+        .unwrap_or(f64::NAN);
+    let mut notes = Vec::new();
+    let rows = results
+        .iter()
+        .map(|(preset, r, wall)| {
+            notes.push(format!(
+                "{:<9} complete solidification at {:.1} s, energy balance error {:.1e}, \
+                 centre-line mushy-zone cooling rates {:.3}–{:.2} K/s, {} Newton iterations",
+                preset.name(),
+                r.totals.solidification_end_time,
+                r.totals.energy_balance_error,
+                r.cooling_rate_range.0,
+                r.cooling_rate_range.1,
+                r.newton_iterations
+            ));
+            BenchRow {
+                preset: preset.name().to_string(),
+                mesh: format!("{}×{}", r.cells.0, r.cells.1),
+                dt: r.dt,
+                error: (r.totals.solidification_end_time - reference).abs() / reference,
+                wall_time: *wall,
+                order: None,
+            }
+        })
+        .collect();
+    Ok(BenchTable {
+        name: "plate".into(),
+        error_meaning: "time of complete solidification, relative to the accurate preset".into(),
+        rows,
+        notes,
+    })
 }
 
 #[cfg(test)]
@@ -83,11 +222,17 @@ mod tests {
                 dt: 0.5,
                 error: 0.012,
                 wall_time: 0.02,
+                order: Some(1.98),
             }],
+            notes: vec!["a note".into()],
         };
         let s = t.to_string();
         assert!(
-            s.contains("fast") && s.contains("60×1") && s.contains("1.2000e-2"),
+            s.contains("fast")
+                && s.contains("60×1")
+                && s.contains("1.2000e-2")
+                && s.contains("1.98")
+                && s.contains("a note"),
             "{s}"
         );
     }

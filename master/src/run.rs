@@ -258,7 +258,7 @@ impl RunWriter {
     fn record(&mut self, sim: &CastingSimulation, plan: &OutputPlan) -> anyhow::Result<()> {
         self.write_row(sim)?;
         self.intervals += 1;
-        if self.intervals % plan.fields_every == 0 {
+        if self.intervals.is_multiple_of(plan.fields_every) {
             self.write_frame(sim)?;
         }
         while self

@@ -79,7 +79,7 @@ impl Output {
         if let Some(k) = vr.checked_sub(WINDOW_T_VR_BASE) {
             let k = k as usize;
             return (k < WINDOW_NX * WINDOW_NY)
-                .then(|| Output::WindowTemperature(k % WINDOW_NX, k / WINDOW_NX));
+                .then_some(Output::WindowTemperature(k % WINDOW_NX, k / WINDOW_NX));
         }
         SCALARS.iter().find(|s| s.1 == vr).map(|s| s.0)
     }
