@@ -36,6 +36,28 @@ fn main() {
                 );
             }
         }
+        "orders" => {
+            let mut prev: Option<(f64, f64)> = None;
+            for nx in [25, 50, 100, 200, 400] {
+                let r = run_stefan(Some(nx), Some(0.01)).expect("stefan");
+                let h = 0.25 / nx as f64;
+                let o = prev.map(|(e, hp)| observed_order(e, r.error, hp, h));
+                println!(
+                    "space nx={nx} dt=0.01 err={:.4e} wall={:.2}s order={:?}",
+                    r.error, r.wall_time, o
+                );
+                prev = Some((r.error, h));
+            }
+            let reference = run_stefan(Some(400), Some(0.025)).expect("ref").front;
+            let mut prev: Option<(f64, f64)> = None;
+            for dt in [4.0, 2.0, 1.0, 0.5, 0.25] {
+                let r = run_stefan(Some(400), Some(dt)).expect("stefan");
+                let e = (r.front - reference).abs() / reference;
+                let o = prev.map(|(ep, dp)| observed_order(ep, e, dp, dt));
+                println!("time nx=400 dt={dt} self-err={:.4e} analytic-err={:.4e} wall={:.2}s order={:?}", e, r.error, r.wall_time, o);
+                prev = Some((e, dt));
+            }
+        }
         "lambda" => {
             let cfg = stefan_config().expect("cfg");
             let p = NeumannProblem::from_config(&cfg);

@@ -24,4 +24,6 @@ pub use params::{casting_params, find_param, ParamKind, ParamSpec, ParamValue};
 pub use preset::Preset;
 pub use scene::{CastingConfig, ConfigError, Numerics, OutputConfig, WallKind};
 pub use solidification::Microsegregation;
-pub use thermal::{CastingSimulation, Fields, Probe, StepError, StepReport, Totals};
+pub use thermal::{
+    CastingSimulation, Fields, Probe, StepError, StepReport, Totals, STATE_FORMAT_VERSION,
+};

@@ -59,6 +59,14 @@ use crate::solidification::{Alloy, EnthalpyTable};
 /// One foundry Niyama unit (°C·s)^0.5/mm in SI K^0.5 s^0.5 m^-1.
 pub const NIYAMA_SI_PER_FOUNDRY_UNIT: f64 = 1000.0;
 
+/// Version of the serialised [`CastingSimulation`] layout; bump on any change of
+/// its fields so that an FMU refuses a state saved by another build.
+pub const STATE_FORMAT_VERSION: u32 = 1;
+
+/// Largest number of sub-steps one `advance` may take (h/Δt); beyond it the call
+/// is refused rather than running for hours.
+pub const MAX_SUBSTEPS_PER_ADVANCE: u64 = 10_000_000;
+
 /// Halvings of a sub-step after a Newton failure before giving up (Δt / 1024).
 const MAX_HALVINGS: u32 = 10;
 /// Backtracking steps of the line search.
@@ -75,6 +83,20 @@ pub enum StepError {
     InvalidStep {
         /// The refused step (s).
         h: f64,
+        /// Time of the simulation (s).
+        reached: f64,
+    },
+    /// h/Δt exceeds [`MAX_SUBSTEPS_PER_ADVANCE`].
+    #[error("communication step h = {h} s needs {substeps} sub-steps of dt = {dt} s, more than the {max} allowed: use smaller communication steps or a larger time.dt")]
+    TooManySubsteps {
+        /// The refused step (s).
+        h: f64,
+        /// The internal time step (s).
+        dt: f64,
+        /// Sub-steps it would take.
+        substeps: f64,
+        /// The cap.
+        max: u64,
         /// Time of the simulation (s).
         reached: f64,
     },
@@ -96,9 +118,9 @@ impl StepError {
     /// Time up to which the step was completed (s); the state is valid there.
     pub fn reached_time(&self) -> f64 {
         match self {
-            StepError::InvalidStep { reached, .. } | StepError::NotConverged { reached, .. } => {
-                *reached
-            }
+            StepError::InvalidStep { reached, .. }
+            | StepError::TooManySubsteps { reached, .. }
+            | StepError::NotConverged { reached, .. } => *reached,
         }
     }
 
@@ -577,7 +599,17 @@ impl CastingSimulation {
         }
         let dt = self.numerics.dt;
         // 1e-9 slack: h = 2 dt computed in floating point must give 2 sub-steps.
-        let n = ((h / dt) * (1.0 - 1e-9)).ceil().max(1.0) as u64;
+        let n_real = ((h / dt) * (1.0 - 1e-9)).ceil().max(1.0);
+        if n_real > MAX_SUBSTEPS_PER_ADVANCE as f64 {
+            return Err(StepError::TooManySubsteps {
+                h,
+                dt,
+                substeps: n_real,
+                max: MAX_SUBSTEPS_PER_ADVANCE,
+                reached: self.time,
+            });
+        }
+        let n = n_real as u64;
         let sub = h / n as f64;
         let t0 = self.time;
         for k in 0..n {

@@ -69,6 +69,10 @@ fn invalid_steps_are_refused_without_change() {
         assert!(e.message().contains("invalid communication step"));
     }
     assert_eq!(bits(&a), before);
+    // 1e8 s at Δt = 2 s is 5e7 sub-steps: refused, not a hang.
+    let e = a.advance(1e8).expect_err("too many");
+    assert!(e.message().contains("sub-steps"), "{e}");
+    assert_eq!(bits(&a), before);
     a.advance(0.0).expect("zero step is a no-op");
     assert_eq!(bits(&a), before);
 }
