@@ -58,6 +58,26 @@ fn main() {
                 prev = Some((e, dt));
             }
         }
+        "column" => {
+            let mut cfg = plate_config().expect("cfg");
+            cfg.preset = preset;
+            let mut sim = castfmu_core::CastingSimulation::new(&cfg).expect("sim");
+            sim.run_to_end(2.0, |_| {}).expect("run");
+            let m = sim.mesh();
+            let f = sim.fields();
+            let tab = sim.enthalpy_table();
+            for j in (0..m.ny).step_by(m.ny / 15) {
+                let c = m.index(m.nx / 2, j);
+                println!(
+                    "y={:.4} t_f={:.1}s mean rate={:.3}K/s Ny={:.1} SI = {:.3} (C s)^0.5/mm",
+                    m.yc[j],
+                    f.solidification_time[c],
+                    (tab.liquidus() - tab.solidus()) / f.solidification_time[c],
+                    f.niyama[c],
+                    f.niyama[c] / 1000.0
+                );
+            }
+        }
         "lambda" => {
             let cfg = stefan_config().expect("cfg");
             let p = NeumannProblem::from_config(&cfg);
