@@ -52,12 +52,20 @@ def test_short_simulation_gives_finite_outputs(casting_fmu, tmp_path):
         column = result[name]
         assert np.all(np.isfinite(column)), f"{name} has non-finite values"
 
-    # fmpy's own CSV round trip works on this result (the layout castfmu run writes).
+    # fmpy's own CSV round trip works on the Real scalar outputs (the layout castfmu
+    # run writes). Left out: booleans (written as `False`, which fmpy's reader cannot
+    # parse) and names with commas such as `window.T[0,1]` (its reader splits the
+    # header on every comma; castfmu's CSV writer refuses such names).
+    reals = [
+        n for n in result.dtype.names[1:] if result.dtype[n] == np.float64 and "," not in n
+    ]
+    assert reals
     csv = tmp_path / "fmpy.csv"
-    write_csv(str(csv), result)
+    write_csv(str(csv), result, columns=reals)
     back = read_csv(str(csv))
-    assert back.dtype.names == result.dtype.names
-    assert np.array_equal(back["time"], result["time"])
+    assert list(back.dtype.names) == ["time"] + reals
+    for name in back.dtype.names:
+        assert np.array_equal(back[name], result[name]), name
 
 
 def test_two_runs_are_identical(casting_fmu):
