@@ -60,8 +60,9 @@ pub fn start_config() -> CastingConfig {
 pub struct CastingModel {
     config: CastingConfig,
     simulation: Option<CastingSimulation>,
-    /// Internal sub-steps taken by the last `fmi2DoStep`.
-    substeps: i32,
+    /// Every output after the last step ([`outputs::output_values`]); empty before
+    /// initialization.
+    outputs: Vec<f64>,
     /// `fmi2SetupExperiment`'s start time: the simulation counts from 0, outputs that
     /// are instants (the end of solidification) add this.
     start_time: f64,
@@ -202,7 +203,7 @@ impl Fmi2Model for CastingModel {
         Self {
             config: start_config(),
             simulation: None,
-            substeps: 0,
+            outputs: Vec::new(),
             start_time: 0.0,
         }
     }
@@ -214,10 +215,11 @@ impl Fmi2Model for CastingModel {
                 .ok_or_else(|| Self::wrong_type(vr, "Real"));
         }
         match Output::from_vr(vr) {
-            Some(output) if output.is_real() => Ok(match &self.simulation {
-                Some(sim) => output.value(sim, self.start_time),
-                None => output.initial_value(&self.config),
-            }),
+            Some(output) if output.is_real() => Ok(self
+                .outputs
+                .get(output.index())
+                .copied()
+                .unwrap_or_else(|| output.initial_value(&self.config))),
             Some(_) => Err(Self::wrong_type(vr, "Real")),
             None => Err(VariableError::UnknownReference(vr)),
         }
@@ -242,7 +244,10 @@ impl Fmi2Model for CastingModel {
                 .ok_or_else(|| Self::wrong_type(vr, "Integer"));
         }
         match Output::from_vr(vr) {
-            Some(Output::Substeps) => Ok(self.substeps),
+            Some(Output::Substeps) => Ok(self
+                .outputs
+                .get(Output::Substeps.index())
+                .map_or(0, |&n| n as i32)),
             _ => Err(Self::wrong_type(vr, "Integer")),
         }
     }
@@ -269,9 +274,9 @@ impl Fmi2Model for CastingModel {
         }
         match Output::from_vr(vr) {
             Some(Output::FullySolid) => Ok(self
-                .simulation
-                .as_ref()
-                .is_some_and(|sim| sim.totals().fully_solid)),
+                .outputs
+                .get(Output::FullySolid.index())
+                .is_some_and(|&v| v == 1.0)),
             _ => Err(Self::wrong_type(vr, "Boolean")),
         }
     }
@@ -302,6 +307,7 @@ impl Fmi2Model for CastingModel {
                 n.nx, n.ny, n.dt, n.tolerance
             ),
         );
+        self.outputs = outputs::output_values(&sim, start_time, 0);
         self.simulation = Some(sim);
         Ok(())
     }
@@ -315,7 +321,8 @@ impl Fmi2Model for CastingModel {
         };
         match sim.advance(h) {
             Ok(report) => {
-                self.substeps = i32::try_from(report.substeps).unwrap_or(i32::MAX);
+                let substeps = i32::try_from(report.substeps).unwrap_or(i32::MAX);
+                self.outputs = outputs::output_values(sim, self.start_time, substeps);
                 if report.substeps > 1 || report.halvings > 0 {
                     log.log(
                         LogLevel::Info,
@@ -329,15 +336,19 @@ impl Fmi2Model for CastingModel {
                 }
                 StepOutcome::Completed
             }
-            Err(error) => StepOutcome::Discarded {
-                reached_time: error.reached_time(),
-                reason: format!(
+            Err(error) => {
+                // The outputs show the consistent state the step stopped at.
+                self.outputs = outputs::output_values(sim, self.start_time, 0);
+                StepOutcome::Discarded {
+                    reached_time: error.reached_time(),
+                    reason: format!(
                     "the step from t = {current} s by {h} s could not be completed accurately: \
                      {error}; the state is kept at t = {} s (fmi2LastSuccessfulTime): retry with \
                      a smaller communication step or set time.dt",
                     error.reached_time()
                 ),
-            },
+                }
+            }
         }
     }
 }

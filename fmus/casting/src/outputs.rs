@@ -146,27 +146,12 @@ impl Output {
         }
     }
 
-    /// The value from a running simulation.
-    /// `start_time` is the FMU's start (the simulation counts from 0).
-    pub fn value(self, sim: &CastingSimulation, start_time: f64) -> f64 {
-        let probe = sim.probe();
-        let totals = sim.totals();
+    /// Position of this output in [`Output::all`] and in [`output_values`].
+    pub fn index(self) -> usize {
         match self {
-            Output::ProbeTemperature => probe.temperature,
-            Output::ProbeLiquidFraction => probe.liquid_fraction,
-            Output::ProbeCoolingRate => probe.cooling_rate,
-            Output::ProbeGradient => probe.gradient,
-            Output::ProbeSolidificationTime => probe.solidification_time,
-            Output::ProbeNiyama => probe.niyama,
-            Output::SolidFraction => totals.solid_fraction,
-            Output::Enthalpy => totals.enthalpy,
-            Output::BoundaryHeat => totals.boundary_heat_in,
-            Output::MinNiyama => totals.min_niyama,
-            Output::SolidificationEnd if totals.solidification_end_time < 0.0 => -1.0,
-            Output::SolidificationEnd => start_time + totals.solidification_end_time,
-            Output::FullySolid => f64::from(u8::from(totals.fully_solid)),
-            Output::Substeps => 0.0,
-            Output::WindowTemperature(i, j) => sim.window_temperature()[i + j * WINDOW_NX],
+            Output::WindowTemperature(i, j) => SCALARS.len() + i + j * WINDOW_NX,
+            // Every scalar variant is listed in SCALARS (tested below).
+            scalar => SCALARS.iter().position(|s| s.0 == scalar).unwrap_or(0),
         }
     }
 
@@ -192,6 +177,39 @@ impl Output {
     }
 }
 
+/// Every output's value from a running simulation, in [`Output::all`] order
+/// (Boolean and Integer outputs as 0/1 and counts). Computed once per
+/// communication step: a getter then only reads, however many outputs the master asks
+/// for (the window alone is 231 of them).
+///
+/// `start_time` is the FMU's start (the simulation counts from 0).
+pub fn output_values(sim: &CastingSimulation, start_time: f64, substeps: i32) -> Vec<f64> {
+    let probe = sim.probe();
+    let totals = sim.totals();
+    let mut values: Vec<f64> = SCALARS
+        .iter()
+        .map(|s| match s.0 {
+            Output::ProbeTemperature => probe.temperature,
+            Output::ProbeLiquidFraction => probe.liquid_fraction,
+            Output::ProbeCoolingRate => probe.cooling_rate,
+            Output::ProbeGradient => probe.gradient,
+            Output::ProbeSolidificationTime => probe.solidification_time,
+            Output::ProbeNiyama => probe.niyama,
+            Output::SolidFraction => totals.solid_fraction,
+            Output::Enthalpy => totals.enthalpy,
+            Output::BoundaryHeat => totals.boundary_heat_in,
+            Output::MinNiyama => totals.min_niyama,
+            Output::SolidificationEnd if totals.solidification_end_time < 0.0 => -1.0,
+            Output::SolidificationEnd => start_time + totals.solidification_end_time,
+            Output::FullySolid => f64::from(u8::from(totals.fully_solid)),
+            Output::Substeps => f64::from(substeps),
+            Output::WindowTemperature(..) => f64::NAN,
+        })
+        .collect();
+    values.extend(sim.window_temperature());
+    values
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -204,6 +222,7 @@ mod tests {
             assert!(vr != 0, "{o:?} has no value reference");
             assert!(seen.insert(vr), "{o:?} reuses vr {vr}");
             assert_eq!(Output::from_vr(vr), Some(o));
+            assert_eq!(Output::all().nth(o.index()), Some(o));
         }
         assert_eq!(seen.len(), SCALARS.len() + WINDOW_NX * WINDOW_NY);
     }
