@@ -41,6 +41,7 @@ if [ "$rust_passed" -eq 0 ]; then
 fi
 
 step "pytest tests/python (fmpy)"
+py_log=$(mktemp)
 set +e
 .venv/bin/pytest tests/python -q -p no:cacheprovider 2>&1 | tee "$py_log"
 py_rc=${PIPESTATUS[0]}
