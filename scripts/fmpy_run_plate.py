@@ -12,25 +12,14 @@ Writes the probe time series in fmpy's CSV layout (the layout `castfmu run` writ
 import argparse
 import sys
 import time
-import tomllib
 from pathlib import Path
 
 from fmpy import read_model_description, simulate_fmu
 from fmpy.util import write_csv
 
 ROOT = Path(__file__).resolve().parents[1]
-
-
-def flatten(table, prefix=""):
-    """{'boundary': {'bottom': {'htc': 1500}}} -> {'boundary.bottom.htc': 1500}"""
-    out = {}
-    for key, value in table.items():
-        name = f"{prefix}{key}"
-        if isinstance(value, dict):
-            out.update(flatten(value, name + "."))
-        else:
-            out[name] = value
-    return out
+sys.path.insert(0, str(ROOT / "scripts"))
+from castfmu_scene import load_scene, start_values  # noqa: E402
 
 
 def main():
@@ -44,18 +33,9 @@ def main():
 
     if not args.fmu.is_file():
         sys.exit(f"{args.fmu} is missing: run `cargo run --release -p castfmu -- pack` first")
-    with open(args.scene, "rb") as f:
-        scene = flatten(tomllib.load(f))
-
+    scene = load_scene(args.scene)
     md = read_model_description(str(args.fmu))
-    variables = {v.name: v for v in md.modelVariables}
-    start_values, skipped = {}, []
-    for name, value in scene.items():
-        v = variables.get(name)
-        if v is not None and v.causality == "parameter":
-            start_values[name] = value
-        else:
-            skipped.append(name)
+    start_values_, skipped = start_values(scene, md)
     if skipped:
         print("scene keys that are not FMU parameters (left to the FMU):", ", ".join(skipped))
 
@@ -69,7 +49,7 @@ def main():
         str(args.fmu),
         stop_time=stop,
         output_interval=float(interval),
-        start_values=start_values,
+        start_values=start_values_,
         output=outputs or None,
     )
     wall = time.perf_counter() - wall
