@@ -23,6 +23,8 @@ cargo run --release -p castfmu -- pack
 
 step "cargo test --workspace --release"
 rust_log=$(mktemp)
+py_log=$(mktemp)
+trap 'rm -f "$rust_log" "$py_log"' EXIT
 # Release, like clippy and pack above: the three share one build of the dependencies.
 set +e
 cargo test --workspace --release 2>&1 | tee "$rust_log"
@@ -41,7 +43,6 @@ if [ "$rust_passed" -eq 0 ]; then
 fi
 
 step "pytest tests/python (fmpy)"
-py_log=$(mktemp)
 set +e
 .venv/bin/pytest tests/python -q -p no:cacheprovider 2>&1 | tee "$py_log"
 py_rc=${PIPESTATUS[0]}
