@@ -57,4 +57,5 @@ case "$py_rc" in
 esac
 
 echo
+echo "test.sh took $((SECONDS / 60)) min $((SECONDS % 60)) s"
 echo "total: $((rust_passed + py_passed)) passed, 0 failed"
