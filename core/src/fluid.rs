@@ -1,0 +1,775 @@
+//! Eulerian FEM fluid of the IEFGM bifilm model (PHYSICS.md part B, thesis ch. III):
+//! incompressible Navier–Stokes on bilinear quadrilaterals (Q4), penalty
+//! incompressibility, SUPG (Petrov–Galerkin) advection, backward Euler in time,
+//! Picard iteration on the advection velocity, faer sparse LU.
+//!
+//! # Equations
+//! Momentum (3.4) and continuity (3.5) on the whole domain Ω:
+//!   ρ (∂v/∂t + v·∇v) = ∇·σ + f,   σ = −p I + μ (∇v + ∇vᵀ),   ∇·v = 0,
+//! with the penalty relaxation of (3.5)
+//!   p = −λ ∇·v,   λ ≫ μ (Pa·s),
+//! so the pressure is eliminated and the unknowns are the nodal velocities.
+//! Weak form (3.10)–(3.11) with the Petrov–Galerkin test function
+//! W_a = N_a + τ (a·∇N_a) on the inertia and force terms (Brooks & Hughes 1982):
+//!   ∫ W_a ρ (v − vⁿ)/Δt + ∫ W_a ρ (a·∇)v + ∫ μ ∇N_a : (∇v + ∇vᵀ)
+//!     + ∫₁ λ (∇·N_a)(∇·v) = ∫ W_a f + ∮ N_a t̄,
+//! where a is the previous Picard iterate of v, `∫` is 2 × 2 Gauss and `∫₁` the
+//! reduced one-point rule of the penalty term (it avoids locking; on Q4 it is
+//! equivalent to the Q1–P0 mixed element with p_e = −λ (∇·v)(centre)).
+//! The viscous second derivatives vanish inside a bilinear element, so the
+//! SUPG weight is applied only to inertia and force (consistent to O(h)).
+//!
+//! SUPG parameter (Brooks & Hughes): h = 2|a| / Σ_a |a·∇N_a| (element length along
+//! the flow), Pe = ρ|a|h/(2μ), ξ = coth Pe − 1/Pe, τ = ξ h/(2|a|), limited by
+//! Δt/2 in transient steps; evaluated at the element centre.
+//!
+//! # Forces
+//! [`FluidSolver::body_force`] holds a force density f (N/m³) per node,
+//! interpolated with the shape functions: the IEFGM interaction force f^FSI
+//! (3.21) and the Boussinesq buoyancy −ρ β_T (T − T_ref) g go there
+//! ([`FluidSolver::set_body_force_with`] fills it from a callback). The uniform
+//! hydrostatic part ρ_f g is deliberately absent: with a penalty pressure it would
+//! need ∇·v = −ρ g y/λ ≠ 0, a spurious compressibility; only density
+//! differences drive the flow (the solid's (ρs − ρf) g of (3.3) already is one).
+//!
+//! # Boundary conditions
+//! Per wall ([`WallBc`]): no-slip, a prescribed velocity (moving lid), a
+//! parabolic normal profile, nodal values, slip (normal component zero) or
+//! traction-free (σ·n = 0, the natural condition; outflow). Where two walls meet,
+//! the left and right walls override bottom and top (so a moving lid does not
+//! drag its corners). Dirichlet values are eliminated from the system
+//! symmetrically (their rows become identity rows, their columns move to the
+//! right-hand side).
+
+pub mod mesh;
+pub mod sparse;
+
+pub use mesh::{Grading, NodeMesh};
+
+use sparse::{QuadSystem, ELEMENT_DOFS};
+use thiserror::Error;
+
+/// Failure of the fluid solver, naming what failed and where.
+#[derive(Debug, Clone, Error, PartialEq)]
+pub enum FluidError {
+    /// The node mesh is unusable.
+    #[error("fluid mesh: {0}")]
+    Mesh(String),
+    /// A property or numerical parameter is out of range.
+    #[error("fluid parameter {name} = {value} {unit}: {reason}")]
+    InvalidParameter {
+        /// Parameter name.
+        name: &'static str,
+        /// Offending value.
+        value: f64,
+        /// SI unit of the value.
+        unit: &'static str,
+        /// Allowed range or reason.
+        reason: &'static str,
+    },
+    /// A boundary condition does not fit the mesh.
+    #[error("fluid boundary condition on the {wall:?} wall: {reason}")]
+    Boundary {
+        /// The wall.
+        wall: Wall,
+        /// What is wrong.
+        reason: String,
+    },
+    /// The Picard iteration hit its cap.
+    #[error(
+        "fluid Picard iteration not converged at t = {time} s: relative velocity change \
+         {change:.3e} > tolerance {tolerance:.1e} after {iterations} iterations"
+    )]
+    NotConverged {
+        /// Time at the end of the attempted step (s); NaN for a steady solve.
+        time: f64,
+        /// Iterations done.
+        iterations: usize,
+        /// Last relative change ‖v^{k+1} − v^k‖∞ / ‖v^{k+1}‖∞.
+        change: f64,
+        /// Tolerance asked for.
+        tolerance: f64,
+    },
+    /// A NaN or infinity appeared.
+    #[error("non-finite {what} at node {node} (x = {x} m, y = {y} m), component {component}")]
+    NonFinite {
+        /// Which quantity (body force, matrix, velocity, …).
+        what: &'static str,
+        /// Node number.
+        node: usize,
+        /// Component (0 = x, 1 = y).
+        component: usize,
+        /// Node position (m).
+        x: f64,
+        /// Node position (m).
+        y: f64,
+    },
+    /// The LU factorisation failed or produced a non-finite solution.
+    #[error("singular fluid matrix: {reason}")]
+    SingularMatrix {
+        /// Where and why.
+        reason: String,
+    },
+}
+
+/// A side of the rectangular domain.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Wall {
+    /// y = y_min.
+    Bottom,
+    /// y = y_max.
+    Top,
+    /// x = x_min.
+    Left,
+    /// x = x_max.
+    Right,
+}
+
+impl Wall {
+    /// All walls in the order their conditions are applied (later wins at corners).
+    pub const ALL: [Wall; 4] = [Wall::Bottom, Wall::Top, Wall::Left, Wall::Right];
+}
+
+/// Velocity boundary condition on one wall.
+#[derive(Debug, Clone, PartialEq)]
+pub enum WallBc {
+    /// v = 0.
+    NoSlip,
+    /// v = (vx, vy) (m/s), uniform: a moving lid or a uniform inlet.
+    Velocity([f64; 2]),
+    /// Normal velocity `4 v_max s (1 − s)` with s ∈ [0, 1] the position along the
+    /// wall, tangential velocity 0; `v_max` (m/s) is signed along +x (left/right
+    /// walls) or +y (bottom/top).
+    Parabolic {
+        /// Centre-line velocity (m/s), along the positive axis.
+        v_max: f64,
+    },
+    /// One prescribed velocity (m/s) per wall node, in increasing coordinate.
+    Nodal(Vec<[f64; 2]>),
+    /// Normal component zero, tangential free (symmetry line, free-slip wall).
+    Slip,
+    /// σ·n = 0: the natural condition (outflow).
+    TractionFree,
+}
+
+/// Boundary conditions of the four walls.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WallConditions {
+    /// y = y_min.
+    pub bottom: WallBc,
+    /// y = y_max.
+    pub top: WallBc,
+    /// x = x_min.
+    pub left: WallBc,
+    /// x = x_max.
+    pub right: WallBc,
+}
+
+impl WallConditions {
+    /// No-slip on every wall (a closed box).
+    pub fn closed() -> Self {
+        Self {
+            bottom: WallBc::NoSlip,
+            top: WallBc::NoSlip,
+            left: WallBc::NoSlip,
+            right: WallBc::NoSlip,
+        }
+    }
+
+    /// The condition on `wall`.
+    pub fn get(&self, wall: Wall) -> &WallBc {
+        match wall {
+            Wall::Bottom => &self.bottom,
+            Wall::Top => &self.top,
+            Wall::Left => &self.left,
+            Wall::Right => &self.right,
+        }
+    }
+
+    /// Mutable condition on `wall`.
+    pub fn get_mut(&mut self, wall: Wall) -> &mut WallBc {
+        match wall {
+            Wall::Bottom => &mut self.bottom,
+            Wall::Top => &mut self.top,
+            Wall::Left => &mut self.left,
+            Wall::Right => &mut self.right,
+        }
+    }
+}
+
+/// Fluid properties (SI).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FluidProperties {
+    /// Density ρ (kg/m³).
+    pub density: f64,
+    /// Dynamic viscosity μ (Pa·s).
+    pub viscosity: f64,
+}
+
+/// Numerical parameters of the fluid solve.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FluidNumerics {
+    /// Penalty parameter λ (Pa·s) of p = −λ∇·v. The velocity error is O(p/λ),
+    /// the element divergence ∇·v = −p/λ; λ ≈ 1e6–1e8 × max(μ, ρUL) balances
+    /// that against the round-off of the LU (≈ ε λ/μ).
+    pub penalty: f64,
+    /// Petrov–Galerkin (SUPG) weighting of advection.
+    pub supg: bool,
+    /// Picard tolerance on ‖v^{k+1} − v^k‖∞ / ‖v^{k+1}‖∞.
+    pub tolerance: f64,
+    /// Picard iteration cap.
+    pub max_iterations: usize,
+}
+
+impl FluidNumerics {
+    /// λ = 1e7 × max(μ, ρ U L), SUPG on, tolerance 1e-8, 100 iterations, for a
+    /// flow of speed scale U (m/s) and length scale L (m).
+    pub fn for_flow(props: FluidProperties, speed: f64, length: f64) -> Self {
+        Self {
+            penalty: 1e7 * props.viscosity.max(props.density * speed.abs() * length),
+            supg: true,
+            tolerance: 1e-8,
+            max_iterations: 100,
+        }
+    }
+}
+
+/// What one solve did.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SolveReport {
+    /// Picard iterations (each one assembly + one LU).
+    pub iterations: usize,
+    /// Final relative change ‖v^{k+1} − v^k‖∞ / ‖v^{k+1}‖∞.
+    pub change: f64,
+}
+
+/// Gauss abscissa 1/√3 of the 2 × 2 rule.
+const G: f64 = 0.577_350_269_189_625_8;
+/// Reference coordinates of the four element nodes (counter-clockwise).
+const CORNERS: [[f64; 2]; 4] = [[-1.0, -1.0], [1.0, -1.0], [1.0, 1.0], [-1.0, 1.0]];
+
+/// Bilinear shape functions and their x, y derivatives on a rectangle of sides
+/// (hx, hy) at reference point (ξ, η): N_a = (1 + ξ_a ξ)(1 + η_a η)/4.
+fn shape(xi: f64, eta: f64, hx: f64, hy: f64) -> ([f64; 4], [f64; 4], [f64; 4]) {
+    let mut n = [0.0; 4];
+    let mut dx = [0.0; 4];
+    let mut dy = [0.0; 4];
+    for (a, [xa, ya]) in CORNERS.iter().enumerate() {
+        n[a] = 0.25 * (1.0 + xa * xi) * (1.0 + ya * eta);
+        dx[a] = 0.25 * xa * (1.0 + ya * eta) * 2.0 / hx;
+        dy[a] = 0.25 * ya * (1.0 + xa * xi) * 2.0 / hy;
+    }
+    (n, dx, dy)
+}
+
+/// Brooks–Hughes SUPG parameter τ (s) for advection velocity `a` (m/s) on an
+/// element with centre shape-function gradients (dx, dy); `dt` limits it to
+/// Δt/2 in transient steps.
+fn supg_tau(a: [f64; 2], dx: &[f64; 4], dy: &[f64; 4], rho: f64, mu: f64, dt: Option<f64>) -> f64 {
+    let speed = (a[0] * a[0] + a[1] * a[1]).sqrt();
+    let sum: f64 = (0..4).map(|k| (a[0] * dx[k] + a[1] * dy[k]).abs()).sum();
+    if speed <= 0.0 || sum <= 0.0 {
+        return 0.0;
+    }
+    let h = 2.0 * speed / sum;
+    let pe = rho * speed * h / (2.0 * mu);
+    // ξ(Pe) = coth Pe − 1/Pe; its series Pe/3 − Pe³/45 below 1e-3 avoids cancellation.
+    let xi = if pe < 1e-3 {
+        pe / 3.0 - pe * pe * pe / 45.0
+    } else {
+        1.0 / pe.tanh() - 1.0 / pe
+    };
+    let tau = xi * h / (2.0 * speed);
+    match dt {
+        Some(dt) => tau.min(0.5 * dt),
+        None => tau,
+    }
+}
+
+/// The Eulerian fluid: mesh, state, boundary conditions and the sparse system.
+#[derive(Debug)]
+pub struct FluidSolver {
+    mesh: NodeMesh,
+    props: FluidProperties,
+    numerics: FluidNumerics,
+    walls: WallConditions,
+    /// Prescribed value of each dof, None where free.
+    dirichlet: Vec<Option<f64>>,
+    /// Nodal velocities (m/s), interleaved `[vx0, vy0, vx1, …]`.
+    velocity: Vec<f64>,
+    /// Body-force density f (N/m³) per node, interpolated with the shape
+    /// functions: f^FSI (3.21), Boussinesq buoyancy, a driving pressure gradient.
+    pub body_force: Vec<[f64; 2]>,
+    system: QuadSystem,
+    rhs: Vec<f64>,
+    previous: Vec<f64>,
+    time: f64,
+}
+
+fn check_positive(name: &'static str, value: f64, unit: &'static str) -> Result<(), FluidError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(())
+    } else {
+        Err(FluidError::InvalidParameter {
+            name,
+            value,
+            unit,
+            reason: "must be finite and > 0",
+        })
+    }
+}
+
+impl FluidSolver {
+    /// A fluid at rest on `mesh` with the given walls; builds the sparse pattern
+    /// and the symbolic LU once.
+    pub fn new(
+        mesh: NodeMesh,
+        props: FluidProperties,
+        numerics: FluidNumerics,
+        walls: WallConditions,
+    ) -> Result<Self, FluidError> {
+        check_positive("density", props.density, "kg/m3")?;
+        check_positive("viscosity", props.viscosity, "Pa s")?;
+        check_positive("penalty", numerics.penalty, "Pa s")?;
+        check_positive("tolerance", numerics.tolerance, "1")?;
+        if numerics.penalty < props.viscosity {
+            return Err(FluidError::InvalidParameter {
+                name: "penalty",
+                value: numerics.penalty,
+                unit: "Pa s",
+                reason: "must be at least the viscosity (typically 1e6-1e8 times it)",
+            });
+        }
+        if numerics.max_iterations == 0 {
+            return Err(FluidError::InvalidParameter {
+                name: "max_iterations",
+                value: 0.0,
+                unit: "1",
+                reason: "must be at least 1",
+            });
+        }
+        let system = QuadSystem::new(&mesh)?;
+        let n = system.len();
+        let mut solver = Self {
+            body_force: vec![[0.0; 2]; mesh.n_nodes()],
+            mesh,
+            props,
+            numerics,
+            walls,
+            dirichlet: vec![None; n],
+            velocity: vec![0.0; n],
+            system,
+            rhs: vec![0.0; n],
+            previous: vec![0.0; n],
+            time: 0.0,
+        };
+        solver.apply_walls()?;
+        Ok(solver)
+    }
+
+    /// The node mesh.
+    pub fn mesh(&self) -> &NodeMesh {
+        &self.mesh
+    }
+
+    /// Fluid properties.
+    pub fn properties(&self) -> FluidProperties {
+        self.props
+    }
+
+    /// Numerical parameters.
+    pub fn numerics(&self) -> FluidNumerics {
+        self.numerics
+    }
+
+    /// Current time (s), advanced by [`FluidSolver::step`].
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// The wall conditions.
+    pub fn walls(&self) -> &WallConditions {
+        &self.walls
+    }
+
+    /// Replaces the condition on one wall (takes effect at the next solve; the
+    /// current velocity is set to the new Dirichlet values).
+    pub fn set_wall(&mut self, wall: Wall, bc: WallBc) -> Result<(), FluidError> {
+        let old = std::mem::replace(self.walls.get_mut(wall), bc);
+        if let Err(e) = self.apply_walls() {
+            *self.walls.get_mut(wall) = old;
+            self.apply_walls()?;
+            return Err(e);
+        }
+        Ok(())
+    }
+
+    /// Nodal velocities (m/s), interleaved `[vx0, vy0, vx1, vy1, …]`.
+    pub fn velocity(&self) -> &[f64] {
+        &self.velocity
+    }
+
+    /// Velocity (m/s) of node `k`.
+    pub fn node_velocity(&self, k: usize) -> [f64; 2] {
+        [self.velocity[2 * k], self.velocity[2 * k + 1]]
+    }
+
+    /// Sets all nodal velocities (interleaved, m/s); Dirichlet dofs keep their
+    /// prescribed values.
+    pub fn set_velocity(&mut self, v: &[f64]) -> Result<(), FluidError> {
+        if v.len() != self.velocity.len() {
+            return Err(FluidError::Mesh(format!(
+                "set_velocity: {} values for {} dofs",
+                v.len(),
+                self.velocity.len()
+            )));
+        }
+        self.check_finite("initial velocity", v)?;
+        self.velocity.copy_from_slice(v);
+        self.impose_dirichlet();
+        Ok(())
+    }
+
+    /// Fills [`FluidSolver::body_force`] from `f(node, [x, y], [vx, vy]) → f`
+    /// (N/m³): the hook for f^FSI, gravity differences and Boussinesq buoyancy.
+    pub fn set_body_force_with(
+        &mut self,
+        mut f: impl FnMut(usize, [f64; 2], [f64; 2]) -> [f64; 2],
+    ) {
+        for k in 0..self.mesh.n_nodes() {
+            let xy = self.mesh.node_xy(k);
+            let v = self.node_velocity(k);
+            self.body_force[k] = f(k, xy, v);
+        }
+    }
+
+    /// Velocity (m/s) interpolated at (x, y) (m), clamped to the domain.
+    pub fn velocity_at(&self, x: f64, y: f64) -> [f64; 2] {
+        let locate = |c: &[f64], v: f64| -> (usize, f64) {
+            let n = c.len() - 1;
+            let i = c.partition_point(|&p| p <= v).clamp(1, n) - 1;
+            let s = ((v - c[i]) / (c[i + 1] - c[i])).clamp(0.0, 1.0);
+            (i, s)
+        };
+        let (i, s) = locate(self.mesh.xs(), x);
+        let (j, t) = locate(self.mesh.ys(), y);
+        let e = j * self.mesh.nx() + i;
+        let (n, _, _) = shape(2.0 * s - 1.0, 2.0 * t - 1.0, 1.0, 1.0);
+        let nodes = self.mesh.element_nodes(e);
+        let mut out = [0.0; 2];
+        for a in 0..4 {
+            for c in 0..2 {
+                out[c] += n[a] * self.velocity[2 * nodes[a] + c];
+            }
+        }
+        out
+    }
+
+    /// Divergence ∇·v (1/s) at the centre of element `e`.
+    pub fn element_divergence(&self, e: usize) -> f64 {
+        let (_, _, hx, hy) = self.mesh.element_box(e);
+        let (_, dx, dy) = shape(0.0, 0.0, hx, hy);
+        let nodes = self.mesh.element_nodes(e);
+        (0..4)
+            .map(|a| dx[a] * self.velocity[2 * nodes[a]] + dy[a] * self.velocity[2 * nodes[a] + 1])
+            .sum()
+    }
+
+    /// Element pressures p_e = −λ (∇·v)(centre) (Pa), relative to the level set
+    /// by the boundary tractions.
+    pub fn element_pressure(&self) -> Vec<f64> {
+        (0..self.mesh.n_elements())
+            .map(|e| -self.numerics.penalty * self.element_divergence(e))
+            .collect()
+    }
+
+    /// Σ_e |∫_e ∇·v dA| (m²/s): the net volume flux out of the elements, summed
+    /// in absolute value. ∇·v is linear on a rectangle, so ∫_e ∇·v = A_e ∇·v(centre)
+    /// exactly, and the penalty makes this O(1/λ).
+    pub fn divergence_flux_l1(&self) -> f64 {
+        (0..self.mesh.n_elements())
+            .map(|e| {
+                let (_, _, hx, hy) = self.mesh.element_box(e);
+                (hx * hy * self.element_divergence(e)).abs()
+            })
+            .sum()
+    }
+
+    /// One backward-Euler step of length `dt` (s): v^{n+1} from vⁿ.
+    pub fn step(&mut self, dt: f64) -> Result<SolveReport, FluidError> {
+        check_positive("dt", dt, "s")?;
+        let report = self.solve(Some(dt))?;
+        self.time += dt;
+        Ok(report)
+    }
+
+    /// The steady solution (no ∂v/∂t term), by Picard iteration from the current
+    /// velocity.
+    pub fn solve_steady(&mut self) -> Result<SolveReport, FluidError> {
+        self.solve(None)
+    }
+
+    fn node_error(&self, what: &'static str, dof: usize) -> FluidError {
+        let node = dof / 2;
+        let [x, y] = self.mesh.node_xy(node);
+        FluidError::NonFinite {
+            what,
+            node,
+            component: dof % 2,
+            x,
+            y,
+        }
+    }
+
+    fn check_finite(&self, what: &'static str, v: &[f64]) -> Result<(), FluidError> {
+        match v.iter().position(|x| !x.is_finite()) {
+            Some(dof) => Err(self.node_error(what, dof)),
+            None => Ok(()),
+        }
+    }
+
+    /// Recomputes the Dirichlet values from the wall conditions (left/right win
+    /// at corners) and imposes them on the current velocity.
+    fn apply_walls(&mut self) -> Result<(), FluidError> {
+        let mut dirichlet = vec![None; self.velocity.len()];
+        for wall in Wall::ALL {
+            let nodes = self.mesh.wall_nodes(wall);
+            // Normal component index and coordinate along the wall.
+            let (normal, along): (usize, &[f64]) = match wall {
+                Wall::Bottom | Wall::Top => (1, self.mesh.xs()),
+                Wall::Left | Wall::Right => (0, self.mesh.ys()),
+            };
+            let bc = self.walls.get(wall);
+            if let WallBc::Nodal(values) = bc {
+                if values.len() != nodes.len() {
+                    return Err(FluidError::Boundary {
+                        wall,
+                        reason: format!(
+                            "{} nodal values for {} wall nodes",
+                            values.len(),
+                            nodes.len()
+                        ),
+                    });
+                }
+            }
+            for (m, &k) in nodes.iter().enumerate() {
+                let value: [Option<f64>; 2] = match bc {
+                    WallBc::NoSlip => [Some(0.0), Some(0.0)],
+                    WallBc::Velocity(v) => [Some(v[0]), Some(v[1])],
+                    WallBc::Parabolic { v_max } => {
+                        let (a, b) = (along[0], along[along.len() - 1]);
+                        let s = (along[m] - a) / (b - a);
+                        let mut v = [Some(0.0), Some(0.0)];
+                        v[normal] = Some(4.0 * v_max * s * (1.0 - s));
+                        v
+                    }
+                    WallBc::Nodal(values) => [Some(values[m][0]), Some(values[m][1])],
+                    WallBc::Slip => {
+                        let mut v = [None, None];
+                        v[normal] = Some(0.0);
+                        v
+                    }
+                    WallBc::TractionFree => [None, None],
+                };
+                for c in 0..2 {
+                    if let Some(g) = value[c] {
+                        if !g.is_finite() {
+                            return Err(FluidError::Boundary {
+                                wall,
+                                reason: format!(
+                                    "non-finite velocity {g} at wall node {m} (node {k})"
+                                ),
+                            });
+                        }
+                        dirichlet[2 * k + c] = Some(g);
+                    }
+                }
+            }
+        }
+        self.dirichlet = dirichlet;
+        self.impose_dirichlet();
+        Ok(())
+    }
+
+    fn impose_dirichlet(&mut self) {
+        for (v, g) in self.velocity.iter_mut().zip(&self.dirichlet) {
+            if let Some(g) = g {
+                *v = *g;
+            }
+        }
+    }
+
+    /// Picard iteration: assemble with a = v^k, solve for v^{k+1}, until the
+    /// relative change is below the tolerance.
+    fn solve(&mut self, dt: Option<f64>) -> Result<SolveReport, FluidError> {
+        let mut forces = Vec::with_capacity(2 * self.body_force.len());
+        for f in &self.body_force {
+            forces.extend_from_slice(f);
+        }
+        self.check_finite("body force", &forces)?;
+        self.previous.copy_from_slice(&self.velocity);
+        let saved = self.velocity.clone();
+        let mut change = f64::INFINITY;
+        for iteration in 1..=self.numerics.max_iterations {
+            self.assemble(dt);
+            if let Some(k) = self.system.values.iter().position(|x| !x.is_finite()) {
+                // Column of entry k: the first column whose end lies beyond k.
+                let (cp, _) = self.system.pattern();
+                let col = cp.partition_point(|&p| p <= k) - 1;
+                self.velocity.copy_from_slice(&saved);
+                return Err(self.node_error("matrix entry", col));
+            }
+            self.check_finite("right-hand side", &self.rhs)?;
+            let mut x = std::mem::take(&mut self.rhs);
+            let solved = self.system.factorize_and_solve(&mut x);
+            if let Err(e) = solved {
+                self.rhs = x;
+                self.velocity.copy_from_slice(&saved);
+                return Err(e);
+            }
+            if let Some(dof) = x.iter().position(|v| !v.is_finite()) {
+                let [px, py] = self.mesh.node_xy(dof / 2);
+                self.rhs = x;
+                self.velocity.copy_from_slice(&saved);
+                return Err(FluidError::SingularMatrix {
+                    reason: format!(
+                        "numerically singular: non-finite solution at node {} (x = {px} m, y = {py} m), \
+                         component {}, Picard iteration {iteration}",
+                        dof / 2,
+                        dof % 2
+                    ),
+                });
+            }
+            let (mut dmax, mut vmax) = (0.0f64, 0.0f64);
+            for (new, old) in x.iter().zip(&self.velocity) {
+                dmax = dmax.max((new - old).abs());
+                vmax = vmax.max(new.abs());
+            }
+            change = if vmax > 0.0 { dmax / vmax } else { 0.0 };
+            self.velocity.copy_from_slice(&x);
+            self.rhs = x;
+            if change <= self.numerics.tolerance {
+                return Ok(SolveReport {
+                    iterations: iteration,
+                    change,
+                });
+            }
+        }
+        let time = dt.map_or(f64::NAN, |dt| self.time + dt);
+        self.velocity.copy_from_slice(&saved);
+        Err(FluidError::NotConverged {
+            time,
+            iterations: self.numerics.max_iterations,
+            change,
+            tolerance: self.numerics.tolerance,
+        })
+    }
+
+    /// Assembles the linearised system (3.10) with the Picard advection velocity
+    /// a = current `velocity` and the old-time velocity `previous`.
+    fn assemble(&mut self, dt: Option<f64>) {
+        let FluidProperties {
+            density: rho,
+            viscosity: mu,
+        } = self.props;
+        let lambda = self.numerics.penalty;
+        self.system.values.fill(0.0);
+        self.rhs.fill(0.0);
+        let inv_dt = dt.map_or(0.0, |dt| 1.0 / dt);
+        let gauss = [[-G, -G], [G, -G], [G, G], [-G, G]];
+        for e in 0..self.mesh.n_elements() {
+            let nodes = self.mesh.element_nodes(e);
+            let (_, _, hx, hy) = self.mesh.element_box(e);
+            let mut ke = [[0.0f64; ELEMENT_DOFS]; ELEMENT_DOFS];
+            let mut fe = [0.0f64; ELEMENT_DOFS];
+            let va: [[f64; 2]; 4] = std::array::from_fn(|a| self.node_velocity(nodes[a]));
+            let vo: [[f64; 2]; 4] = std::array::from_fn(|a| {
+                [self.previous[2 * nodes[a]], self.previous[2 * nodes[a] + 1]]
+            });
+            let fa: [[f64; 2]; 4] = std::array::from_fn(|a| self.body_force[nodes[a]]);
+
+            // SUPG τ at the element centre.
+            let (nc, dxc, dyc) = shape(0.0, 0.0, hx, hy);
+            let tau = if self.numerics.supg {
+                let ac = [0, 1].map(|c| (0..4).map(|a| nc[a] * va[a][c]).sum::<f64>());
+                supg_tau(ac, &dxc, &dyc, rho, mu, dt)
+            } else {
+                0.0
+            };
+
+            // Full 2 × 2 Gauss: inertia, advection, viscosity, force.
+            let w = 0.25 * hx * hy;
+            for &[xi, eta] in &gauss {
+                let (n, dx, dy) = shape(xi, eta, hx, hy);
+                let mut adv = [0.0; 2];
+                let mut fg = [0.0; 2];
+                let mut vold = [0.0; 2];
+                for a in 0..4 {
+                    for c in 0..2 {
+                        adv[c] += n[a] * va[a][c];
+                        fg[c] += n[a] * fa[a][c];
+                        vold[c] += n[a] * vo[a][c];
+                    }
+                }
+                let a_grad: [f64; 4] = std::array::from_fn(|b| adv[0] * dx[b] + adv[1] * dy[b]);
+                let weight: [f64; 4] = std::array::from_fn(|a| n[a] + tau * a_grad[a]);
+                let grads = [dx, dy];
+                for a in 0..4 {
+                    for c in 0..2 {
+                        // (3.10) right-hand side: W_a (ρ vⁿ/Δt + f).
+                        fe[2 * a + c] += weight[a] * (rho * inv_dt * vold[c] + fg[c]) * w;
+                    }
+                    for b in 0..4 {
+                        // (3.10) inertia and advection, Petrov–Galerkin weighted.
+                        let conv = weight[a] * rho * (inv_dt * n[b] + a_grad[b]) * w;
+                        // (3.10) viscous: μ ∇N_a·∇N_b δ_cd + μ ∂_d N_a ∂_c N_b.
+                        let lap = mu * (dx[a] * dx[b] + dy[a] * dy[b]) * w;
+                        for c in 0..2 {
+                            ke[2 * a + c][2 * b + c] += conv + lap;
+                            for d in 0..2 {
+                                ke[2 * a + c][2 * b + d] += mu * grads[d][a] * grads[c][b] * w;
+                            }
+                        }
+                    }
+                }
+            }
+            // (3.10)–(3.11) penalty term λ (∇·N_a)(∇·N_b), one-point rule (weight = area).
+            let grads = [dxc, dyc];
+            let area = hx * hy;
+            for a in 0..4 {
+                for b in 0..4 {
+                    for c in 0..2 {
+                        for d in 0..2 {
+                            ke[2 * a + c][2 * b + d] += lambda * grads[c][a] * grads[d][b] * area;
+                        }
+                    }
+                }
+            }
+
+            // Scatter with symmetric elimination of the Dirichlet dofs.
+            let dofs: [usize; ELEMENT_DOFS] = std::array::from_fn(|r| 2 * nodes[r / 2] + r % 2);
+            let base = 64 * e;
+            for r in 0..ELEMENT_DOFS {
+                let row = dofs[r];
+                if self.dirichlet[row].is_some() {
+                    continue;
+                }
+                self.rhs[row] += fe[r];
+                for s in 0..ELEMENT_DOFS {
+                    match self.dirichlet[dofs[s]] {
+                        Some(g) => self.rhs[row] -= ke[r][s] * g,
+                        None => {
+                            self.system.values[self.system.scatter[base + 8 * s + r]] += ke[r][s]
+                        }
+                    }
+                }
+            }
+        }
+        for (dof, g) in self.dirichlet.iter().enumerate() {
+            if let Some(g) = g {
+                self.system.values[self.system.diag[dof]] = 1.0;
+                self.rhs[dof] = *g;
+            }
+        }
+    }
+}
