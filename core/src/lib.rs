@@ -14,6 +14,8 @@
 pub mod fluid;
 pub mod linalg;
 pub mod mesh;
+pub mod mls;
+pub mod neighbours;
 pub mod params;
 pub mod preset;
 pub mod scene;
