@@ -7,6 +7,12 @@
 
 fn main() {
     println!("cargo:rerun-if-changed=tests/support/logger.c");
+    // `castfmu pack` cross-links the FMU with zig (cargo-zigbuild sets CC to its zig
+    // wrapper); that build never links tests, so the logger is not needed there.
+    let zig_build = std::env::vars().any(|(k, v)| k.starts_with("CC") && v.contains("zig"));
+    if zig_build {
+        return;
+    }
     let built = cc::Build::new()
         .file("tests/support/logger.c")
         .warnings(true)
