@@ -11,6 +11,7 @@
 // implement (R_i, J_ik); iterator zips of 4–6 slices would not.
 #![allow(clippy::needless_range_loop)]
 
+pub mod efg;
 pub mod fluid;
 pub mod linalg;
 pub mod mesh;
