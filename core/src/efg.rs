@@ -644,6 +644,40 @@ impl EfgSolid {
         k
     }
 
+    /// Internal force f_int,I = Σ_g B̃_Iᵀ σ(ε(x_g)) w_g [N/m] (the ∫∇δu : σ term
+    /// of (3.7)), matrix-free, written into `out` (length 2n); equals K·u for
+    /// Hooke. This is what an explicit step needs; no allocation.
+    pub fn internal_force(
+        &self,
+        material: &Hooke,
+        u: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), EfgError> {
+        self.check_dofs(u)?;
+        self.check_dofs(out)?;
+        out.fill(0.0);
+        let t = &self.gauss_shapes;
+        for (g, gp) in self.gauss.iter().enumerate() {
+            let mut e = [0.0; 3];
+            for a in t.entries(g) {
+                let i = t.node[a];
+                let [c, d] = t.grad[a];
+                e[0] += c * u[2 * i];
+                e[1] += d * u[2 * i + 1];
+                e[2] += d * u[2 * i] + c * u[2 * i + 1];
+            }
+            let sig = material.stress(e);
+            for a in t.entries(g) {
+                let i = t.node[a];
+                let [c, d] = t.test_grad[a];
+                // B̃ᵀσ = (φ̃_,x σ_xx + φ̃_,y σ_xy, φ̃_,x σ_xy + φ̃_,y σ_yy).
+                out[2 * i] += gp.weight * (c * sig[0] + d * sig[2]);
+                out[2 * i + 1] += gp.weight * (c * sig[2] + d * sig[1]);
+            }
+        }
+        Ok(())
+    }
+
     /// Nitsche's method for u = ḡ(x) on the boundary points where
     /// `on_dirichlet` holds, added to K and f:
     ///   K_IJ += −∮ φ_I N D B_J − ∮ (N D B_I)ᵀ φ_J + β ∮ φ_I φ_J I,

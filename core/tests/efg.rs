@@ -266,3 +266,63 @@ fn options_out_of_range_are_typed_errors() {
     let solid = EfgSolid::new(&Disk::thesis([0.0, 0.0]), &EfgOptions::default()).unwrap();
     assert!(solid.strain_at_gauss(&[0.0; 3]).is_err());
 }
+
+#[test]
+fn traction_patch_test_uniaxial_plane_strain() {
+    // Pure Neumann problem: uniform σ_xx = s on the boundary (t = σn), the 3
+    // rigid modes removed by fixing 3 dofs at their exact values. Exact
+    // solution (plane strain): ε_xx = (1 − ν²)s/E, ε_yy = −ν(1 + ν)s/E, γ = 0.
+    let s = 10.0; // Pa
+    let (e, nu) = (STEEL_LIKE.youngs_modulus, STEEL_LIKE.poisson);
+    let exx = (1.0 - nu * nu) * s / e;
+    let eyy = -nu * (1.0 + nu) * s / e;
+    for (name, shape) in shapes() {
+        let solid = EfgSolid::new(shape.as_ref(), &EfgOptions::default()).unwrap();
+        let mut k = solid.stiffness(&STEEL_LIKE);
+        let mut f = solid.traction_load(|_, n| [s * n[0], 0.0]);
+        let exact = |p: [f64; 2]| [exx * p[0], eyy * p[1]];
+        // Fix particle 0 (both dofs) and the y dof of the particle farthest in x.
+        let far = (0..solid.len())
+            .max_by(|&a, &b| {
+                let d = |i: usize| (solid.particles[i][0] - solid.particles[0][0]).abs();
+                d(a).total_cmp(&d(b))
+            })
+            .unwrap();
+        for (dof, value) in [
+            (0, exact(solid.particles[0])[0]),
+            (1, exact(solid.particles[0])[1]),
+            (2 * far + 1, exact(solid.particles[far])[1]),
+        ] {
+            k.row_mut(dof).fill(0.0);
+            k[(dof, dof)] = 1.0;
+            f[dof] = value;
+        }
+        let lu = k.clone().lu();
+        let mut u = lu.solve(&f).expect("rigid modes removed");
+        let r = &f - &k * &u;
+        u += lu.solve(&r).unwrap();
+        let eps = solid.strain_at_gauss(u.as_slice()).unwrap();
+        let worst = eps.iter().fold(0.0f64, |m, v| {
+            m.max((v[0] - exx).abs())
+                .max((v[1] - eyy).abs())
+                .max(v[2].abs())
+        }) / exx.abs();
+        println!("traction patch test {name}: relative strain error {worst:.2e}");
+        // Same argument as the Dirichlet patch test: exact with VCI up to the
+        // solve's round-off.
+        assert!(worst < 1e-10, "{name}: {worst:e}");
+        // And the matrix-free internal force equals K u = f on free dofs.
+        let k0 = solid.stiffness(&STEEL_LIKE);
+        let mut fint = vec![0.0; 2 * solid.len()];
+        solid
+            .internal_force(&STEEL_LIKE, u.as_slice(), &mut fint)
+            .unwrap();
+        let ku = &k0 * &u;
+        let diff = fint
+            .iter()
+            .zip(ku.iter())
+            .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+        // Same sums in a different order: round-off of ~200 terms, 1e-12 relative.
+        assert!(diff < 1e-12 * ku.amax(), "{name}: f_int vs K u {diff:e}");
+    }
+}
