@@ -743,6 +743,40 @@ impl EfgSolid {
         f
     }
 
+    /// Load of a body force b(x) [N/m³]: f_I = Σ_g φ_I b(x_g) w_g [N/m]; the
+    /// gravity term ∫ δu·(ρs − ρf) g of (3.7) is b = (ρs − ρf) g.
+    pub fn body_force_load(&self, b: impl Fn([f64; 2]) -> [f64; 2]) -> DVector<f64> {
+        let mut f = DVector::zeros(2 * self.particles.len());
+        let t = &self.gauss_shapes;
+        for (g, gp) in self.gauss.iter().enumerate() {
+            let bg = b(gp.x);
+            for a in t.entries(g) {
+                let i = t.node[a];
+                f[2 * i] += gp.weight * t.phi[a] * bg[0];
+                f[2 * i + 1] += gp.weight * t.phi[a] * bg[1];
+            }
+        }
+        f
+    }
+
+    /// Displacement u^h(x_g) = Σ_I φ_I(x_g) u_I [m] at every Gauss point (not
+    /// u_I: MLS does not interpolate).
+    pub fn displacement_at_gauss(&self, u: &[f64]) -> Result<Vec<[f64; 2]>, EfgError> {
+        self.check_dofs(u)?;
+        let t = &self.gauss_shapes;
+        Ok((0..self.gauss.len())
+            .map(|g| {
+                let mut v = [0.0; 2];
+                for a in t.entries(g) {
+                    let i = t.node[a];
+                    v[0] += t.phi[a] * u[2 * i];
+                    v[1] += t.phi[a] * u[2 * i + 1];
+                }
+                v
+            })
+            .collect())
+    }
+
     /// Consistent mass per direction, M_IJ = Σ_g ρ φ_I φ_J w_g [kg/m], n × n
     /// (the same block for u_x and u_y). In (3.7) ρ is the excess density ρs − ρf.
     pub fn consistent_mass(&self, density: f64) -> DMatrix<f64> {

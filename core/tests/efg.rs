@@ -326,3 +326,62 @@ fn traction_patch_test_uniaxial_plane_strain() {
         assert!(diff < 1e-12 * ku.amax(), "{name}: f_int vs K u {diff:e}");
     }
 }
+
+#[test]
+fn manufactured_solution_converges_at_second_order() {
+    // u_x = u_y = U sin(aX) sin(aY) on the 1.5 mm square (X, Y from its corner,
+    // a = π/L), Dirichlet (Nitsche) on the whole boundary, body force
+    // b = −∇·σ = −[μ Δu + (λ + μ) ∇(∇·u)] = (2μa² f − (λ + μ) a² cos(a(X + Y))) (1, 1).
+    let (e, nu) = (STEEL_LIKE.youngs_modulus, STEEL_LIKE.poisson);
+    let lambda = e * nu / ((1.0 + nu) * (1.0 - 2.0 * nu));
+    let mu = e / (2.0 * (1.0 + nu));
+    let side = 1.5e-3;
+    let a = std::f64::consts::PI / side;
+    let amp = 1.0e-5; // m
+    let lo = [5.0e-3 - 0.5 * side, 15.0e-3 - 0.5 * side];
+    let exact = move |p: [f64; 2]| {
+        let f = amp * (a * (p[0] - lo[0])).sin() * (a * (p[1] - lo[1])).sin();
+        [f, f]
+    };
+    let body = move |p: [f64; 2]| {
+        let (x, y) = (p[0] - lo[0], p[1] - lo[1]);
+        let f = amp * (a * x).sin() * (a * y).sin();
+        let b = 2.0 * mu * a * a * f - (lambda + mu) * a * a * amp * (a * (x + y)).cos();
+        [b, b]
+    };
+    let mut errors = Vec::new();
+    for per_side in [6, 11, 21] {
+        let shape = Square {
+            centre: [5.0e-3, 15.0e-3],
+            side,
+            per_side,
+        };
+        let solid = EfgSolid::new(&shape, &EfgOptions::default()).unwrap();
+        let mut k = solid.stiffness(&STEEL_LIKE);
+        let mut f = solid.body_force_load(body);
+        let beta = 100.0 * e / solid.spacing;
+        solid.nitsche_dirichlet(&STEEL_LIKE, beta, |_| true, exact, &mut k, &mut f);
+        let u = k.lu().solve(&f).expect("regular");
+        let uh = solid.displacement_at_gauss(u.as_slice()).unwrap();
+        let (mut num, mut den) = (0.0, 0.0);
+        for (g, gp) in solid.gauss.iter().enumerate() {
+            let ue = exact(gp.x);
+            num += gp.weight * ((uh[g][0] - ue[0]).powi(2) + (uh[g][1] - ue[1]).powi(2));
+            den += gp.weight * (ue[0] * ue[0] + ue[1] * ue[1]);
+        }
+        let err = (num / den).sqrt();
+        println!(
+            "h = {:.3e} m: relative L2 displacement error {err:.3e}",
+            solid.spacing
+        );
+        errors.push((solid.spacing, err));
+    }
+    let rate =
+        |i: usize| (errors[i].1 / errors[i + 1].1).ln() / (errors[i].0 / errors[i + 1].0).ln();
+    println!("observed L2 rates: {:.2}, {:.2}", rate(0), rate(1));
+    // Linear-basis MLS: O(h²) in L2 (Belytschko et al. 1994); 1.8 allows
+    // the pre-asymptotic coarse level.
+    assert!(rate(1) > 1.8, "rate {:.2}", rate(1));
+    // Measured 5.30e-3, 7.56e-4, 1.51e-4 (rates 2.81, 2.32); 2× margin on the finest.
+    assert!(errors[2].1 < 3e-4, "{:?}", errors);
+}
