@@ -602,6 +602,28 @@ impl FluidSolver {
     /// Picard iteration: assemble with a = v^k, solve for v^{k+1}, until the
     /// relative change is below the tolerance.
     fn solve(&mut self, dt: Option<f64>) -> Result<SolveReport, FluidError> {
+        if dt.is_none() {
+            // Without inertia the operator annihilates rigid translations unless
+            // some dof of each component is prescribed (a rigid rotation is then
+            // excluded too: two fixed dofs on a wall line stop it). LU with
+            // pivoting would return finite garbage, so refuse here.
+            for (c, axis) in ["x", "y"].into_iter().enumerate() {
+                if !self
+                    .dirichlet
+                    .iter()
+                    .skip(c)
+                    .step_by(2)
+                    .any(Option::is_some)
+                {
+                    return Err(FluidError::SingularMatrix {
+                        reason: format!(
+                            "steady solve with no prescribed {axis}-velocity on any wall: \
+                             a rigid translation along {axis} is undetermined"
+                        ),
+                    });
+                }
+            }
+        }
         let mut forces = Vec::with_capacity(2 * self.body_force.len());
         for f in &self.body_force {
             forces.extend_from_slice(f);
