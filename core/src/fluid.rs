@@ -34,8 +34,8 @@
 //!
 //! # Boundary conditions
 //! Per wall ([`WallBc`]): no-slip, a prescribed velocity (moving lid), a
-//! parabolic normal profile, nodal values, slip (normal component zero) or
-//! traction-free (σ·n = 0, the natural condition; outflow). Where two walls meet,
+//! parabolic normal profile, nodal values, slip (normal component zero),
+//! parallel flow (tangential component zero) or traction-free (σ·n = 0, the natural condition; outflow). Where two walls meet,
 //! the left and right walls override bottom and top (so a moving lid does not
 //! drag its corners). Dirichlet values are eliminated from the system
 //! symmetrically (their rows become identity rows, their columns move to the
@@ -148,6 +148,9 @@ pub enum WallBc {
     Nodal(Vec<[f64; 2]>),
     /// Normal component zero, tangential free (symmetry line, free-slip wall).
     Slip,
+    /// Tangential component zero, normal free (parallel in/outflow of a fully
+    /// developed channel; the normal traction is zero).
+    ParallelFlow,
     /// σ·n = 0: the natural condition (outflow).
     TractionFree,
 }
@@ -567,6 +570,11 @@ impl FluidSolver {
                     WallBc::Slip => {
                         let mut v = [None, None];
                         v[normal] = Some(0.0);
+                        v
+                    }
+                    WallBc::ParallelFlow => {
+                        let mut v = [None, None];
+                        v[1 - normal] = Some(0.0);
                         v
                     }
                     WallBc::TractionFree => [None, None],

@@ -233,13 +233,18 @@ fn cavity_mesh_study() {
 /// carried by the penalty pressure p = −λ∇·v, i.e. by a divergence of order
 /// p/λ: the velocity error is O(1/λ) (plus the Q1–P0 discretisation error).
 fn pressure_poiseuille(penalty: f64) -> (f64, f64) {
+    pressure_poiseuille_outlet(penalty, WallBc::Parabolic { v_max: 0.01 })
+}
+
+/// As [`pressure_poiseuille`] with the given outlet (right wall) condition.
+fn pressure_poiseuille_outlet(penalty: f64, outlet: WallBc) -> (f64, f64) {
     let (l, h, u_max) = (4e-3, 1e-3, 0.01);
     let mesh = NodeMesh::uniform(l, h, 16, 8).unwrap();
     let walls = WallConditions {
         bottom: WallBc::NoSlip,
         top: WallBc::NoSlip,
         left: WallBc::Parabolic { v_max: u_max },
-        right: WallBc::Parabolic { v_max: u_max },
+        right: outlet,
     };
     let mut fluid = FluidSolver::new(mesh, LIQUID, numerics(penalty), walls).unwrap();
     fluid.solve_steady().unwrap();
@@ -438,4 +443,90 @@ fn errors_are_typed_and_located() {
         matches!(result, Err(FluidError::SingularMatrix { .. })),
         "{result:?}"
     );
+}
+
+/// Start-up of body-force channel flow from rest (Stokes' second problem in a
+/// slot): u(y, t) = u_s(y) − Σ_{n odd} 4GH²/(μπ³n³) sin(nπy/H) exp(−n²π²νt/H²).
+/// Returns max nodal |u − u_exact| / u_max at t_end after `steps` backward-Euler steps.
+fn startup_error(steps: usize) -> f64 {
+    let (l, h, u_max) = (5e-4, 1e-3, 0.01);
+    let g = 8.0 * LIQUID.viscosity * u_max / (h * h);
+    let nu = LIQUID.viscosity / LIQUID.density;
+    let t_end = 0.05 * h * h / nu;
+    let mesh = NodeMesh::uniform(l, h, 2, 32).unwrap();
+    let walls = WallConditions {
+        bottom: WallBc::NoSlip,
+        top: WallBc::NoSlip,
+        left: WallBc::ParallelFlow,
+        right: WallBc::ParallelFlow,
+    };
+    // SUPG off: with free inflow/outflow nodes its ∫τ(u ∂N/∂x) f load would
+    // act at the side walls; the flow is x-independent and needs none.
+    let mut num = numerics(1e7 * LIQUID.viscosity);
+    num.supg = false;
+    let mut fluid = FluidSolver::new(mesh, LIQUID, num, walls).unwrap();
+    fluid.set_body_force_with(|_, _, _| [g, 0.0]);
+    let dt = t_end / steps as f64;
+    for _ in 0..steps {
+        fluid.step(dt).unwrap();
+    }
+    let pi = std::f64::consts::PI;
+    let mut err = 0.0f64;
+    for k in 0..fluid.mesh().n_nodes() {
+        let [_, y] = fluid.mesh().node_xy(k);
+        let mut exact = g * y * (h - y) / (2.0 * LIQUID.viscosity);
+        for n in (1..200).step_by(2) {
+            let nf = n as f64;
+            exact -= 4.0 * g * h * h / (LIQUID.viscosity * pi.powi(3) * nf.powi(3))
+                * (nf * pi * y / h).sin()
+                * (-nf * nf * pi * pi * nu * fluid.time() / (h * h)).exp();
+        }
+        err = err.max((fluid.node_velocity(k)[0] - exact).abs());
+    }
+    err / u_max
+}
+
+#[test]
+fn startup_channel_flow_backward_euler_is_first_order() {
+    let t0 = Instant::now();
+    let e20 = startup_error(20);
+    let e40 = startup_error(40);
+    let e80 = startup_error(80);
+    eprintln!(
+        "start-up channel flow 2x32: max error / u_max = {e20:.3e} (20 steps), {e40:.3e} (40), {e80:.3e} (80), {:.2} s",
+        t0.elapsed().as_secs_f64()
+    );
+    // Measured 3.32e-3, 1.56e-3, 6.65e-4: backward Euler's O(Δt) error of the
+    // decaying modes (≈ t k² Δt/2 · e^{−kt} for the first, k = π²ν/H²), ratio
+    // 2.1–2.3 per halving (the O(h²) space error of the 32 elements adds ≈ 1e-4).
+    assert!(e40 < 2e-3 && e80 < 1e-3, "errors {e40:e}, {e80:e}");
+    let (r1, r2) = (e20 / e40, e40 / e80);
+    assert!(
+        (1.8..2.6).contains(&r1) && (1.8..2.6).contains(&r2),
+        "ratios {r1}, {r2}"
+    );
+}
+
+/// Inlet parabola, open outlet. With the parallel-flow outlet (v = 0, zero normal
+/// traction −p + 2μ ∂u/∂x = 0) the fully developed profile and p(outlet) = 0
+/// satisfy it exactly; a fully traction-free outlet also asks μ ∂u/∂y = 0, which
+/// the parabola violates, so the profile bends near the outlet.
+#[test]
+fn poiseuille_open_outlet() {
+    let mu = LIQUID.viscosity;
+    let (e_par, p_par) = pressure_poiseuille_outlet(1e7 * mu, WallBc::ParallelFlow);
+    let (e_free, _) = pressure_poiseuille_outlet(1e7 * mu, WallBc::TractionFree);
+    eprintln!(
+        "Poiseuille with outlet 16x8: parallel-flow outlet max error / u_max = {e_par:.3e} (pressure drop {p_par:.2e}), traction-free outlet {e_free:.3e}"
+    );
+    // O(μ/λ) again (constant ≈ 96 against 22.6 with both ends prescribed: the
+    // outlet nodes are free and carry the largest pressure); 1e-4 bound.
+    assert!(
+        e_par < 1e-4 && p_par < 1e-4,
+        "parallel outlet {e_par:e}, {p_par:e}"
+    );
+    // Not a discretisation error: the symmetric-stress natural condition also
+    // zeroes the shear traction μ(∂u/∂y + ∂v/∂x), which the parabola does not
+    // have; measured 4.3 % of u_max near the outlet, bound 6 %.
+    assert!(e_free < 0.06, "traction-free outlet {e_free:e}");
 }
