@@ -188,6 +188,9 @@ pub fn build_libraries(root: &Path, target_dir: &Path, specs: &[FmuSpec]) -> any
     let mut cmd = Command::new(&cargo);
     cmd.current_dir(root)
         .env("PATH", &path)
+        // The shipped library carries no debug info (17 MB → a few MB); the exported
+        // symbols stay. Native builds keep the workspace's line tables for profiling.
+        .env("CARGO_PROFILE_RELEASE_STRIP", "debuginfo")
         .args(["zigbuild", "--release", "--target", ZIG_TARGET])
         .arg("--target-dir")
         .arg(target_dir);
