@@ -209,6 +209,19 @@ pub struct FluidProperties {
     pub viscosity: f64,
 }
 
+/// Treatment of the advection nonlinearity ρ(v·∇)v in a solve.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Nonlinear {
+    /// Picard (Oseen) iteration a = v^k → v^{k+1} until the relative change is
+    /// below [`FluidNumerics::tolerance`], at most
+    /// [`FluidNumerics::max_iterations`] times, else [`FluidError::NotConverged`].
+    Picard,
+    /// One linear solve per step with a = vⁿ (semi-implicit): a linearisation
+    /// error O(Δt), the order of backward Euler itself; the cheap choice for the
+    /// small steps of explicit FSI coupling (Δt ~ 1e-4 s).
+    Linearised,
+}
+
 /// Numerical parameters of the fluid solve.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FluidNumerics {
@@ -222,6 +235,8 @@ pub struct FluidNumerics {
     pub tolerance: f64,
     /// Picard iteration cap.
     pub max_iterations: usize,
+    /// Picard iteration or one linearised solve per step.
+    pub nonlinear: Nonlinear,
 }
 
 impl FluidNumerics {
@@ -233,6 +248,7 @@ impl FluidNumerics {
             supg: true,
             tolerance: 1e-8,
             max_iterations: 100,
+            nonlinear: Nonlinear::Picard,
         }
     }
 }
@@ -244,6 +260,10 @@ pub struct SolveReport {
     pub iterations: usize,
     /// Final relative change ‖v^{k+1} − v^k‖∞ / ‖v^{k+1}‖∞.
     pub change: f64,
+    /// Wall time in assembly (s).
+    pub assembly_seconds: f64,
+    /// Wall time in numeric LU factorisation and solve (s).
+    pub solve_seconds: f64,
 }
 
 /// Gauss abscissa 1/√3 of the 2 × 2 rule.
@@ -640,8 +660,17 @@ impl FluidSolver {
         self.previous.copy_from_slice(&self.velocity);
         let saved = self.velocity.clone();
         let mut change = f64::INFINITY;
-        for iteration in 1..=self.numerics.max_iterations {
+        let (mut assembly_seconds, mut solve_seconds) = (0.0, 0.0);
+        let linearised = self.numerics.nonlinear == Nonlinear::Linearised;
+        let cap = if linearised {
+            1
+        } else {
+            self.numerics.max_iterations
+        };
+        for iteration in 1..=cap {
+            let t0 = std::time::Instant::now();
             self.assemble(dt);
+            assembly_seconds += t0.elapsed().as_secs_f64();
             if let Some(k) = self.system.values.iter().position(|x| !x.is_finite()) {
                 // Column of entry k: the first column whose end lies beyond k.
                 let (cp, _) = self.system.pattern();
@@ -649,9 +678,14 @@ impl FluidSolver {
                 self.velocity.copy_from_slice(&saved);
                 return Err(self.node_error("matrix entry", col));
             }
-            self.check_finite("right-hand side", &self.rhs)?;
+            if let Err(e) = self.check_finite("right-hand side", &self.rhs) {
+                self.velocity.copy_from_slice(&saved);
+                return Err(e);
+            }
             let mut x = std::mem::take(&mut self.rhs);
+            let t0 = std::time::Instant::now();
             let solved = self.system.factorize_and_solve(&mut x);
+            solve_seconds += t0.elapsed().as_secs_f64();
             if let Err(e) = solved {
                 self.rhs = x;
                 self.velocity.copy_from_slice(&saved);
@@ -678,10 +712,12 @@ impl FluidSolver {
             change = if vmax > 0.0 { dmax / vmax } else { 0.0 };
             self.velocity.copy_from_slice(&x);
             self.rhs = x;
-            if change <= self.numerics.tolerance {
+            if linearised || change <= self.numerics.tolerance {
                 return Ok(SolveReport {
                     iterations: iteration,
                     change,
+                    assembly_seconds,
+                    solve_seconds,
                 });
             }
         }

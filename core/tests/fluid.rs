@@ -3,8 +3,8 @@
 //! scaling of the penalty divergence, and the typed errors.
 
 use castfmu_core::fluid::{
-    FluidError, FluidNumerics, FluidProperties, FluidSolver, Grading, NodeMesh, Wall, WallBc,
-    WallConditions,
+    FluidError, FluidNumerics, FluidProperties, FluidSolver, Grading, NodeMesh, Nonlinear, Wall,
+    WallBc, WallConditions,
 };
 use std::time::Instant;
 
@@ -20,6 +20,7 @@ fn numerics(penalty: f64) -> FluidNumerics {
         supg: true,
         tolerance: 1e-8,
         max_iterations: 60,
+        nonlinear: Nonlinear::Picard,
     }
 }
 
@@ -123,6 +124,7 @@ fn cavity(
             supg: true,
             tolerance: 1e-7,
             max_iterations: 200,
+            nonlinear: Nonlinear::Picard,
         },
         walls,
     )
@@ -529,4 +531,73 @@ fn poiseuille_open_outlet() {
     // zeroes the shear traction μ(∂u/∂y + ∂v/∂x), which the parabola does not
     // have; measured 4.3 % of u_max near the outlet, bound 6 %.
     assert!(e_free < 0.06, "traction-free outlet {e_free:e}");
+}
+
+/// The Table 3.1 fluid (10 × 20 mm, 41 × 81 Q4, Pb–Sn liquid) driven by the
+/// buoyancy-corrected weight (ρs − ρf) g of a 2 mm disk (ρs = 12000 kg/m³) as a
+/// body force: the shape of the IEFGM forcing (3.21). `steps` steps of 1e-4 s.
+/// Returns (max speed, seconds per step, Picard iterations per step, assembly
+/// and LU seconds).
+fn falling_disk_forcing(nonlinear: Nonlinear, steps: usize) -> (FluidSolver, f64, f64, f64, f64) {
+    let mesh = NodeMesh::uniform(0.01, 0.02, 41, 81).unwrap();
+    let mut num = FluidNumerics::for_flow(LIQUID, 0.1, 2e-3);
+    num.nonlinear = nonlinear;
+    num.tolerance = 1e-6;
+    let mut fluid = FluidSolver::new(mesh, LIQUID, num, WallConditions::closed()).unwrap();
+    let (cx, cy, r) = (0.005, 0.015, 1e-3);
+    let df = -(12000.0 - LIQUID.density) * 9.81;
+    fluid.set_body_force_with(|_, [x, y], _| {
+        if (x - cx).powi(2) + (y - cy).powi(2) <= r * r {
+            [0.0, df]
+        } else {
+            [0.0, 0.0]
+        }
+    });
+    let t0 = Instant::now();
+    let (mut its, mut asm, mut lu) = (0, 0.0, 0.0);
+    for _ in 0..steps {
+        let rep = fluid.step(1e-4).unwrap();
+        its += rep.iterations;
+        asm += rep.assembly_seconds;
+        lu += rep.solve_seconds;
+    }
+    let per_step = t0.elapsed().as_secs_f64() / steps as f64;
+    (fluid, per_step, its as f64 / steps as f64, asm, lu)
+}
+
+/// Cost per step on the thesis mesh, Picard against one linearised solve per
+/// step, and their agreement (the O(Δt) linearisation error).
+#[test]
+fn table31_mesh_step_cost_and_linearised_agreement() {
+    let steps = 20;
+    let (picard, tp, ip, ap, lp) = falling_disk_forcing(Nonlinear::Picard, steps);
+    let (lin, tl, il, al, ll) = falling_disk_forcing(Nonlinear::Linearised, steps);
+    let vmax = (0..picard.mesh().n_nodes())
+        .map(|k| {
+            let [u, v] = picard.node_velocity(k);
+            u.hypot(v)
+        })
+        .fold(0.0, f64::max);
+    let diff = picard
+        .velocity()
+        .iter()
+        .zip(lin.velocity())
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    let dofs = picard.velocity().len();
+    eprintln!(
+        "41x81 ({dofs} dofs), {steps} steps of 1e-4 s: Picard {tp:.4} s/step ({ip:.1} it/step; assembly {ap:.3} s, LU {lp:.3} s), \
+         linearised {tl:.4} s/step ({il:.1} it; assembly {al:.3} s, LU {ll:.3} s); max speed {vmax:.3e} m/s, \
+         max |Picard − linearised| = {diff:.3e} m/s"
+    );
+    // Measured (release): LU 29 ms per factorisation of 6888 dofs, assembly
+    // 1.7 ms; Picard needs 3 iterations per step, the linearised step 1.
+    // Start-up under the disk's buoyancy-corrected weight: after 2 ms the speed
+    // is ≈ (ρs−ρf) g t/ρs-like, measured 4.35e-3 m/s; bound it loosely, the
+    // check is that the forcing reaches the flow with the right order.
+    assert!(vmax > 1e-3 && vmax < 1e-2, "max speed {vmax:e}");
+    // a = vⁿ instead of v^{n+1} changes the advection by O(Δt ∂v/∂t): the two
+    // agree to 2.8e-4 of the speed (measured); bound 1e-3.
+    assert!(diff < 1e-3 * vmax, "Picard − linearised {diff:e}");
+    assert!(ip >= il);
 }
