@@ -237,6 +237,12 @@ pub struct FluidNumerics {
     pub max_iterations: usize,
     /// Picard iteration or one linearised solve per step.
     pub nonlinear: Nonlinear,
+    /// Reuse the last LU factorisation as long as defect correction
+    /// x ← x + F⁻¹(b − A x) with the new matrix A contracts (rate < 1/2, ≤ 8
+    /// sweeps, to 1e-2 × tolerance); refactorise otherwise. Pays when the
+    /// matrix changes slowly (small Δt): a sweep is a matvec and two triangular
+    /// solves instead of a numeric factorisation.
+    pub reuse_factorisation: bool,
 }
 
 impl FluidNumerics {
@@ -249,6 +255,7 @@ impl FluidNumerics {
             tolerance: 1e-8,
             max_iterations: 100,
             nonlinear: Nonlinear::Picard,
+            reuse_factorisation: false,
         }
     }
 }
@@ -684,7 +691,7 @@ impl FluidSolver {
             }
             let mut x = std::mem::take(&mut self.rhs);
             let t0 = std::time::Instant::now();
-            let solved = self.system.factorize_and_solve(&mut x);
+            let solved = self.linear_solve(&mut x);
             solve_seconds += t0.elapsed().as_secs_f64();
             if let Err(e) = solved {
                 self.rhs = x;
@@ -729,6 +736,38 @@ impl FluidSolver {
             change,
             tolerance: self.numerics.tolerance,
         })
+    }
+
+    /// Solves A x = b (b given in `x`, overwritten): defect correction with the
+    /// stored factorisation when allowed and contracting, else a fresh LU.
+    fn linear_solve(&mut self, x: &mut [f64]) -> Result<(), FluidError> {
+        if self.numerics.reuse_factorisation && self.system.is_factored() {
+            let b = x.to_vec();
+            let mut guess = self.velocity.clone();
+            let mut r = vec![0.0; b.len()];
+            let target = 1e-2 * self.numerics.tolerance;
+            let mut last = f64::INFINITY;
+            for _sweep in 0..8 {
+                self.system.residual(&guess, &b, &mut r);
+                self.system.solve_factored(&mut r)?;
+                let (mut dmax, mut xmax) = (0.0f64, 0.0f64);
+                for (g, d) in guess.iter_mut().zip(&r) {
+                    *g += d;
+                    dmax = dmax.max(d.abs());
+                    xmax = xmax.max(g.abs());
+                }
+                if !dmax.is_finite() || dmax > 0.5 * last {
+                    break;
+                }
+                if dmax <= target * xmax.max(f64::MIN_POSITIVE) {
+                    x.copy_from_slice(&guess);
+                    return Ok(());
+                }
+                last = dmax;
+            }
+            x.copy_from_slice(&b);
+        }
+        self.system.factorize_and_solve(x)
     }
 
     /// Assembles the linearised system (3.10) with the Picard advection velocity

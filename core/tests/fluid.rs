@@ -21,6 +21,7 @@ fn numerics(penalty: f64) -> FluidNumerics {
         tolerance: 1e-8,
         max_iterations: 60,
         nonlinear: Nonlinear::Picard,
+        reuse_factorisation: false,
     }
 }
 
@@ -125,6 +126,7 @@ fn cavity(
             tolerance: 1e-7,
             max_iterations: 200,
             nonlinear: Nonlinear::Picard,
+            reuse_factorisation: false,
         },
         walls,
     )
@@ -538,10 +540,15 @@ fn poiseuille_open_outlet() {
 /// body force: the shape of the IEFGM forcing (3.21). `steps` steps of 1e-4 s.
 /// Returns (max speed, seconds per step, Picard iterations per step, assembly
 /// and LU seconds).
-fn falling_disk_forcing(nonlinear: Nonlinear, steps: usize) -> (FluidSolver, f64, f64, f64, f64) {
+fn falling_disk_forcing(
+    nonlinear: Nonlinear,
+    reuse: bool,
+    steps: usize,
+) -> (FluidSolver, f64, f64, f64, f64) {
     let mesh = NodeMesh::uniform(0.01, 0.02, 41, 81).unwrap();
     let mut num = FluidNumerics::for_flow(LIQUID, 0.1, 2e-3);
     num.nonlinear = nonlinear;
+    num.reuse_factorisation = reuse;
     num.tolerance = 1e-6;
     let mut fluid = FluidSolver::new(mesh, LIQUID, num, WallConditions::closed()).unwrap();
     let (cx, cy, r) = (0.005, 0.015, 1e-3);
@@ -570,8 +577,19 @@ fn falling_disk_forcing(nonlinear: Nonlinear, steps: usize) -> (FluidSolver, f64
 #[test]
 fn table31_mesh_step_cost_and_linearised_agreement() {
     let steps = 20;
-    let (picard, tp, ip, ap, lp) = falling_disk_forcing(Nonlinear::Picard, steps);
-    let (lin, tl, il, al, ll) = falling_disk_forcing(Nonlinear::Linearised, steps);
+    let (picard, tp, ip, ap, lp) = falling_disk_forcing(Nonlinear::Picard, false, steps);
+    let (lin, tl, il, al, ll) = falling_disk_forcing(Nonlinear::Linearised, false, steps);
+    let (reuse, tr, ir, ar, lr) = falling_disk_forcing(Nonlinear::Picard, true, steps);
+    let diff_reuse = picard
+        .velocity()
+        .iter()
+        .zip(reuse.velocity())
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    eprintln!(
+        "41x81 Picard with LU reuse: {tr:.4} s/step ({ir:.1} it/step; assembly {ar:.3} s, solves {lr:.3} s), \
+         max |fresh − reused LU| = {diff_reuse:.3e} m/s"
+    );
     let vmax = (0..picard.mesh().n_nodes())
         .map(|k| {
             let [u, v] = picard.node_velocity(k);
@@ -600,4 +618,13 @@ fn table31_mesh_step_cost_and_linearised_agreement() {
     // agree to 2.8e-4 of the speed (measured); bound 1e-3.
     assert!(diff < 1e-3 * vmax, "Picard − linearised {diff:e}");
     assert!(ip >= il);
+    // Reusing the LU (defect correction to 1e-2 × the Picard tolerance 1e-6)
+    // must not change the answer beyond that tolerance: measured 4e-11 m/s;
+    // and it cut the step from 77 ms to 14 ms in release (not asserted: timing
+    // on a shared machine).
+    assert!(
+        diff_reuse < 1e-6 * vmax,
+        "reused LU differs by {diff_reuse:e}"
+    );
+    assert_eq!(ir, ip);
 }

@@ -11,7 +11,9 @@
 
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::mat::MatMut;
-use faer::sparse::linalg::lu::{factorize_symbolic_lu, LuSymbolicParams, NumericLu, SymbolicLu};
+use faer::sparse::linalg::lu::{
+    factorize_symbolic_lu, LuRef, LuSymbolicParams, NumericLu, SymbolicLu,
+};
 use faer::sparse::linalg::LuError;
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMat};
 use faer::{Conj, Par};
@@ -30,6 +32,8 @@ pub struct QuadSystem {
     numeric: NumericLu<usize, f64>,
     factor_mem: MemBuffer,
     solve_mem: MemBuffer,
+    /// `numeric` holds a successful factorisation of some earlier `values`.
+    factored: bool,
     /// Matrix values in CSC order.
     pub values: Vec<f64>,
     /// Position in `values` of each column's diagonal entry.
@@ -124,6 +128,7 @@ impl QuadSystem {
             numeric: NumericLu::new(),
             factor_mem,
             solve_mem,
+            factored: false,
             values: vec![0.0; nnz],
             diag,
             scatter,
@@ -145,11 +150,16 @@ impl QuadSystem {
         (self.symbolic.col_ptr(), self.symbolic.row_idx())
     }
 
-    /// Numeric LU of the current `values`, then `A x = rhs` solved in place.
-    pub fn factorize_and_solve(&mut self, rhs: &mut [f64]) -> Result<(), FluidError> {
+    /// True once a factorisation (of some earlier `values`) is available.
+    pub fn is_factored(&self) -> bool {
+        self.factored
+    }
+
+    /// Numeric LU of the current `values` (kept for [`Self::solve_factored`]).
+    pub fn factorize(&mut self) -> Result<(), FluidError> {
+        self.factored = false;
         let mat = SparseColMatRef::new(self.symbolic.as_ref(), &self.values);
-        let lu = self
-            .lu_symbolic
+        self.lu_symbolic
             .factorize_numeric_lu(
                 &mut self.numeric,
                 mat,
@@ -158,8 +168,43 @@ impl QuadSystem {
                 Default::default(),
             )
             .map_err(|e| lu_error(e, "numeric LU"))?;
+        self.factored = true;
+        Ok(())
+    }
+
+    /// Solves `F x = rhs` in place with the stored factorisation F (of the
+    /// `values` at the last [`Self::factorize`], not necessarily the current ones).
+    pub fn solve_factored(&mut self, rhs: &mut [f64]) -> Result<(), FluidError> {
+        if !self.factored {
+            return Err(FluidError::SingularMatrix {
+                reason: "solve requested before a successful factorisation".into(),
+            });
+        }
+        // `numeric` is the output of `factorize_numeric_lu` on our own
+        // `lu_symbolic` (guarded by `factored`), as `new_unchecked` requires.
+        let lu = LuRef::new_unchecked(&self.lu_symbolic, &self.numeric);
         let rhs = MatMut::from_column_major_slice_mut(rhs, self.n, 1);
         lu.solve_in_place_with_conj(Conj::No, rhs, Par::Seq, MemStack::new(&mut self.solve_mem));
         Ok(())
+    }
+
+    /// `out = b − A x` with the current `values`.
+    pub fn residual(&self, x: &[f64], b: &[f64], out: &mut [f64]) {
+        out.copy_from_slice(b);
+        let (cp, ri) = (self.symbolic.col_ptr(), self.symbolic.row_idx());
+        for col in 0..self.n {
+            let xc = x[col];
+            if xc != 0.0 {
+                for k in cp[col]..cp[col + 1] {
+                    out[ri[k]] -= self.values[k] * xc;
+                }
+            }
+        }
+    }
+
+    /// Numeric LU of the current `values`, then `A x = rhs` solved in place.
+    pub fn factorize_and_solve(&mut self, rhs: &mut [f64]) -> Result<(), FluidError> {
+        self.factorize()?;
+        self.solve_factored(rhs)
     }
 }
