@@ -226,8 +226,10 @@ pub enum Nonlinear {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FluidNumerics {
     /// Penalty parameter λ (Pa·s) of p = −λ∇·v. The velocity error is O(p/λ),
-    /// the element divergence ∇·v = −p/λ; λ ≈ 1e6–1e8 × max(μ, ρUL) balances
-    /// that against the round-off of the LU (≈ ε λ/μ).
+    /// the element divergence ∇·v = −p/λ (measured: Poiseuille error ≈ 23 μ/λ
+    /// of u_max, cavity divergence ∝ 1/λ). The round-off of the LU grows like
+    /// ε λ/μ: at λ = 1e7 ρUL (λ/μ = 1e9) the Picard change stalls near 5e-7, so
+    /// λ ≈ 1e5–1e6 × max(μ, ρUL) is the useful range for tolerances ≤ 1e-7.
     pub penalty: f64,
     /// Petrov–Galerkin (SUPG) weighting of advection.
     pub supg: bool,
@@ -246,11 +248,11 @@ pub struct FluidNumerics {
 }
 
 impl FluidNumerics {
-    /// λ = 1e7 × max(μ, ρ U L), SUPG on, tolerance 1e-8, 100 iterations, for a
+    /// λ = 1e6 × max(μ, ρ U L), SUPG on, tolerance 1e-8, 100 iterations, for a
     /// flow of speed scale U (m/s) and length scale L (m).
     pub fn for_flow(props: FluidProperties, speed: f64, length: f64) -> Self {
         Self {
-            penalty: 1e7 * props.viscosity.max(props.density * speed.abs() * length),
+            penalty: 1e6 * props.viscosity.max(props.density * speed.abs() * length),
             supg: true,
             tolerance: 1e-8,
             max_iterations: 100,
