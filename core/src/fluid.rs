@@ -31,6 +31,8 @@
 //! hydrostatic part ρ_f g is deliberately absent: with a penalty pressure it would
 //! need ∇·v = −ρ g y/λ ≠ 0, a spurious compressibility; only density
 //! differences drive the flow (the solid's (ρs − ρf) g of (3.3) already is one).
+//! [`FluidSolver::nodal_load`] takes point loads (N/m) per node instead, when the
+//! coupling distributes forces rather than force densities.
 //!
 //! # Boundary conditions
 //! Per wall ([`WallBc`]): no-slip, a prescribed velocity (moving lid), a
@@ -332,6 +334,11 @@ pub struct FluidSolver {
     /// Body-force density f (N/m³) per node, interpolated with the shape
     /// functions: f^FSI (3.21), Boussinesq buoyancy, a driving pressure gradient.
     pub body_force: Vec<[f64; 2]>,
+    /// Point load F (N per metre of depth) per node, added to the nodal
+    /// equations unweighted: Σ_k F_k is exactly the total force the fluid
+    /// receives (the action–reaction check of (3.19)–(3.21)). Loads on
+    /// Dirichlet dofs are taken by the wall.
+    pub nodal_load: Vec<[f64; 2]>,
     system: QuadSystem,
     rhs: Vec<f64>,
     previous: Vec<f64>,
@@ -384,6 +391,7 @@ impl FluidSolver {
         let n = system.len();
         let mut solver = Self {
             body_force: vec![[0.0; 2]; mesh.n_nodes()],
+            nodal_load: vec![[0.0; 2]; mesh.n_nodes()],
             mesh,
             props,
             numerics,
@@ -666,6 +674,11 @@ impl FluidSolver {
             forces.extend_from_slice(f);
         }
         self.check_finite("body force", &forces)?;
+        forces.clear();
+        for f in &self.nodal_load {
+            forces.extend_from_slice(f);
+        }
+        self.check_finite("nodal load", &forces)?;
         self.previous.copy_from_slice(&self.velocity);
         let saved = self.velocity.clone();
         let mut change = f64::INFINITY;
@@ -873,9 +886,12 @@ impl FluidSolver {
             }
         }
         for (dof, g) in self.dirichlet.iter().enumerate() {
-            if let Some(g) = g {
-                self.system.values[self.system.diag[dof]] = 1.0;
-                self.rhs[dof] = *g;
+            match g {
+                Some(g) => {
+                    self.system.values[self.system.diag[dof]] = 1.0;
+                    self.rhs[dof] = *g;
+                }
+                None => self.rhs[dof] += self.nodal_load[dof / 2][dof % 2],
             }
         }
     }

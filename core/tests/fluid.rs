@@ -628,3 +628,55 @@ fn table31_mesh_step_cost_and_linearised_agreement() {
     );
     assert_eq!(ir, ip);
 }
+
+/// A constant force density G and its lumped nodal equivalent F_k = G ∫N_k dA
+/// give the same discrete load (Σ_b M_ab = ∫N_a), so without SUPG the two
+/// solutions agree to round-off; the nodal loads sum exactly to G·(area).
+#[test]
+fn nodal_loads_equal_lumped_body_force() {
+    let (l, h, g) = (2e-3, 1e-3, 160.0);
+    let mesh = NodeMesh::graded(
+        l,
+        h,
+        8,
+        10,
+        Grading::Uniform,
+        Grading::BothEnds { beta: 1.0 },
+    )
+    .unwrap();
+    let walls = WallConditions {
+        left: WallBc::ParallelFlow,
+        right: WallBc::ParallelFlow,
+        ..WallConditions::closed()
+    };
+    let mut num = numerics(1e6 * LIQUID.viscosity);
+    num.supg = false;
+    let mut density = FluidSolver::new(mesh.clone(), LIQUID, num, walls.clone()).unwrap();
+    density.set_body_force_with(|_, _, _| [g, 0.0]);
+    density.solve_steady().unwrap();
+    let mut point = FluidSolver::new(mesh.clone(), LIQUID, num, walls).unwrap();
+    let mut total = 0.0;
+    for e in 0..mesh.n_elements() {
+        let (_, _, hx, hy) = mesh.element_box(e);
+        for k in mesh.element_nodes(e) {
+            point.nodal_load[k][0] += g * 0.25 * hx * hy;
+            total += g * 0.25 * hx * hy;
+        }
+    }
+    point.solve_steady().unwrap();
+    let diff = density
+        .velocity()
+        .iter()
+        .zip(point.velocity())
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    let u_max = g * h * h / (8.0 * LIQUID.viscosity);
+    eprintln!(
+        "nodal loads vs body force: max difference / u_max = {:.3e}",
+        diff / u_max
+    );
+    // Same discrete problem up to the summation order of the load; both
+    // Picard runs stop at a relative change ≤ 1e-8, measured 2.5e-10.
+    assert!(diff < 1e-8 * u_max, "difference {diff:e}");
+    assert!((total - g * l * h).abs() < 1e-12 * g * l * h);
+}
