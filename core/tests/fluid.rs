@@ -680,3 +680,31 @@ fn nodal_loads_equal_lumped_body_force() {
     assert!(diff < 1e-8 * u_max, "difference {diff:e}");
     assert!((total - g * l * h).abs() < 1e-12 * g * l * h);
 }
+
+/// Graded node lines: exact end points, strictly increasing, the requested
+/// clustering; element nodes counter-clockwise from the lower left.
+#[test]
+fn graded_mesh_lines_and_numbering() {
+    let l = 0.02;
+    for g in [
+        Grading::Uniform,
+        Grading::BothEnds { beta: 2.0 },
+        Grading::Geometric { ratio: 1.1 },
+        Grading::Geometric { ratio: 0.9 },
+    ] {
+        let x = g.lines(l, 20);
+        assert_eq!(x.len(), 21);
+        assert_eq!((x[0], x[20]), (0.0, l));
+        assert!(x.windows(2).all(|w| w[1] > w[0]), "{g:?}");
+    }
+    // β = 2: wall element ≈ tanh-stretched, ≥ 3× finer than the centre one.
+    let x = Grading::BothEnds { beta: 2.0 }.lines(l, 20);
+    assert!((x[10] - x[9]) > 3.0 * (x[1] - x[0]));
+    // Geometric ratio 1.1: consecutive sizes in that ratio to round-off.
+    let x = Grading::Geometric { ratio: 1.1 }.lines(l, 20);
+    assert!((((x[2] - x[1]) / (x[1] - x[0])) - 1.1).abs() < 1e-12);
+    let mesh = NodeMesh::uniform(1.0, 2.0, 3, 2).unwrap();
+    assert_eq!(mesh.n_nodes(), 12);
+    assert_eq!(mesh.element_nodes(4), [5, 6, 10, 9]);
+    assert_eq!(mesh.node_xy(10), [2.0 / 3.0, 2.0]);
+}
