@@ -180,3 +180,32 @@ fn outputs_before_initialization_are_the_initial_state() {
         Some(Output::FullySolid)
     ));
 }
+
+/// A step the solver cannot complete accurately (Newton allowed one iteration at a
+/// 1e-12 K tolerance, a 50 s internal step) is discarded, not failed: the model stops
+/// at a consistent time before the end of the step, says why, and its outputs show
+/// that state — nothing computed is lost.
+#[test]
+fn a_step_that_cannot_converge_is_discarded_with_the_time_reached() {
+    let mut model = CastingModel::instantiate();
+    coarse(&mut model);
+    let set_r = |m: &mut CastingModel, name: &str, v: f64| {
+        m.set_real(vr_of(name), v, SetPhase::Instantiated).unwrap()
+    };
+    set_r(&mut model, "solver.tolerance", 1e-12);
+    set_r(&mut model, "time.dt", 50.0);
+    model
+        .set_integer(vr_of("solver.max_iterations"), 1, SetPhase::Instantiated)
+        .unwrap();
+    let mut log = Collect::default();
+    model.exit_initialization(0.0, &mut log).unwrap();
+    match model.do_step(0.0, 100.0, &mut log) {
+        StepOutcome::Discarded { reached_time, reason } => {
+            assert!((0.0..100.0).contains(&reached_time), "reached {reached_time}");
+            assert!(reason.contains("could not be completed"), "{reason}");
+            let t = model.get_real(vr_of("probe.T")).unwrap();
+            assert!(t.is_finite() && t <= start_config().initial.temperature, "{t}");
+        }
+        other => panic!("expected a discard, got {other:?}"),
+    }
+}
