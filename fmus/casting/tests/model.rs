@@ -200,11 +200,20 @@ fn a_step_that_cannot_converge_is_discarded_with_the_time_reached() {
     let mut log = Collect::default();
     model.exit_initialization(0.0, &mut log).unwrap();
     match model.do_step(0.0, 100.0, &mut log) {
-        StepOutcome::Discarded { reached_time, reason } => {
-            assert!((0.0..100.0).contains(&reached_time), "reached {reached_time}");
+        StepOutcome::Discarded {
+            reached_time,
+            reason,
+        } => {
+            assert!(
+                (0.0..100.0).contains(&reached_time),
+                "reached {reached_time}"
+            );
             assert!(reason.contains("could not be completed"), "{reason}");
             let t = model.get_real(vr_of("probe.T")).unwrap();
-            assert!(t.is_finite() && t <= start_config().initial.temperature, "{t}");
+            assert!(
+                t.is_finite() && t <= start_config().initial.temperature,
+                "{t}"
+            );
         }
         other => panic!("expected a discard, got {other:?}"),
     }
