@@ -71,7 +71,7 @@ fn run_scene(opts: &RunOptions, scene_toml: &str) -> anyhow::Result<Summary> {
 
     let wall = Instant::now();
     let mut sim = CastingSimulation::new(&config).map_err(|e| anyhow!("scene `{scene}`: {e}"))?;
-    let mut writer = RunWriter::create(&out_dir, &config, &sim)?;
+    let mut writer = RunWriter::create(&out_dir, &sim)?;
     let progress = Progress::start("casting", config.time.end);
     let plan = OutputPlan::new(&config);
 
@@ -211,11 +211,7 @@ const FIELDS: [(&str, &str, &str); 6] = [
 ];
 
 impl RunWriter {
-    fn create(
-        out_dir: &Path,
-        _config: &CastingConfig,
-        sim: &CastingSimulation,
-    ) -> anyhow::Result<Self> {
+    fn create(out_dir: &Path, sim: &CastingSimulation) -> anyhow::Result<Self> {
         let mesh = sim.mesh();
         let csv_path = out_dir.join("probes.csv");
         let mut writer = Self {

@@ -294,7 +294,7 @@ impl Fmi2Model for CastingModel {
     }
 
     fn exit_initialization(&mut self, start_time: f64, log: &mut dyn Log) -> Result<(), String> {
-        self.config.validate().map_err(|e| e.to_string())?;
+        // `new` validates every parameter together (ranges and cross-field rules).
         let sim = CastingSimulation::new(&self.config).map_err(|e| e.to_string())?;
         self.start_time = start_time;
         let n = self.config.numerics();
