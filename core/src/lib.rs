@@ -21,6 +21,7 @@ pub mod mls;
 pub mod mushy_flow;
 pub mod neighbours;
 pub mod params;
+pub mod porosity;
 pub mod preset;
 pub mod scene;
 pub mod solid;

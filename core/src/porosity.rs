@@ -1,0 +1,762 @@
+//! Hydrogen microporosity, PHYSICS.md part A (2.5)–(2.12): pores that originate on
+//! transported inclusions and grow by hydrogen diffusion from the liquid.
+//!
+//! # Pore origin (2.5)
+//! A cell originates pores where (2.5a) it holds free inclusions (n > 0) and liquid,
+//! and (2.5b) `p + 2σ/r0 < p_S`, p_S the Sievert pressure of the dissolved
+//! hydrogen, `C_l,H = f S(T) √(p_S/p°)` ([`PoreParams::sievert_pressure`]). Every
+//! free inclusion of the cell becomes a spherical pore of radius r0 (the thesis:
+//! "spherical pores are formed with a concentration n"); the inclusions are consumed
+//! (removed from the transported pseudo-solute), the pores stay where they
+//! originated (the mushy zone holds them; the solid is stationary). The gas of the
+//! new pores, `m0 = p_g V0/(R_H T)`, is taken from the cell's dissolved hydrogen;
+//! while the cell's supersaturation cannot fill them the origin waits.
+//!
+//! # Growth (2.6)–(2.10)
+//! Per pore: `dm_H/dt = α 4π r² ρl D ∂C/∂r` with the radial gradient of the closure
+//! [`PoreFlux`]: the thesis's boundary layer (2.9) `(C_l − C_P)/δ`, `δ = √(4 D τ)`
+//! (τ the pore age), or the Epstein–Plesset quasi-stationary gradient of a sphere
+//! in an infinite liquid, `(C_l − C_P)(1/r + 1/√(π D τ))` (Epstein & Plesset, J.
+//! Chem. Phys. 18 (1950) 1505). C_P is the solubility at the pore pressure
+//! `p + 2σ/r` and the local temperature. D is the liquid/solid average
+//! `g D_l + (1 − g) D_s` and α the shape factor (2.10), applied in the mushy zone
+//! (g_l < 1; α = 1 in the bulk liquid). Ideal gas (2.7): `dV = R_H T dm / p_g` with
+//! `p_g = p_S` (the thesis) or `p + 2σ/r` ([`GasPressure`]); (2.8) `r = (3V/4π)^⅓`.
+//! Pores grow only while liquid surrounds them (g_l > 0) and never shrink; they lock
+//! at complete solidification.
+//!
+//! # The sink (2.12) and conservation
+//! Within a step the growth is implicit in the cell's liquid concentration: with the
+//! hydrogen balance of a lever-rule solute `Q_H = a C_l`, `a = ρl g + ρs k (1 − g)`,
+//! a piece h of the step gives `Δm = K h (C_l − N Δm/a − C_P)` per pore, i.e.
+//! `Δm = K h (C_l − C_P)/(1 + N K h / a)`, never overshooting equilibrium at any
+//! step or pore count. Exactly `N Δm` is removed from the cell's dissolved hydrogen
+//! ([`crate::solute::SoluteField::withdraw`]): liquid + solid + pores is conserved to
+//! round-off. The step is cut into pieces over which the pore volume grows by at most
+//! [`MAX_PIECE_GROWTH`], with r, C_P and p_g taken at the piece's mid volume
+//! (second order) and the age factor of the gradient integrated exactly
+//! (`∫ dτ/√τ`), so a single pore in a fixed liquid follows the closure's ODE to
+//! O(piece²).
+//!
+//! # Results
+//! Porosity `f = N V_P` (pore volume fraction), mean pore diameter `2 r_P`, the
+//! liquid fraction at which the cell's pores originated, and the casting average
+//! (2.11) `f_P = (1/V) ∫ N V_P dx`.
+
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+use thiserror::Error;
+
+use crate::solute::Diffusivity;
+
+/// Gas constant of hydrogen R_H = R/M_H2 (J/(kg K)), PHYSICS.md (2.7).
+pub const HYDROGEN_GAS_CONSTANT: f64 = 4124.0;
+
+/// Standard pressure p° of Sievert's law (Pa).
+pub const STANDARD_PRESSURE: f64 = 101_325.0;
+
+/// Mass fraction of one cc(STP)/100 g of hydrogen (1 wt% = 1.12e4 cc/100 g).
+pub const MASS_FRACTION_PER_CC_100G: f64 = 0.01 / crate::scene::CC_PER_100G_PER_WT_PERCENT;
+
+/// Largest relative growth of a pore's volume within one integration piece.
+pub const MAX_PIECE_GROWTH: f64 = 0.05;
+
+/// Most pieces one step of one pore population is cut into; beyond it the last
+/// piece takes the rest (still conservative and bounded by the implicit sink).
+const MAX_PIECES: usize = 4096;
+
+/// Lowest gas pressure the model uses (Pa): a flow pressure at or below zero (a
+/// cut-off pocket sucking) still leaves a finite gas density.
+pub const MIN_GAS_PRESSURE: f64 = 100.0;
+
+/// Radial concentration gradient at the pore surface, (2.9) or its alternative.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum PoreFlux {
+    /// The thesis (Yin & Koster): `(C_l − C_P)/√(4 D τ)`.
+    BoundaryLayer,
+    /// Epstein–Plesset: `(C_l − C_P)(1/r + 1/√(π D τ))`.
+    EpsteinPlesset,
+}
+
+/// Gas pressure of the ideal-gas volume rate (2.7).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum GasPressure {
+    /// The thesis: p_g = p_S, the Sievert pressure of the local liquid.
+    Sievert,
+    /// Mechanical equilibrium of the pore: p_g = p + 2σ/r.
+    Mechanical,
+}
+
+/// Bad porosity input, naming the parameter and its allowed range.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum PoreError {
+    /// A parameter outside its range.
+    #[error("porosity: {parameter} = {value} is invalid: {allowed}")]
+    InvalidParameter {
+        /// Parameter name (scene key).
+        parameter: &'static str,
+        /// The refused value.
+        value: f64,
+        /// What would be right.
+        allowed: String,
+    },
+    /// A non-finite cell input.
+    #[error("porosity: cell {cell}: {quantity} = {value} is not finite")]
+    NonFinite {
+        /// Cell index.
+        cell: usize,
+        /// Which input.
+        quantity: &'static str,
+        /// The value.
+        value: f64,
+    },
+    /// Arrays that do not match the mesh.
+    #[error("porosity: {what} has {got} values, expected {expected}")]
+    SizeMismatch {
+        /// Which input.
+        what: &'static str,
+        /// Length given.
+        got: usize,
+        /// Length expected.
+        expected: usize,
+    },
+}
+
+/// Largest initial pore volume fraction n0 π d0³/6 (–): the model neglects the gas
+/// phase in the transport equations, valid below about 1 % porosity (PHYSICS.md).
+pub const MAX_ORIGIN_VOLUME_FRACTION: f64 = 0.01;
+
+/// Material and model parameters of the pores.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PoreParams {
+    /// Initial pore diameter d0 (m).
+    pub initial_diameter: f64,
+    /// Initial inclusion density n0 (1/m³), for the origin-volume check.
+    pub inclusion_density: f64,
+    /// Shape factor α (2.10), in the mushy zone (–).
+    pub shape_factor: f64,
+    /// Pore–liquid surface tension σ (N/m).
+    pub surface_tension: f64,
+    /// Alloy correction f of the solubility, `C = f S(T) √(p/p°)` (–).
+    pub solubility_factor: f64,
+    /// Radial gradient closure.
+    pub flux: PoreFlux,
+    /// Gas pressure of (2.7).
+    pub gas_pressure: GasPressure,
+    /// Liquid density ρl (kg/m³).
+    pub liquid_density: f64,
+    /// Hydrogen diffusivity in the liquid.
+    pub liquid_diffusivity: Diffusivity,
+    /// Hydrogen diffusivity in the solid.
+    pub solid_diffusivity: Diffusivity,
+}
+
+impl PoreParams {
+    /// The A356 defaults of PHYSICS.md: d0 = 3 µm, n0 = 2e11 m⁻³, α = 1,
+    /// σ = 0.86 N/m, f = 1, the thesis closures, ρl 2420, D_H liquid (Vashchenko
+    /// et al. 1972) and solid (Ichimura et al. 1979).
+    pub fn a356() -> Self {
+        Self {
+            initial_diameter: 3e-6,
+            inclusion_density: 2e11,
+            shape_factor: 1.0,
+            surface_tension: 0.86,
+            solubility_factor: 1.0,
+            flux: PoreFlux::BoundaryLayer,
+            gas_pressure: GasPressure::Sievert,
+            liquid_density: 2420.0,
+            liquid_diffusivity: Diffusivity::Arrhenius {
+                d0: 2.34e-4,
+                activation_energy: 62_760.0,
+            },
+            solid_diffusivity: Diffusivity::Arrhenius {
+                d0: 4.58e-6,
+                activation_energy: 37_030.0,
+            },
+        }
+    }
+
+    /// Checks every parameter; the error names it and what would be right.
+    pub fn validate(&self) -> Result<(), PoreError> {
+        let bad = |parameter, value: f64, allowed: &str| PoreError::InvalidParameter {
+            parameter,
+            value,
+            allowed: allowed.to_string(),
+        };
+        let positive = [
+            ("porosity.d0", self.initial_diameter),
+            ("porosity.alpha", self.shape_factor),
+            ("porosity.solubility_factor", self.solubility_factor),
+            ("alloy.rho_l", self.liquid_density),
+        ];
+        for (p, v) in positive {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(bad(p, v, "finite and > 0"));
+            }
+        }
+        for (p, v) in [
+            ("porosity.n0", self.inclusion_density),
+            ("porosity.sigma", self.surface_tension),
+        ] {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(bad(p, v, "finite and >= 0"));
+            }
+        }
+        let origin = self.inclusion_density * self.initial_volume();
+        if origin > MAX_ORIGIN_VOLUME_FRACTION {
+            return Err(PoreError::InvalidParameter {
+                parameter: "porosity.n0",
+                value: self.inclusion_density,
+                allowed: format!(
+                    "the pores at origin would fill {:.3e} of the volume (n0 π d0³/6 with d0 = {:e} m); \
+                     the model neglects the gas phase and holds below {MAX_ORIGIN_VOLUME_FRACTION}: \
+                     use n0 <= {:.3e} m⁻³ or a smaller d0",
+                    origin,
+                    self.initial_diameter,
+                    MAX_ORIGIN_VOLUME_FRACTION / self.initial_volume()
+                ),
+            });
+        }
+        for (p, d) in [
+            ("alloy.h.d0_liquid", self.liquid_diffusivity),
+            ("alloy.h.d0_solid", self.solid_diffusivity),
+        ] {
+            let v = match d {
+                Diffusivity::Constant(v) => v,
+                Diffusivity::Arrhenius { d0, .. } => d0,
+            };
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(bad(p, v, "finite and >= 0 (m²/s)"));
+            }
+        }
+        Ok(())
+    }
+
+    /// Initial pore radius r0 = d0/2 (m).
+    pub fn initial_radius(&self) -> f64 {
+        0.5 * self.initial_diameter
+    }
+
+    /// Initial pore volume V0 = π d0³/6 (m³).
+    pub fn initial_volume(&self) -> f64 {
+        PI / 6.0 * self.initial_diameter.powi(3)
+    }
+
+    /// Hydrogen solubility at temperature `t` (K) and pressure `p` (Pa), mass
+    /// fraction: `f S(T) √(p/p°)`, `log10 S = −2700/T + 2.72` cc/100 g (Talbot &
+    /// Anyalebechi 1988, pure Al; PHYSICS.md). p below zero counts as zero.
+    pub fn solubility(&self, t: f64, p: f64) -> f64 {
+        let s = 10f64.powf(-2700.0 / t + 2.72) * MASS_FRACTION_PER_CC_100G;
+        self.solubility_factor * s * (p.max(0.0) / STANDARD_PRESSURE).sqrt()
+    }
+
+    /// Sievert pressure p_S (Pa) of a dissolved mass fraction `c` at `t` (K): the
+    /// gas pressure in equilibrium with it, `p° (c/(f S(T)))²`.
+    pub fn sievert_pressure(&self, c: f64, t: f64) -> f64 {
+        let s = self.solubility(t, STANDARD_PRESSURE);
+        STANDARD_PRESSURE * (c.max(0.0) / s).powi(2)
+    }
+
+    /// Hydrogen diffusivity at `t` (K) and liquid fraction `g`: `g D_l + (1 − g) D_s`
+    /// (the liquid/solid average of the mushy zone), m²/s.
+    pub fn diffusivity(&self, t: f64, g: f64) -> f64 {
+        let g = g.clamp(0.0, 1.0);
+        g * self.liquid_diffusivity.at(t) + (1.0 - g) * self.solid_diffusivity.at(t)
+    }
+
+    /// Gas pressure in a pore of radius `r` at liquid pressure `p`, p + 2σ/r (Pa),
+    /// at least [`MIN_GAS_PRESSURE`].
+    pub fn pore_pressure(&self, p: f64, r: f64) -> f64 {
+        (p.max(0.0) + 2.0 * self.surface_tension / r).max(MIN_GAS_PRESSURE)
+    }
+
+    /// Shape factor at liquid fraction `g`: α in the mushy zone, 1 in the liquid.
+    fn shape_at(&self, g: f64) -> f64 {
+        if g < 1.0 {
+            self.shape_factor
+        } else {
+            1.0
+        }
+    }
+
+    /// Gas pressure of (2.7) for a pore of radius `r` in liquid of mass fraction `c`.
+    fn volume_pressure(&self, s: &Surroundings, c: f64, r: f64) -> f64 {
+        match self.gas_pressure {
+            GasPressure::Sievert => self.sievert_pressure(c, s.temperature),
+            GasPressure::Mechanical => self.pore_pressure(s.pressure, r),
+        }
+        .max(MIN_GAS_PRESSURE)
+    }
+
+    /// True when (2.5b) holds for a pore of radius r0 in `s`:
+    /// `p + 2σ/r0 < p_S(C_l, T)`.
+    pub fn can_originate(&self, s: &Surroundings) -> bool {
+        s.liquid_fraction > 0.0
+            && self.pore_pressure(s.pressure, self.initial_radius())
+                < self.sievert_pressure(s.liquid_hydrogen, s.temperature)
+    }
+}
+
+/// The local conditions around a pore population.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Surroundings {
+    /// Temperature (K).
+    pub temperature: f64,
+    /// Liquid pressure (Pa).
+    pub pressure: f64,
+    /// Liquid fraction (–).
+    pub liquid_fraction: f64,
+    /// Dissolved hydrogen in the liquid, far from the pore (mass fraction).
+    pub liquid_hydrogen: f64,
+}
+
+/// One (mean) pore of a population.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Pore {
+    /// Volume (m³).
+    pub volume: f64,
+    /// Hydrogen mass (kg).
+    pub hydrogen: f64,
+    /// Time since origin τ (s).
+    pub age: f64,
+}
+
+impl Pore {
+    /// A new pore of radius r0 in `s`, holding its gas at the pressure of (2.7).
+    pub fn originate(params: &PoreParams, s: &Surroundings) -> Pore {
+        let volume = params.initial_volume();
+        let p_g = params.volume_pressure(s, s.liquid_hydrogen, params.initial_radius());
+        Pore {
+            volume,
+            hydrogen: p_g * volume / (HYDROGEN_GAS_CONSTANT * s.temperature),
+            age: 0.0,
+        }
+    }
+
+    /// Radius (2.8), (3V/4π)^⅓ (m).
+    pub fn radius(&self) -> f64 {
+        (3.0 * self.volume / (4.0 * PI)).cbrt()
+    }
+}
+
+/// Integrates the growth of `count` pores per m³ of one cell over `dt` (s), with
+/// the sink implicit in the liquid concentration (module doc). `capacity` is the
+/// cell's `a = ∂Q_H/∂C_l` (kg/m³); `None` is an infinite reservoir (C_l fixed).
+/// Returns the hydrogen mass that entered one pore (kg) and the cell's final
+/// liquid concentration.
+fn grow_population(
+    params: &PoreParams,
+    pore: &mut Pore,
+    count: f64,
+    s: &Surroundings,
+    capacity: Option<f64>,
+    dt: f64,
+) -> (f64, f64) {
+    let mut c = s.liquid_hydrogen;
+    let mut taken = 0.0;
+    if !dt.is_finite() || dt <= 0.0 || s.liquid_fraction <= 0.0 {
+        return (taken, c);
+    }
+    let d = params.diffusivity(s.temperature, s.liquid_fraction);
+    let alpha = params.shape_at(s.liquid_fraction);
+    let sink = |k: f64| match capacity {
+        Some(a) if a > 0.0 => count * k / a,
+        Some(_) => f64::INFINITY,
+        None => 0.0,
+    };
+    let mut remaining = dt;
+    for piece_index in 0..MAX_PIECES {
+        if remaining <= 0.0 {
+            break;
+        }
+        let r = pore.radius();
+        let c_p = params.solubility(s.temperature, params.pore_pressure(s.pressure, r));
+        if c <= c_p || d <= 0.0 {
+            pore.age += remaining;
+            break;
+        }
+        let area_rate = alpha * 4.0 * PI * r * r * params.liquid_density * d;
+        // ∫ G dτ over [τ, τ + h] of the gradient factor G (module doc).
+        let age = pore.age;
+        let integral_at = |h: f64, r: f64| {
+            let (t0, t1) = (age, age + h);
+            let transient = |den: f64| (t1.sqrt() - t0.sqrt()) * 2.0 / den.sqrt();
+            match params.flux {
+                PoreFlux::BoundaryLayer => transient(4.0 * d),
+                PoreFlux::EpsteinPlesset => h / r + transient(PI * d),
+            }
+        };
+        let integral = |h: f64| integral_at(h, r);
+        // Piece length: the volume may grow by at most MAX_PIECE_GROWTH within it
+        // (a few contractions of h; the gain is monotone in h).
+        let p_g = params.volume_pressure(s, c, r);
+        let dvdm = HYDROGEN_GAS_CONSTANT * s.temperature / p_g;
+        let gain = |h: f64| {
+            let k = area_rate * integral(h);
+            dvdm * k * (c - c_p) / (1.0 + sink(k))
+        };
+        let mut h = remaining;
+        if piece_index + 1 < MAX_PIECES {
+            for _ in 0..8 {
+                let dv = gain(h);
+                if dv <= MAX_PIECE_GROWTH * pore.volume {
+                    break;
+                }
+                h *= (0.9 * MAX_PIECE_GROWTH * pore.volume / dv).max(1e-3);
+            }
+        }
+        // Midpoint corrector: r, C_P and the gas pressure at the piece's mid
+        // volume make the piece second order in h.
+        let v_mid = pore.volume + 0.5 * gain(h);
+        let r_mid = (3.0 * v_mid / (4.0 * PI)).cbrt();
+        let c_p_mid = params.solubility(s.temperature, params.pore_pressure(s.pressure, r_mid));
+        let area_mid = alpha * 4.0 * PI * r_mid * r_mid * params.liquid_density * d;
+        let k = area_mid * integral_at(h, r_mid);
+        let dm = (k * (c - c_p_mid) / (1.0 + sink(k))).max(0.0);
+        c -= match capacity {
+            Some(a) if a > 0.0 => count * dm / a,
+            _ => 0.0,
+        };
+        let p_g = params.volume_pressure(s, c, r);
+        pore.volume += HYDROGEN_GAS_CONSTANT * s.temperature * dm / p_g;
+        pore.hydrogen += dm;
+        pore.age += h;
+        taken += dm;
+        remaining -= h;
+    }
+    (taken, c)
+}
+
+/// Grows one pore over `dt` (s) in an infinite reservoir at `s` (C_l fixed): the
+/// single-pore model of (2.6)–(2.10). Returns the hydrogen mass that entered (kg).
+pub fn grow(params: &PoreParams, pore: &mut Pore, s: &Surroundings, dt: f64) -> f64 {
+    grow_population(params, pore, 1.0, s, None, dt).0
+}
+
+/// What one cell provides to the pore update.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CellConditions {
+    /// The surroundings (T, p, g_l, C_l,H).
+    pub surroundings: Surroundings,
+    /// `a = ∂Q_H/∂C_l` of the cell's hydrogen balance (kg/m³).
+    pub capacity: f64,
+    /// Free inclusions in the cell (1/m³).
+    pub inclusions: f64,
+}
+
+/// What the pore update did to one cell.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct CellExchange {
+    /// Dissolved hydrogen taken into pores (kg/m³).
+    pub hydrogen: f64,
+    /// Inclusions consumed by new pores (1/m³).
+    pub inclusions: f64,
+}
+
+/// The pores of every cell.
+/// `Clone` is deep; serde round trips are bit-exact.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PoreField {
+    /// Pores per m³ of the cell, N.
+    count: Vec<f64>,
+    /// The mean pore of the cell.
+    pore: Vec<Pore>,
+    /// Liquid fraction when the cell's first pores originated; −1 before.
+    origin_fraction: Vec<f64>,
+    /// Time of the first origin (s); −1 before.
+    origin_time: Vec<f64>,
+    /// Locked at complete solidification.
+    locked: Vec<bool>,
+    /// Pore origins added by an external model, waiting for (2.5b) (1/m³).
+    pending: Vec<f64>,
+}
+
+impl PoreField {
+    /// `n` cells without pores.
+    pub fn new(n: usize) -> Self {
+        Self {
+            count: vec![0.0; n],
+            pore: vec![
+                Pore {
+                    volume: 0.0,
+                    hydrogen: 0.0,
+                    age: 0.0
+                };
+                n
+            ],
+            origin_fraction: vec![-1.0; n],
+            origin_time: vec![-1.0; n],
+            locked: vec![false; n],
+            pending: vec![0.0; n],
+        }
+    }
+
+    /// Number of cells.
+    pub fn len(&self) -> usize {
+        self.count.len()
+    }
+
+    /// True without cells.
+    pub fn is_empty(&self) -> bool {
+        self.count.is_empty()
+    }
+
+    /// Adds `density` (1/m³) externally supplied pore origins to `cell` (the bifilm
+    /// feedback): they originate, like inclusions, when (2.5b) holds there.
+    pub fn add_origins(&mut self, cell: usize, density: f64) {
+        if let Some(p) = self.pending.get_mut(cell) {
+            if density.is_finite() && density > 0.0 {
+                *p += density;
+            }
+        }
+    }
+
+    /// Origins added externally and still waiting (1/m³) per cell.
+    pub fn pending_origins(&self) -> &[f64] {
+        &self.pending
+    }
+
+    /// One accepted step of `dt` ending at `time`: origin (2.5) and growth
+    /// (2.6)–(2.10) in every cell. `cells` gives each cell's conditions; the
+    /// returned exchange per cell is what the caller removes from the dissolved
+    /// hydrogen and the free inclusions.
+    pub fn step(
+        &mut self,
+        params: &PoreParams,
+        cells: &[CellConditions],
+        time: f64,
+        dt: f64,
+        out: &mut Vec<CellExchange>,
+    ) -> Result<(), PoreError> {
+        if cells.len() != self.len() {
+            return Err(PoreError::SizeMismatch {
+                what: "cell conditions",
+                got: cells.len(),
+                expected: self.len(),
+            });
+        }
+        out.clear();
+        for (k, cc) in cells.iter().enumerate() {
+            let s = cc.surroundings;
+            for (quantity, v) in [
+                ("temperature", s.temperature),
+                ("pressure", s.pressure),
+                ("liquid fraction", s.liquid_fraction),
+                ("liquid hydrogen", s.liquid_hydrogen),
+                ("hydrogen capacity", cc.capacity),
+                ("inclusions", cc.inclusions),
+            ] {
+                if !v.is_finite() {
+                    return Err(PoreError::NonFinite {
+                        cell: k,
+                        quantity,
+                        value: v,
+                    });
+                }
+            }
+            let mut exchange = CellExchange::default();
+            if self.locked[k] {
+                out.push(exchange);
+                continue;
+            }
+            if s.liquid_fraction <= 0.0 {
+                // (2.6) only while liquid surrounds the pores: sizes lock.
+                self.locked[k] = self.count[k] > 0.0;
+                out.push(exchange);
+                continue;
+            }
+            let mut c = s.liquid_hydrogen;
+            // (2.5): free inclusions and externally added origins become pores.
+            let candidates = cc.inclusions.max(0.0) + self.pending[k];
+            if candidates > 0.0 && params.can_originate(&s) {
+                let new = Pore::originate(params, &s);
+                let r0 = params.initial_radius();
+                let c_p = params.solubility(s.temperature, params.pore_pressure(s.pressure, r0));
+                let available = cc.capacity * (c - c_p);
+                let needed = candidates * new.hydrogen;
+                if needed <= available {
+                    let n0 = self.count[k];
+                    let total = n0 + candidates;
+                    let p = &mut self.pore[k];
+                    p.volume = (n0 * p.volume + candidates * new.volume) / total;
+                    p.hydrogen = (n0 * p.hydrogen + candidates * new.hydrogen) / total;
+                    if n0 == 0.0 {
+                        p.age = 0.0;
+                        self.origin_fraction[k] = s.liquid_fraction;
+                        self.origin_time[k] = time - dt;
+                    }
+                    self.count[k] = total;
+                    exchange.hydrogen += needed;
+                    exchange.inclusions = cc.inclusions.max(0.0);
+                    self.pending[k] = 0.0;
+                    if cc.capacity > 0.0 {
+                        c -= needed / cc.capacity;
+                    }
+                }
+            }
+            if self.count[k] > 0.0 {
+                let here = Surroundings {
+                    liquid_hydrogen: c,
+                    ..s
+                };
+                let (dm, _) = grow_population(
+                    params,
+                    &mut self.pore[k],
+                    self.count[k],
+                    &here,
+                    Some(cc.capacity),
+                    dt,
+                );
+                exchange.hydrogen += self.count[k] * dm;
+            }
+            out.push(exchange);
+        }
+        Ok(())
+    }
+
+    /// Pore volume fraction f = N V_P per cell (–).
+    pub fn porosity(&self) -> Vec<f64> {
+        self.count
+            .iter()
+            .zip(&self.pore)
+            .map(|(n, p)| n * p.volume)
+            .collect()
+    }
+
+    /// Mean pore diameter 2 r_P per cell (m); 0 without pores.
+    pub fn diameter(&self) -> Vec<f64> {
+        self.count
+            .iter()
+            .zip(&self.pore)
+            .map(|(&n, p)| if n > 0.0 { 2.0 * p.radius() } else { 0.0 })
+            .collect()
+    }
+
+    /// Pores per m³ per cell.
+    pub fn count(&self) -> &[f64] {
+        &self.count
+    }
+
+    /// Liquid fraction at which each cell's pores originated; −1 without pores.
+    pub fn origin_fraction(&self) -> &[f64] {
+        &self.origin_fraction
+    }
+
+    /// Time each cell's pores originated (s); −1 without pores.
+    pub fn origin_time(&self) -> &[f64] {
+        &self.origin_time
+    }
+
+    /// Hydrogen held in pores per cell, N m_H (kg/m³).
+    pub fn hydrogen(&self) -> Vec<f64> {
+        self.count
+            .iter()
+            .zip(&self.pore)
+            .map(|(n, p)| n * p.hydrogen)
+            .collect()
+    }
+
+    /// True where the cell's pores are locked (complete solidification).
+    pub fn locked(&self) -> &[bool] {
+        &self.locked
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn liquid(c: f64) -> Surroundings {
+        Surroundings {
+            temperature: 870.0,
+            pressure: STANDARD_PRESSURE,
+            liquid_fraction: 1.0,
+            liquid_hydrogen: c,
+        }
+    }
+
+    #[test]
+    fn sievert_pressure_inverts_the_solubility() {
+        // p_S(C(T, p)) = p: the two are one law; round-off only.
+        let p = PoreParams::a356();
+        for (t, pr) in [(850.0, 2e5), (900.0, 101_325.0), (930.0, 5e4)] {
+            let c = p.solubility(t, pr);
+            assert!((p.sievert_pressure(c, t) / pr - 1.0).abs() < 1e-12);
+        }
+        // log10 S(900 K) = −3 + 2.72 ⇒ S = 0.5248 cc/100 g = 4.686e-7 (1 atm).
+        let s = p.solubility(900.0, STANDARD_PRESSURE);
+        assert!((s / (10f64.powf(-0.28) * MASS_FRACTION_PER_CC_100G) - 1.0).abs() < 1e-14);
+        assert!((s - 4.686e-7).abs() < 1e-10);
+    }
+
+    #[test]
+    fn a_boundary_layer_pore_without_surface_tension_follows_its_closed_form() {
+        // σ = 0, p_g = p (mechanical), constant C_l: dV/dt = (R T/p) 4π r² ρl D ΔC
+        // /√(4Dt) ⇒ dr/dt = ε √D/(2√t), ε = ρl ΔC R T/p ⇒ r = r0 + ε √(D t).
+        // Midpoint pieces of ≤ 5 % volume growth are second order: measured
+        // 6e-5 at the first output (the fastest relative growth); 2e-4 allows for it.
+        let mut p = PoreParams::a356();
+        p.surface_tension = 0.0;
+        p.gas_pressure = GasPressure::Mechanical;
+        let s = liquid(3.0 * p.solubility(870.0, STANDARD_PRESSURE));
+        let c_p = p.solubility(870.0, STANDARD_PRESSURE);
+        let d = p.diffusivity(870.0, 1.0);
+        let eps = p.liquid_density * (s.liquid_hydrogen - c_p) * HYDROGEN_GAS_CONSTANT * 870.0
+            / STANDARD_PRESSURE;
+        let mut pore = Pore::originate(&p, &s);
+        let r0 = pore.radius();
+        let mut t = 0.0;
+        for dt in [0.01, 0.09, 0.9, 9.0] {
+            grow(&p, &mut pore, &s, dt);
+            t += dt;
+            let exact = r0 + eps * (d * t).sqrt();
+            let err = pore.radius() / exact - 1.0;
+            assert!(
+                err.abs() < 2e-4,
+                "t {t}: r {} vs {exact} ({err:e})",
+                pore.radius()
+            );
+        }
+    }
+
+    #[test]
+    fn the_implicit_sink_never_overshoots_and_conserves() {
+        // A huge pore count in a small reservoir: the liquid drops to the pore
+        // solubility, not below; the hydrogen taken equals N Δm exactly.
+        let p = PoreParams {
+            flux: PoreFlux::EpsteinPlesset,
+            ..PoreParams::a356()
+        };
+        let c0 = 4.0 * p.solubility(870.0, STANDARD_PRESSURE);
+        let s = liquid(c0);
+        let mut pore = Pore::originate(&p, &s);
+        let n = 1e14;
+        let a = 2420.0;
+        let (dm, c) = grow_population(&p, &mut pore, n, &s, Some(a), 10.0);
+        let c_p = p.solubility(870.0, p.pore_pressure(s.pressure, pore.radius()));
+        assert!(c >= c_p * (1.0 - 1e-9), "overshoot: {c} < {c_p}");
+        assert!(((c0 - c) * a / (n * dm) - 1.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn origin_needs_the_sievert_pressure_above_the_pore_pressure() {
+        let p = PoreParams::a356();
+        let r0 = p.initial_radius();
+        let threshold = p.solubility(870.0, STANDARD_PRESSURE + 2.0 * 0.86 / r0);
+        assert!(!p.can_originate(&liquid(0.99 * threshold)));
+        assert!(p.can_originate(&liquid(1.01 * threshold)));
+    }
+
+    #[test]
+    fn too_many_too_large_origins_are_refused_with_the_bound() {
+        let p = PoreParams {
+            inclusion_density: 1e15,
+            initial_diameter: 50e-6,
+            ..PoreParams::a356()
+        };
+        let e = p.validate().unwrap_err().to_string();
+        assert!(e.contains("porosity.n0") && e.contains("smaller d0"), "{e}");
+    }
+}
