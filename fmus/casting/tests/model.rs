@@ -2,6 +2,7 @@
 //! FMU in the workspace's `tests/` crate).
 
 use castfmu_core::{CastingConfig, CastingSimulation};
+use castfmu_fmi2::fmu_state::{self, Identity, LayerState, Snapshot};
 use castfmu_fmi2::model::{Fmi2Model, Log, LogLevel, SetPhase, StepOutcome, VariableError};
 use castfmu_fmi2::variables::{Causality, VariableKind};
 use casting::outputs::{Output, WINDOW_NX, WINDOW_NY};
@@ -266,4 +267,103 @@ fn the_melt_physics_switched_on_by_parameters_steps_like_the_native_model() {
     let head = config.flow.ambient_pressure
         + config.alloy.rho_l * config.flow.gravity * (config.domain.height - p.y);
     assert!(model.get_real(vr_of("probe.pressure")).unwrap() > 0.99 * head);
+}
+
+/// Every output of the model as bits (Booleans as 0/1).
+fn all_output_bits(m: &CastingModel) -> Vec<u64> {
+    Output::all()
+        .map(|o| {
+            let vr = o.value_reference();
+            match o {
+                Output::FullySolid => u64::from(m.get_boolean(vr).unwrap()),
+                Output::Substeps => m.get_integer(vr).unwrap() as u64,
+                _ => m.get_real(vr).unwrap().to_bits(),
+            }
+        })
+        .collect()
+}
+
+/// fmi2SerializeFMUstate / fmi2DeSerializeFMUstate with the melt physics: the coarse
+/// plate with flow and Si, Mg, H, serialized mid-solidification (mushy zone, flow,
+/// Scheil history, coupling predictor all live), continues bit for bit — in the
+/// instance that was serialized and in a fresh one built from the bytes — like the
+/// uninterrupted run. Bit-identity is the right tolerance: the solver is
+/// deterministic and CBOR keeps every f64's bits, so anything lost in the state
+/// (a skipped field that matters) shows as a difference.
+#[test]
+fn a_serialized_state_with_the_melt_physics_continues_bit_for_bit() {
+    let melt_model = || {
+        let mut model = CastingModel::instantiate();
+        coarse(&mut model);
+        for name in [
+            "physics.flow",
+            "physics.solutes.si",
+            "physics.solutes.mg",
+            "physics.solutes.h",
+        ] {
+            model
+                .set_boolean(vr_of(name), true, SetPhase::Instantiated)
+                .unwrap();
+        }
+        model
+    };
+    let id = Identity {
+        model_identifier: "Casting",
+        guid: "test",
+    };
+    let mut log = Collect::default();
+    let (h, split, end) = (4.0, 30, 60);
+    let mut uninterrupted = melt_model();
+    uninterrupted.exit_initialization(0.0, &mut log).unwrap();
+    let mut serialized = melt_model();
+    serialized.exit_initialization(0.0, &mut log).unwrap();
+    for k in 0..split {
+        let t = k as f64 * h;
+        assert_eq!(
+            uninterrupted.do_step(t, h, &mut log),
+            StepOutcome::Completed
+        );
+        assert_eq!(serialized.do_step(t, h, &mut log), StepOutcome::Completed);
+    }
+    // Mid-solidification: part of the casting solid, the flow running.
+    let solid = serialized
+        .get_real(vr_of("casting.solid_fraction"))
+        .unwrap();
+    assert!(
+        solid > 0.1 && solid < 0.9,
+        "solid fraction {solid} at the split"
+    );
+    assert!(serialized.get_real(vr_of("casting.max_speed")).unwrap() > 0.0);
+    let snapshot = |m: &CastingModel| Snapshot {
+        layer: LayerState::instantiated(),
+        model: m.clone(),
+    };
+    let blob = fmu_state::serialize(&snapshot(&serialized), id).unwrap();
+    let restored: Snapshot<CastingModel> = fmu_state::deserialize(&blob, id).unwrap();
+    let mut restored = restored.model;
+    // The round trip is exact: the restored instance serializes to the same bytes.
+    // (After continuing, the states differ only in the flow's solver-rebuild
+    // counter, which counts "since construction or restore" by design.)
+    assert!(fmu_state::serialize(&snapshot(&restored), id).unwrap() == blob);
+    assert_eq!(all_output_bits(&restored), all_output_bits(&uninterrupted));
+    for k in split..end {
+        let t = k as f64 * h;
+        assert_eq!(
+            uninterrupted.do_step(t, h, &mut log),
+            StepOutcome::Completed
+        );
+        assert_eq!(serialized.do_step(t, h, &mut log), StepOutcome::Completed);
+        assert_eq!(restored.do_step(t, h, &mut log), StepOutcome::Completed);
+        let reference = all_output_bits(&uninterrupted);
+        assert!(
+            all_output_bits(&serialized) == reference,
+            "the serialized instance differs at t = {}",
+            t + h
+        );
+        assert!(
+            all_output_bits(&restored) == reference,
+            "the restored instance differs at t = {}",
+            t + h
+        );
+    }
 }
