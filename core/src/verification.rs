@@ -3,6 +3,10 @@
 //! * Stefan/Neumann two-phase solidification of a pure metal with superheat
 //!   (scenes/stefan.toml): [`neumann_lambda`], [`stefan_front`], [`run_stefan`].
 //! * The conduction-only A356 plate (scenes/a356-plate-thermal.toml): [`run_plate`].
+//! * Diffusion-controlled growth of one gas bubble (the single-pore reference of issue 5):
+//!   [`bubble`].
+
+pub mod bubble;
 
 use std::f64::consts::PI;
 use std::time::Instant;
