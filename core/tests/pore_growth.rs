@@ -180,3 +180,203 @@ fn epstein_plesset_with_finite_radius_and_surface_tension() {
         }
     }
 }
+
+/// The lead's single-pore model (castfmu_core::porosity, PHYSICS.md (2.6)–(2.9)) against
+/// the reference at A356 conditions: T = 870 K, p = 1 atm, g_l = 1, R₀ = d0/2 = 1.5 µm,
+/// C∞ = k S(870 K) (S = 0.414 cc/100 g), over 0.1–100 s. The reference takes the model's
+/// own solubility and diffusivity (same inputs; the physics is independent).
+mod pore_model {
+    use super::*;
+    use castfmu_core::porosity::{self, GasPressure, Pore, PoreFlux, PoreParams, Surroundings};
+
+    const TIMES: [f64; 7] = [0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0];
+
+    /// One comparison: the reference radii and ε.
+    struct Case {
+        params: PoreParams,
+        surroundings: Surroundings,
+        eps: f64,
+        reference: Vec<f64>,
+    }
+
+    fn case(k: f64, sigma: f64) -> Case {
+        let mut params = PoreParams::a356();
+        params.surface_tension = sigma;
+        let s = Surroundings {
+            temperature: T,
+            pressure: P,
+            liquid_fraction: 1.0,
+            liquid_hydrogen: k * params.solubility(T, porosity::STANDARD_PRESSURE),
+        };
+        let mut p = melt(s.liquid_hydrogen, params.initial_radius(), sigma, true);
+        p.solubility = params.solubility(T, porosity::STANDARD_PRESSURE);
+        p.diffusivity = params.diffusivity(T, 1.0);
+        p.gas_constant = porosity::HYDROGEN_GAS_CONSTANT;
+        p.standard_pressure = porosity::STANDARD_PRESSURE;
+        p.liquid_density = params.liquid_density;
+        let r = grow_bubble(&p, &BubbleGrid::default(), &TIMES).expect("reference");
+        let fine = grow_bubble(&p, &BubbleGrid::default().refined(1), &TIMES).expect("reference");
+        for (a, b) in r.iter().zip(&fine) {
+            // The reference is converged far below the 1 % under test (measured ≤ 1.3e-4).
+            assert!((a.radius / b.radius - 1.0).abs() < 5e-4, "{a:?} {b:?}");
+        }
+        Case {
+            params,
+            surroundings: s,
+            eps: p.supersaturation(),
+            reference: r.iter().map(|s| s.radius).collect(),
+        }
+    }
+
+    /// R_pore/R_ref − 1 at TIMES for the closure and gas pressure.
+    fn deviation(c: &Case, flux: PoreFlux, gas: GasPressure) -> Vec<f64> {
+        let mut params = c.params.clone();
+        params.flux = flux;
+        params.gas_pressure = gas;
+        let mut pore = Pore::originate(&params, &c.surroundings);
+        let mut t = 0.0;
+        let e: Vec<f64> = TIMES
+            .iter()
+            .zip(&c.reference)
+            .map(|(&to, r)| {
+                porosity::grow(&params, &mut pore, &c.surroundings, to - t);
+                t = to;
+                pore.radius() / r - 1.0
+            })
+            .collect();
+        let shown: Vec<String> = e.iter().map(|e| format!("{e:+.4}")).collect();
+        println!(
+            "  C_inf {:.2} S, sigma {}, eps {:.2e}, {flux:?}/{gas:?}, R/R_ref - 1 at 0.1 ... 100 s: {}",
+            c.surroundings.liquid_hydrogen / c.params.solubility(T, P),
+            c.params.surface_tension,
+            c.eps,
+            shown.join(" ")
+        );
+        e
+    }
+
+    #[test]
+    fn epstein_plesset_closure_within_one_percent_for_small_supersaturation() {
+        // σ = 0, p_g = p: measured −0.28 … −0.61 % (C∞ = 1.02 S, ε = 6.3e-4) and
+        // −0.5 … −0.85 % (1.04 S, ε = 1.3e-3). The closure's error is −0.23 √ε for R₀ → 0
+        // (epstein_plesset_is_the_small_supersaturation_limit): within 1 % for
+        // ε ≲ 1.7e-3, i.e. C∞ ≲ 1.055 S at 870 K.
+        for k in [1.02, 1.04] {
+            let c = case(k, 0.0);
+            for e in deviation(&c, PoreFlux::EpsteinPlesset, GasPressure::Mechanical) {
+                assert!(e.abs() < 0.01, "{e}");
+            }
+        }
+    }
+
+    #[test]
+    fn epstein_plesset_closure_underestimates_by_the_square_root_of_supersaturation() {
+        // σ = 0, C∞ = 1.02 … 5 S (ε = 6.3e-4 … 0.127): measured R/R_ref − 1 from −0.28 %
+        // (1.02 S, 0.1 s) to −8.2 % (5 S, 100 s); at every time −e/√ε lies in
+        // [0.1, 0.3] (0.23 for R₀ → 0; 0.11 at 1.02 S, 0.1 s, before self-similarity). Outside ε ≲ 1.7e-3 the closure is not within 1 %.
+        // The model integrates its closure exactly: it equals the independent
+        // epstein_plesset_growth to 2e-4 (measured ≤ 1e-4).
+        for k in [1.02, 1.1, 1.5, 2.0, 3.0, 5.0] {
+            let c = case(k, 0.0);
+            let e = deviation(&c, PoreFlux::EpsteinPlesset, GasPressure::Mechanical);
+            let mut p = melt(c.surroundings.liquid_hydrogen, 1.5e-6, 0.0, true);
+            p.solubility = c.params.solubility(T, P);
+            p.diffusivity = c.params.diffusivity(T, 1.0);
+            let ode = epstein_plesset_growth(&p, 0.01, &TIMES).expect("closure");
+            for ((e, r), o) in e.iter().zip(&c.reference).zip(&ode) {
+                let ratio = -e / c.eps.sqrt();
+                assert!(
+                    (0.1..0.3).contains(&ratio),
+                    "C_inf {k} S: {e} = -{ratio} sqrt(eps)"
+                );
+                assert!(
+                    ((1.0 + e) * r / o.radius - 1.0).abs() < 2e-4,
+                    "{e} {r} {o:?}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn thesis_boundary_layer_closure_bracket() {
+        // (2.9) δ = √(4 D τ): R_BL ≈ ε √(D t) (β_BL = ε/2) against Scriven's β: the thesis
+        // closure gives 4 … 57 % of the reference radius for σ = 0, C∞ = 1.02 … 5 S
+        // (measured R/R_ref − 1 ∈ [−0.962, −0.438]); by 100 s at C∞ ≥ 2 S it is the
+        // similarity ratio ε/(2β_S) to 3 % (measured 0.115, 0.153, 0.183 for 2, 3, 5 S).
+        // With the thesis gas pressure p_g = p_S (the scene default) it is smaller still:
+        // measured [−0.991, −0.439].
+        for k in [1.02, 1.1, 1.5, 2.0, 3.0, 5.0] {
+            let c = case(k, 0.0);
+            let e = deviation(&c, PoreFlux::BoundaryLayer, GasPressure::Mechanical);
+            for &e in &e {
+                assert!((-0.97..-0.43).contains(&e), "C_inf {k} S: {e}");
+            }
+            if k >= 2.0 {
+                let beta = scriven_beta(c.eps, 1.0).expect("root");
+                let similarity = c.eps / (2.0 * beta);
+                let last = 1.0 + e[TIMES.len() - 1];
+                assert!(
+                    (last / similarity - 1.0).abs() < 0.03,
+                    "{last} vs {similarity}"
+                );
+            }
+            for e in deviation(&c, PoreFlux::BoundaryLayer, GasPressure::Sievert) {
+                assert!((-0.995..-0.43).contains(&e), "C_inf {k} S: {e}");
+            }
+        }
+    }
+
+    #[test]
+    fn surface_tension_pores_against_the_reference() {
+        // σ = 0.86 N/m: at R₀ = 1.5 µm, 2σ/R₀ = 11.3 atm, so a pore grows only for
+        // C∞ > 3.5 S (the reference dissolves the bubble at 3 S). At 4 S and 5 S (ε = 0.095,
+        // 0.127), measured R/R_ref − 1 over 0.1 … 100 s:
+        // * the Epstein–Plesset closure with the exact ideal gas (epstein_plesset_growth):
+        //   −9.5 … −7.2 % (the √ε deficit above);
+        // * the model's Epstein–Plesset closure with p_g = p + 2σ/r: −30 % at 0.1 s, −8 % at
+        //   100 s: (2.7) dV = R_H T dm/p_g omits the V dp_g term of the ideal gas
+        //   (R_H T dm = 4π r² (p + 4σ/(3r)) dr exactly, (p + 2σ/r) in (2.7)), so a small pore
+        //   needs up to 1.5× the hydrogen per unit of radius;
+        // * the thesis boundary layer: −99 … −88 %.
+        let dissolving = case_dissolves(3.0);
+        assert!(
+            dissolving,
+            "C_inf = 3 S must dissolve a 1.5 µm pore with sigma = 0.86"
+        );
+        for k in [4.0, 5.0] {
+            let c = case(k, 0.86);
+            let mut p = melt(c.surroundings.liquid_hydrogen, 1.5e-6, 0.86, true);
+            p.solubility = c.params.solubility(T, P);
+            p.diffusivity = c.params.diffusivity(T, 1.0);
+            let ode = epstein_plesset_growth(&p, 0.01, &TIMES).expect("closure");
+            for (o, r) in ode.iter().zip(&c.reference) {
+                let e = o.radius / r - 1.0;
+                assert!((-0.10..-0.07).contains(&e), "exact-gas EP {e}");
+            }
+            let ep = deviation(&c, PoreFlux::EpsteinPlesset, GasPressure::Mechanical);
+            for &e in &ep {
+                assert!((-0.31..-0.075).contains(&e), "model EP {e}");
+            }
+            assert!(ep[0] < -0.25 && ep[TIMES.len() - 1] > -0.095, "{ep:?}");
+            for e in deviation(&c, PoreFlux::BoundaryLayer, GasPressure::Mechanical) {
+                assert!((-0.99..-0.88).contains(&e), "model BL {e}");
+            }
+        }
+    }
+
+    /// True when the reference bubble dissolves at C∞ = k S, σ = 0.86 N/m, R₀ = 1.5 µm.
+    fn case_dissolves(k: f64) -> bool {
+        let params = PoreParams::a356();
+        let mut p = melt(
+            k * params.solubility(T, P),
+            params.initial_radius(),
+            0.86,
+            true,
+        );
+        p.solubility = params.solubility(T, P);
+        p.diffusivity = params.diffusivity(T, 1.0);
+        let r = grow_bubble(&p, &BubbleGrid::default(), &TIMES);
+        println!("reference at C_inf {k} S, sigma 0.86, R0 1.5 um: {r:?}");
+        matches!(r, Err(BubbleError::Dissolved { .. }))
+    }
+}

@@ -31,7 +31,8 @@
 //! second-order interface gradient, and variable-step BDF2 in time (backward Euler for
 //! the first step) for c and m alike. The time step grows with the self-similar clock,
 //! dt = θ (t + τ) (θ = `step_growth`), capped to at most twice the previous step and
-//! trimmed to land on the requested output times. Each step is fully implicit: R^{n+1} is
+//! trimmed to land on the requested output times, and halved when R would change by more
+//! than 10 % or the iteration fails (a dissolving bubble collapses). Each step is fully implicit: R^{n+1} is
 //! the root (secant iteration) of ṁ(R) − 4π R² ρ_l D ∂c/∂r|_R(R), each residual one
 //! tridiagonal solve. [`BubbleGrid::refined`] halves h and dt together for convergence
 //! studies.
@@ -306,6 +307,12 @@ pub struct BubbleSample {
     pub interface_gradient: f64,
 }
 
+/// Largest relative change of R in one step; larger steps are halved.
+const MAX_STEP_CHANGE: f64 = 0.1;
+
+/// Most consecutive halvings of one step before [`BubbleError::NoConvergence`].
+const MAX_HALVINGS: u32 = 60;
+
 /// Variable-step BDF2 weights (a0, a1, a2) of y' ≈ (a0 y^{n+1} + a1 y^n + a2 y^{n−1})/dt,
 /// ω = dt/dt_prev; `first`: backward Euler.
 fn bdf_weights(dt: f64, dt_prev: f64, first: bool) -> (f64, f64, f64) {
@@ -484,7 +491,8 @@ impl<'a> Solver<'a> {
                 break;
             }
         }
-        if !converged {
+        // A step may change R by at most MAX_STEP_CHANGE (a collapsing bubble accelerates).
+        if !converged || (r1 - self.r).abs() > MAX_STEP_CHANGE * self.r {
             return Err(fail);
         }
         // `trial` holds the solution at r1 (the last residual evaluated).
@@ -535,7 +543,21 @@ pub fn grow_bubble(
             } else if remaining < 2.0 * dt {
                 dt = 0.5 * remaining;
             }
-            grad = s.step(dt)?;
+            // Rejected steps (no convergence, or R changing too fast) are halved.
+            let mut halvings = 0;
+            grad = loop {
+                match s.step(dt) {
+                    Ok(g) => break g,
+                    Err(BubbleError::NoConvergence { time }) => {
+                        halvings += 1;
+                        if halvings > MAX_HALVINGS {
+                            return Err(BubbleError::NoConvergence { time });
+                        }
+                        dt *= 0.5;
+                    }
+                    Err(e) => return Err(e),
+                }
+            };
             if (t_out - s.t).abs() <= 1e-14 * t_out {
                 s.t = t_out;
             }
