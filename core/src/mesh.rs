@@ -135,6 +135,16 @@ impl Mesh {
         self.y_faces[self.ny]
     }
 
+    /// The cell containing the point (x, y) (a point on a face belongs to the cell
+    /// above / right of it; points outside are clamped to the boundary cells).
+    pub fn cell_at(&self, x: f64, y: f64) -> usize {
+        let find = |faces: &[f64], v: f64| {
+            let n = faces.len() - 1;
+            faces[1..n].partition_point(|&f| f <= v).min(n - 1)
+        };
+        self.index(find(&self.x_faces, x), find(&self.y_faces, y))
+    }
+
     /// Bilinear interpolation weights of a point among cell centres:
     /// `[(cell, weight); 4]`. Outside the band of centres (within half a cell of a
     /// wall) the value of the nearest centre row/column is used.

@@ -7,6 +7,7 @@
 //! Enumerations (preset, microsegregation, wall kind) are integers with their
 //! meanings listed; optional numbers use 0 = "from preset".
 
+use crate::porosity::{GasPressure, PoreFlux};
 use crate::preset::Preset;
 use crate::scene::{CastingConfig, ConfigError, WallKind};
 use crate::solidification::Microsegregation;
@@ -359,6 +360,8 @@ macro_rules! count_param {
 type Spec = ParamSpec<CastingConfig>;
 
 const MICRO: &[(i32, &str)] = &[(0, "lever"), (1, "scheil")];
+const PORE_FLUX: &[(i32, &str)] = &[(0, "boundary-layer"), (1, "epstein-plesset")];
+const GAS_PRESSURE: &[(i32, &str)] = &[(0, "sievert"), (1, "mechanical")];
 const WALLS: &[(i32, &str)] = &[(0, "insulated"), (1, "fixed"), (2, "convective")];
 const MESH_COUNT: ParamKind = ParamKind::Integer {
     min: 0,
@@ -680,6 +683,20 @@ fn build_params() -> Vec<ParamSpec> {
             alloy.h.q_liquid
         ),
         real_param!(
+            "alloy.h.d0_solid",
+            "m2/s",
+            "Arrhenius prefactor of the solid hydrogen diffusivity",
+            real(0.0, 1.0, false, false),
+            alloy.h.d0_solid
+        ),
+        real_param!(
+            "alloy.h.q_solid",
+            "J/mol",
+            "Activation energy of the solid hydrogen diffusivity",
+            real(0.0, 1e6, false, false),
+            alloy.h.q_solid
+        ),
+        real_param!(
             "initial.temperature",
             "K",
             "Initial uniform temperature",
@@ -837,6 +854,123 @@ fn build_params() -> Vec<ParamSpec> {
             "Pressure at the open top",
             real(0.0, 1e9, false, false),
             flow.ambient_pressure
+        ),
+        bool_param!(
+            "physics.porosity",
+            "Hydrogen microporosity (2.5)-(2.12); needs physics.solutes.h",
+            physics.porosity
+        ),
+        real_param!(
+            "porosity.d0",
+            "m",
+            "Initial pore diameter d0",
+            real(0.0, 1e-3, true, false),
+            porosity.d0
+        ),
+        real_param!(
+            "porosity.n0",
+            "1/m3",
+            "Initial inclusion density n0 (inside the inclusion box)",
+            real(0.0, 1e18, false, false),
+            porosity.n0
+        ),
+        real_param!(
+            "porosity.alpha",
+            "1",
+            "Pore shape factor alpha (2.10) in the mushy zone",
+            real(0.0, 100.0, true, false),
+            porosity.alpha
+        ),
+        real_param!(
+            "porosity.sigma",
+            "N/m",
+            "Pore-liquid surface tension",
+            real(0.0, 10.0, false, false),
+            porosity.sigma
+        ),
+        real_param!(
+            "porosity.solubility_factor",
+            "1",
+            "Alloy correction f of the hydrogen solubility C = f S(T) sqrt(p/p0)",
+            real(0.0, 10.0, true, false),
+            porosity.solubility_factor
+        ),
+        Spec {
+            key: "porosity.flux",
+            unit: "",
+            description: "Radial hydrogen gradient at the pore (2.9)",
+            kind: ParamKind::Integer {
+                min: 0,
+                max: 1,
+                meanings: PORE_FLUX,
+            },
+            get: |c| {
+                ParamValue::Integer(match c.porosity.flux {
+                    PoreFlux::BoundaryLayer => 0,
+                    PoreFlux::EpsteinPlesset => 1,
+                })
+            },
+            set: |c, v| match v.as_integer() {
+                Some(0) => c.porosity.flux = PoreFlux::BoundaryLayer,
+                Some(1) => c.porosity.flux = PoreFlux::EpsteinPlesset,
+                _ => {}
+            },
+        },
+        Spec {
+            key: "porosity.gas_pressure",
+            unit: "",
+            description: "Gas pressure of the pore volume rate (2.7)",
+            kind: ParamKind::Integer {
+                min: 0,
+                max: 1,
+                meanings: GAS_PRESSURE,
+            },
+            get: |c| {
+                ParamValue::Integer(match c.porosity.gas_pressure {
+                    GasPressure::Sievert => 0,
+                    GasPressure::Mechanical => 1,
+                })
+            },
+            set: |c, v| match v.as_integer() {
+                Some(0) => c.porosity.gas_pressure = GasPressure::Sievert,
+                Some(1) => c.porosity.gas_pressure = GasPressure::Mechanical,
+                _ => {}
+            },
+        },
+        real_param!(
+            "porosity.inclusion_partition",
+            "1",
+            "Partition coefficient of the inclusions (1 = engulfed by the solid)",
+            real(0.0, 1.0, true, false),
+            porosity.inclusion_partition
+        ),
+        real_param!(
+            "porosity.inclusion_x_min",
+            "m",
+            "Inclusion box: lowest x",
+            real(0.0, 1e3, false, false),
+            porosity.inclusion_x_min
+        ),
+        real_param!(
+            "porosity.inclusion_x_max",
+            "m",
+            "Inclusion box: highest x",
+            real(0.0, 1e3, false, false),
+            porosity.inclusion_x_max
+        ),
+        real_param!(
+            "porosity.inclusion_y_min",
+            "m",
+            "Inclusion box: lowest y",
+            real(0.0, 1e3, false, false),
+            porosity.inclusion_y_min
+        ),
+        real_param!(
+            "porosity.inclusion_y_max",
+            "m",
+            "Inclusion box: highest y",
+            real(0.0, 1e3, false, false),
+            porosity.inclusion_y_max
         ),
         real_param!(
             "probe.x",

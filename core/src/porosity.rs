@@ -9,8 +9,9 @@
 //! "spherical pores are formed with a concentration n"); the inclusions are consumed
 //! (removed from the transported pseudo-solute), the pores stay where they
 //! originated (the mushy zone holds them; the solid is stationary). The gas of the
-//! new pores, `m0 = p_g V0/(R_H T)`, is taken from the cell's dissolved hydrogen;
-//! while the cell's supersaturation cannot fill them the origin waits.
+//! new pores, `m0 = p_g V0/(R_H T)`, is taken from the cell's dissolved hydrogen:
+//! as many sites become pores as the supersaturation `a (C_l − C_P(r0))` can fill,
+//! the rest wait (with 1e15 sites per m³ the first ones drain the supersaturation).
 //!
 //! # Growth (2.6)–(2.10)
 //! Per pore: `dm_H/dt = α 4π r² ρl D ∂C/∂r` with the radial gradient of the closure
@@ -125,8 +126,9 @@ pub enum PoreError {
 }
 
 /// Largest initial pore volume fraction n0 π d0³/6 (–): the model neglects the gas
-/// phase in the transport equations, valid below about 1 % porosity (PHYSICS.md).
-pub const MAX_ORIGIN_VOLUME_FRACTION: f64 = 0.01;
+/// phase in the transport equations, valid below about 1 % porosity (PHYSICS.md);
+/// origins filling 5 % of the volume before any growth are outside it by far.
+pub const MAX_ORIGIN_VOLUME_FRACTION: f64 = 0.05;
 
 /// Material and model parameters of the pores.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -211,7 +213,7 @@ impl PoreParams {
                 value: self.inclusion_density,
                 allowed: format!(
                     "the pores at origin would fill {:.3e} of the volume (n0 π d0³/6 with d0 = {:e} m); \
-                     the model neglects the gas phase and holds below {MAX_ORIGIN_VOLUME_FRACTION}: \
+                     the model neglects the gas phase (valid below ~1 % porosity) and refuses more than {MAX_ORIGIN_VOLUME_FRACTION} at origin: \
                      use n0 <= {:.3e} m⁻³ or a smaller d0",
                     origin,
                     self.initial_diameter,
@@ -451,7 +453,7 @@ pub struct CellConditions {
 pub struct CellExchange {
     /// Dissolved hydrogen taken into pores (kg/m³).
     pub hydrogen: f64,
-    /// Inclusions consumed by new pores (1/m³).
+    /// Inclusions consumed by new pores (1/m³), a share of the cell's free ones.
     pub inclusions: f64,
 }
 
@@ -574,23 +576,27 @@ impl PoreField {
                 let new = Pore::originate(params, &s);
                 let r0 = params.initial_radius();
                 let c_p = params.solubility(s.temperature, params.pore_pressure(s.pressure, r0));
-                let available = cc.capacity * (c - c_p);
-                let needed = candidates * new.hydrogen;
-                if needed <= available {
+                let available = (cc.capacity * (c - c_p)).max(0.0);
+                // As many sites as the supersaturation can fill become pores; the
+                // rest wait for more (a fraction of every kind of site).
+                let born = candidates.min(available / new.hydrogen);
+                if born > 0.0 {
+                    let share = born / candidates;
                     let n0 = self.count[k];
-                    let total = n0 + candidates;
+                    let total = n0 + born;
                     let p = &mut self.pore[k];
-                    p.volume = (n0 * p.volume + candidates * new.volume) / total;
-                    p.hydrogen = (n0 * p.hydrogen + candidates * new.hydrogen) / total;
+                    p.volume = (n0 * p.volume + born * new.volume) / total;
+                    p.hydrogen = (n0 * p.hydrogen + born * new.hydrogen) / total;
                     if n0 == 0.0 {
                         p.age = 0.0;
                         self.origin_fraction[k] = s.liquid_fraction;
                         self.origin_time[k] = time - dt;
                     }
                     self.count[k] = total;
+                    let needed = born * new.hydrogen;
                     exchange.hydrogen += needed;
-                    exchange.inclusions = cc.inclusions.max(0.0);
-                    self.pending[k] = 0.0;
+                    exchange.inclusions = share * cc.inclusions.max(0.0);
+                    self.pending[k] *= 1.0 - share;
                     if cc.capacity > 0.0 {
                         c -= needed / cc.capacity;
                     }

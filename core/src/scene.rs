@@ -179,6 +179,11 @@ pub struct HydrogenConfig {
     pub d0_liquid: f64,
     /// Activation energy of the liquid diffusivity (J/mol).
     pub q_liquid: f64,
+    /// Arrhenius prefactor of the solid diffusivity (m²/s), used by the pores in
+    /// the mushy zone.
+    pub d0_solid: f64,
+    /// Activation energy of the solid diffusivity (J/mol).
+    pub q_solid: f64,
 }
 
 /// cc(STP)/100 g of hydrogen in one wt% (PHYSICS.md part A).
@@ -186,12 +191,15 @@ pub const CC_PER_100G_PER_WT_PERCENT: f64 = 1.12e4;
 
 impl Default for HydrogenConfig {
     fn default() -> Self {
-        // PHYSICS.md: k_H 0.069; D_H liquid 2.34e-4 exp(−62 760/(R T)) (Vashchenko 1972).
+        // PHYSICS.md: k_H 0.069; D_H liquid 2.34e-4 exp(−62 760/(R T)) (Vashchenko
+        // 1972), solid 4.58e-6 exp(−37 030/(R T)) (Ichimura et al. 1979).
         Self {
             c0: 0.25,
             k: 0.069,
             d0_liquid: 2.34e-4,
             q_liquid: 62_760.0,
+            d0_solid: 4.58e-6,
+            q_solid: 37_030.0,
         }
     }
 }
@@ -459,6 +467,94 @@ pub struct PhysicsConfig {
     pub flow: bool,
     /// Transported solutes, (2.4).
     pub solutes: SoluteSwitches,
+    /// Hydrogen microporosity (2.5)–(2.12); needs `solutes.h`.
+    pub porosity: bool,
+}
+
+/// `[porosity]`: the pore micro-model (2.5)–(2.12), used with `physics.porosity`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct PorosityConfig {
+    /// Initial pore diameter d0 (m).
+    pub d0: f64,
+    /// Initial inclusion density n0 (1/m³), inside the inclusion box.
+    pub n0: f64,
+    /// Pore shape factor α (2.10) in the mushy zone (–).
+    pub alpha: f64,
+    /// Pore–liquid surface tension σ (N/m).
+    pub sigma: f64,
+    /// Alloy correction f of the hydrogen solubility, C = f S(T) √(p/p°) (–).
+    pub solubility_factor: f64,
+    /// Radial gradient at the pore (2.9): the thesis's boundary layer √(4 D t), or
+    /// Epstein–Plesset.
+    pub flux: crate::porosity::PoreFlux,
+    /// Gas pressure of (2.7): the Sievert pressure (thesis) or p + 2σ/r.
+    pub gas_pressure: crate::porosity::GasPressure,
+    /// Partition coefficient of the inclusions between solid and liquid (–);
+    /// 1 = engulfed by the solid as it forms (no segregation of inclusions).
+    pub inclusion_partition: f64,
+    /// The box holding the initial inclusions (m): x_min, x_max, y_min, y_max; no
+    /// inclusions outside it (n(x, 0) = 0 there).
+    pub inclusion_x_min: f64,
+    /// See `inclusion_x_min`.
+    pub inclusion_x_max: f64,
+    /// See `inclusion_x_min`.
+    pub inclusion_y_min: f64,
+    /// See `inclusion_x_min`.
+    pub inclusion_y_max: f64,
+}
+
+impl Default for PorosityConfig {
+    fn default() -> Self {
+        // PHYSICS.md A356 case: d0 3 µm, n0 2e11 m⁻³, α 1, σ 0.86 N/m; the thesis's
+        // closures; inclusions everywhere.
+        Self {
+            d0: 3e-6,
+            n0: 2e11,
+            alpha: 1.0,
+            sigma: 0.86,
+            solubility_factor: 1.0,
+            flux: crate::porosity::PoreFlux::BoundaryLayer,
+            gas_pressure: crate::porosity::GasPressure::Sievert,
+            inclusion_partition: 1.0,
+            inclusion_x_min: 0.0,
+            inclusion_x_max: 1e3,
+            inclusion_y_min: 0.0,
+            inclusion_y_max: 1e3,
+        }
+    }
+}
+
+impl PorosityConfig {
+    /// The pore model's parameters with the alloy's liquid density and hydrogen
+    /// diffusivities.
+    pub fn pore_params(&self, alloy: &AlloyConfig) -> crate::porosity::PoreParams {
+        use crate::solute::Diffusivity;
+        crate::porosity::PoreParams {
+            initial_diameter: self.d0,
+            inclusion_density: self.n0,
+            shape_factor: self.alpha,
+            surface_tension: self.sigma,
+            solubility_factor: self.solubility_factor,
+            flux: self.flux,
+            gas_pressure: self.gas_pressure,
+            liquid_density: alloy.rho_l,
+            liquid_diffusivity: Diffusivity::Arrhenius {
+                d0: alloy.h.d0_liquid,
+                activation_energy: alloy.h.q_liquid,
+            },
+            solid_diffusivity: Diffusivity::Arrhenius {
+                d0: alloy.h.d0_solid,
+                activation_energy: alloy.h.q_solid,
+            },
+        }
+    }
+
+    /// True when the point (x, y) lies in the inclusion box.
+    pub fn holds_inclusions(&self, x: f64, y: f64) -> bool {
+        (self.inclusion_x_min..=self.inclusion_x_max).contains(&x)
+            && (self.inclusion_y_min..=self.inclusion_y_max).contains(&y)
+    }
 }
 
 /// One switch per solute of (2.4).
@@ -594,6 +690,8 @@ pub struct CastingConfig {
     pub physics: PhysicsConfig,
     /// `[flow]`: liquid flow properties.
     pub flow: FlowConfig,
+    /// `[porosity]`: the pore micro-model.
+    pub porosity: PorosityConfig,
     /// `[probe]`.
     pub probe: ProbeConfig,
     /// `[window]`.
@@ -749,6 +847,24 @@ impl CastingConfig {
         }
         if self.physics.solutes.any() && self.initial.temperature < table.liquidus() {
             return Err(inconsistent("initial.temperature", self.initial.temperature, format!("transported solutes start from a fully liquid casting: must be at or above the liquidus {} K", format_number(table.liquidus()))));
+        }
+        if self.physics.porosity && !self.physics.solutes.h {
+            return Err(ConfigError::Inconsistent {
+                key: "physics.porosity".into(),
+                value: "true".into(),
+                reason: "the pores grow from the dissolved hydrogen: set physics.solutes.h = true"
+                    .into(),
+            });
+        }
+        if self.physics.porosity {
+            self.porosity
+                .pore_params(&self.alloy)
+                .validate()
+                .map_err(|e| ConfigError::Inconsistent {
+                    key: "porosity.n0".into(),
+                    value: format_number(self.porosity.n0),
+                    reason: e.to_string(),
+                })?;
         }
         let n = self.numerics();
         for (key, v) in [("mesh.nx", n.nx), ("mesh.ny", n.ny)] {

@@ -96,6 +96,12 @@ pub const GAS_CONSTANT: f64 = 8.314_462_618;
 /// [`crate::scene::SOLUTE_DIFFUSIVITY`] (module doc for the sources).
 pub const DEFAULT_LIQUID_DIFFUSIVITY: f64 = crate::scene::SOLUTE_DIFFUSIVITY;
 
+/// Name of the inclusion pseudo-solute ([`SoluteSpec::inclusions`]).
+pub const INCLUSIONS: &str = "inclusions";
+
+/// Pseudo-concentration of the nominal melt's inclusions (–): a scale only.
+pub const INCLUSION_NOMINAL: f64 = 1e-3;
+
 /// Hydrogen partition coefficient k_H (PHYSICS.md).
 pub const HYDROGEN_PARTITION: f64 = 0.069;
 
@@ -190,6 +196,25 @@ impl SoluteSpec {
                 transported: true,
             })
             .collect()
+    }
+
+    /// The inclusions of the pore model (2.5a) as a passive pseudo-solute: no
+    /// diffusion, no liquidus shift, Scheil partition `k` (1: engulfed). Its
+    /// "concentration" is the inclusion density relative to the nominal melt's,
+    /// scaled to [`INCLUSION_NOMINAL`]: `n = n0 C_l / INCLUSION_NOMINAL` in the
+    /// liquid, `n̄ = n0 Q / (ρl INCLUSION_NOMINAL)` per cell.
+    pub fn inclusions(k: f64) -> SoluteSpec {
+        SoluteSpec {
+            name: INCLUSIONS.into(),
+            c0: INCLUSION_NOMINAL,
+            k,
+            m: 0.0,
+            c_eutectic: None,
+            model: Microsegregation::Scheil,
+            eutectic_member: true,
+            diffusivity: Diffusivity::Constant(0.0),
+            transported: true,
+        }
     }
 
     /// Dissolved hydrogen at `c0` (mass fraction; 1 wt% = 1.12e4 cc/100g):
@@ -401,12 +426,17 @@ impl Closure {
             if !(s.c0.is_finite() && (0.0..1.0).contains(&s.c0)) {
                 return Err(bad("c0", s.c0, "a mass fraction in [0, 1)"));
             }
-            if !(s.k.is_finite() && s.k > 0.0 && s.k < 1.0) {
-                return Err(bad("k", s.k, "in (0, 1)"));
+            // A solute that leaves the liquidus alone (m = 0, no eutectic: the
+            // inclusions) may be fully engulfed by the solid, k = 1.
+            let passive = s.m == 0.0 && s.c_eutectic.is_none();
+            let k_max_ok = if passive { s.k <= 1.0 } else { s.k < 1.0 };
+            if !(s.k.is_finite() && s.k > 0.0 && k_max_ok) {
+                return Err(bad("k", s.k, "in (0, 1), or (0, 1] when m = 0"));
             }
             // ρl − ρs k > 0 keeps the primary balance coefficient growing with g
-            // (C_l falls as the liquid grows: a monotone closure).
-            if alloy.rho_l <= alloy.rho_s * s.k {
+            // (C_l falls as the liquid grows: a monotone closure); irrelevant to a
+            // passive solute (it does not set T).
+            if !passive && alloy.rho_l <= alloy.rho_s * s.k {
                 return Err(bad("k", s.k, "below rho_l / rho_s"));
             }
             if !s.m.is_finite() || s.m > 0.0 {
@@ -479,6 +509,9 @@ impl Closure {
                 activation_energy: h.q_liquid,
             };
             specs.push(spec);
+        }
+        if cfg.physics.porosity && cfg.porosity.n0 > 0.0 {
+            specs.push(SoluteSpec::inclusions(cfg.porosity.inclusion_partition));
         }
         Self::new(&alloy, specs)
     }
@@ -942,6 +975,41 @@ impl SoluteField {
     /// Neumaier-compensated.
     pub fn total_mass(&self, j: usize, mesh: &Mesh) -> f64 {
         mesh.integrate(&self.q[j])
+    }
+
+    /// Makes `cell` an all-liquid cell at concentration `c` of solute `j` (an
+    /// initial field: Q = ρl c, no solid content).
+    pub fn set_liquid(&mut self, closure: &Closure, j: usize, cell: usize, c: f64) {
+        let q = closure.alloy.rho_l * c;
+        self.q[j][cell] = q;
+        self.q_old[j][cell] = q;
+        self.s[j][cell] = 0.0;
+        self.c_l[j][cell] = c;
+    }
+
+    /// Removes `dq` (kg/m³) of a lever-rule solute that equilibrates with all solid
+    /// (hydrogen) from `cell` after a commit: `Q = a C_l`, `a = ρl g + ρs k (1 − g)`,
+    /// so C_l and the solid content follow. Used by the pore sink (2.12).
+    pub fn withdraw(&mut self, closure: &Closure, j: usize, cell: usize, dq: f64) {
+        let (rl, rs) = (closure.alloy.rho_l, closure.alloy.rho_s);
+        let g = self.g[cell];
+        let a = rl * g + rs * closure.solutes[j].k * (1.0 - g);
+        let q = (self.q[j][cell] - dq).max(0.0);
+        let c = if a > A_MIN_REL * rl { q / a } else { 0.0 };
+        self.q[j][cell] = q;
+        self.q_old[j][cell] = q;
+        self.c_l[j][cell] = c;
+        self.s[j][cell] = q - rl * g * c;
+    }
+
+    /// Scales the content of solute `j` in `cell` (liquid and solid alike) by
+    /// `keep` ∈ [0, 1], after a commit: the inclusions consumed by new pores.
+    pub fn scale(&mut self, j: usize, cell: usize, keep: f64) {
+        let keep = keep.clamp(0.0, 1.0);
+        self.q[j][cell] *= keep;
+        self.q_old[j][cell] = self.q[j][cell];
+        self.s[j][cell] *= keep;
+        self.c_l[j][cell] *= keep;
     }
 
     /// Drops the current iterate (Q back to the start of the step), e.g. before

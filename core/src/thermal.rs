@@ -859,6 +859,120 @@ impl CastingSimulation {
         })
     }
 
+    /// True when the scene models the hydrogen pores (`physics.porosity`).
+    pub fn has_porosity(&self) -> bool {
+        self.melt.as_deref().and_then(Melt::pores).is_some()
+    }
+
+    /// Pore volume fraction f = N V_P per cell (–), `None` without porosity.
+    pub fn porosity(&self) -> Option<Vec<f64>> {
+        Some(self.melt.as_deref()?.pores()?.field.porosity())
+    }
+
+    /// Mean pore diameter per cell (m; 0 where no pore originated), `None` without
+    /// porosity.
+    pub fn pore_diameter(&self) -> Option<Vec<f64>> {
+        Some(self.melt.as_deref()?.pores()?.field.diameter())
+    }
+
+    /// Liquid fraction at which each cell's pores originated (−1: none yet).
+    pub fn pore_origin_fraction(&self) -> Option<&[f64]> {
+        Some(self.melt.as_deref()?.pores()?.field.origin_fraction())
+    }
+
+    /// Pores per m³ per cell.
+    pub fn pore_count(&self) -> Option<&[f64]> {
+        Some(self.melt.as_deref()?.pores()?.field.count())
+    }
+
+    /// Free inclusions per m³ per cell (not yet pores), `None` without porosity.
+    pub fn inclusion_density(&self) -> Option<Vec<f64>> {
+        let melt = self.melt.as_deref()?;
+        let (pores, sol) = (melt.pores()?, melt.solutes()?);
+        Some(
+            (0..self.mesh.len())
+                .map(|k| pores.inclusions_in(sol, k))
+                .collect(),
+        )
+    }
+
+    /// The casting's porosity (2.11), f_P = (1/V) ∫ N V_P dx (–); 0 without porosity.
+    pub fn mean_porosity(&self) -> f64 {
+        self.porosity().map_or(0.0, |f| {
+            self.mesh.integrate(&f) / self.mesh.integrate(&vec![1.0; self.mesh.len()])
+        })
+    }
+
+    /// Hydrogen held in the pores (kg per metre of depth); 0 without porosity.
+    pub fn pore_hydrogen_mass(&self) -> f64 {
+        self.melt
+            .as_deref()
+            .and_then(Melt::pores)
+            .map_or(0.0, |p| self.mesh.integrate(&p.field.hydrogen()))
+    }
+
+    /// Pore volume fraction at a point (bilinear among cell centres); 0 without
+    /// porosity.
+    pub fn porosity_at(&self, x: f64, y: f64) -> f64 {
+        self.interpolate(self.porosity().as_deref(), x, y)
+    }
+
+    /// Mean pore diameter at a point (m; the value of the nearest cell centre with
+    /// weight, bilinear); 0 without porosity.
+    pub fn pore_diameter_at(&self, x: f64, y: f64) -> f64 {
+        self.interpolate(self.pore_diameter().as_deref(), x, y)
+    }
+
+    fn interpolate(&self, field: Option<&[f64]>, x: f64, y: f64) -> f64 {
+        field.map_or(0.0, |f| {
+            self.mesh
+                .bilinear(x, y)
+                .iter()
+                .map(|&(c, a)| a * f[c])
+                .sum()
+        })
+    }
+
+    /// Adds `density` pore origins per m³ (an opened bifilm, DESIGN.md "Exchanging
+    /// fields") in the cell containing (x, y); they originate like inclusions when
+    /// (2.5b) holds there. Errors name what is wrong: porosity off, a point outside
+    /// the casting, a negative or non-finite density.
+    pub fn add_pore_origins(
+        &mut self,
+        x: f64,
+        y: f64,
+        density: f64,
+    ) -> Result<(), crate::porosity::PoreError> {
+        use crate::porosity::PoreError;
+        if !(density.is_finite() && density >= 0.0) {
+            return Err(PoreError::InvalidParameter {
+                parameter: "pore origin density",
+                value: density,
+                allowed: "finite and >= 0 (1/m³)".into(),
+            });
+        }
+        let (w, h) = (self.config.domain.width, self.config.domain.height);
+        for (parameter, v, max) in [("pore origin x", x, w), ("pore origin y", y, h)] {
+            if !(v.is_finite() && (0.0..=max).contains(&v)) {
+                return Err(PoreError::InvalidParameter {
+                    parameter,
+                    value: v,
+                    allowed: format!("inside the casting, [0, {max}] m"),
+                });
+            }
+        }
+        let cell = self.mesh.cell_at(x, y);
+        let pores = self.melt.as_deref_mut().and_then(Melt::pores_mut).ok_or(
+            PoreError::InvalidParameter {
+                parameter: "physics.porosity",
+                value: 0.0,
+                allowed: "true to add pore origins".into(),
+            },
+        )?;
+        pores.field.add_origins(cell, density);
+        Ok(())
+    }
+
     /// Coupled sub-steps accepted at a relaxed criterion: a two-branch coupling cycle
     /// (`thermal/coupled.rs`) or an energy residual within 10 × tolerance at a kink of
     /// the solute closure; 0 without flow or solutes.

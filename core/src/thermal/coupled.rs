@@ -40,15 +40,21 @@ use crate::mesh::{FaceFluxes, Mesh};
 use crate::mushy_flow::{
     FlowWall, FlowWalls, MushyFlow, MushyInputs, MushyNumerics, MushyProperties,
 };
+use crate::porosity::{CellConditions, CellExchange, PoreField, PoreParams, Surroundings};
 use crate::scene::{CastingConfig, ConfigError};
 use crate::solidification::EnthalpyTable;
-use crate::solute::{CellState, Closure, SoluteField, SoluteTransport, TransportStep};
+use crate::solute::{
+    CellState, Closure, SoluteField, SoluteTransport, TransportStep, INCLUSIONS, INCLUSION_NOMINAL,
+};
 
 /// The flow and the transported solutes of a casting.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub(crate) struct Melt {
     flow: Option<MushyFlow>,
     solutes: Option<Solutes>,
+    /// The hydrogen pores (2.5)–(2.12), with `physics.porosity`.
+    #[serde(default)]
+    pores: Option<Pores>,
     /// ∂g_l/∂t of the last accepted sub-step (1/s): the predictor of g^{n+1}.
     liquid_rate: Vec<f64>,
     /// Coupling iterations of the last accepted sub-step.
@@ -83,6 +89,33 @@ pub(crate) struct Solutes {
     pending_inflow: Vec<f64>,
     #[serde(skip)]
     transport: SoluteTransport,
+}
+
+/// The pore micro-model of a casting: parameters, per-cell pores, and where its
+/// hydrogen and inclusions live in the solute field.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub(crate) struct Pores {
+    pub(crate) params: PoreParams,
+    pub(crate) field: PoreField,
+    /// Index of hydrogen in the closure's solutes.
+    hydrogen: usize,
+    /// Index of the inclusion pseudo-solute (None: n0 = 0, no inclusions).
+    inclusions: Option<usize>,
+    /// Inclusions per m³ per kg/m³ of pseudo-content, n0/(ρl INCLUSION_NOMINAL).
+    inclusion_scale: f64,
+    #[serde(skip)]
+    conditions: Vec<CellConditions>,
+    #[serde(skip)]
+    exchange: Vec<CellExchange>,
+}
+
+impl Pores {
+    /// Free inclusions per m³ in `cell` (the pseudo-solute's content, scaled).
+    pub(crate) fn inclusions_in(&self, solutes: &Solutes, cell: usize) -> f64 {
+        self.inclusions.map_or(0.0, |j| {
+            self.inclusion_scale * solutes.field.content(j)[cell]
+        })
+    }
 }
 
 fn config_error(key: &str, reason: String) -> ConfigError {
@@ -126,9 +159,22 @@ impl Melt {
         } else {
             None
         };
+        let mut solutes = solutes;
+        let pores = match (physics.porosity, solutes.as_mut()) {
+            (true, Some(sol)) => Some(build_pores(config, mesh, sol)?),
+            (true, None) => {
+                return Err(config_error(
+                    "physics.porosity",
+                    "the pores grow from the dissolved hydrogen: set physics.solutes.h = true"
+                        .into(),
+                ))
+            }
+            (false, _) => None,
+        };
         Ok(Some(Self {
             flow,
             solutes,
+            pores,
             liquid_rate: vec![0.0; mesh.len()],
             last_iterations: 0,
             cycling_steps: 0,
@@ -167,6 +213,55 @@ impl Melt {
     pub(crate) fn cycling_steps(&self) -> u64 {
         self.cycling_steps
     }
+
+    /// The pores, with `physics.porosity`.
+    pub(crate) fn pores(&self) -> Option<&Pores> {
+        self.pores.as_ref()
+    }
+
+    /// The pores, mutably (external origins).
+    pub(crate) fn pores_mut(&mut self) -> Option<&mut Pores> {
+        self.pores.as_mut()
+    }
+}
+
+/// The pores of a configuration: hydrogen must be a solute; the inclusions start at
+/// n0 inside the inclusion box and 0 outside (n(x, 0) of (2.5a)).
+fn build_pores(
+    config: &CastingConfig,
+    mesh: &Mesh,
+    sol: &mut Solutes,
+) -> Result<Pores, ConfigError> {
+    let params = config.porosity.pore_params(&config.alloy);
+    params
+        .validate()
+        .map_err(|e| config_error("physics.porosity", e.to_string()))?;
+    let hydrogen = sol.closure.index_of("H").ok_or_else(|| {
+        config_error(
+            "physics.porosity",
+            "the pores grow from the dissolved hydrogen: set physics.solutes.h = true".into(),
+        )
+    })?;
+    let inclusions = sol.closure.index_of(INCLUSIONS);
+    if let Some(j) = inclusions {
+        for jj in 0..mesh.ny {
+            for i in 0..mesh.nx {
+                if !config.porosity.holds_inclusions(mesh.xc[i], mesh.yc[jj]) {
+                    sol.field
+                        .set_liquid(&sol.closure, j, mesh.index(i, jj), 0.0);
+                }
+            }
+        }
+    }
+    Ok(Pores {
+        inclusion_scale: config.porosity.n0 / (config.alloy.rho_l * INCLUSION_NOMINAL),
+        params,
+        field: PoreField::new(mesh.len()),
+        hydrogen,
+        inclusions,
+        conditions: Vec::new(),
+        exchange: Vec::new(),
+    })
 }
 
 impl Solutes {
@@ -508,6 +603,69 @@ impl CastingSimulation {
         for (k, r) in melt.liquid_rate.iter_mut().enumerate() {
             *r = (self.liquid_fraction[k] - g_old[k]) / dt;
         }
+        self.grow_pores(dt)
+    }
+
+    /// The pores over the accepted sub-step (2.5)–(2.10), at its end state (T, g_l,
+    /// p, C_l,H), and the sink (2.12): exactly the hydrogen that entered the pores
+    /// leaves the cells' dissolved hydrogen, the inclusions of new pores leave the
+    /// pseudo-solute (operator split after the coupled step; the pore growth is
+    /// implicit in C_l, [`crate::porosity`]).
+    fn grow_pores(&mut self, dt: f64) -> Result<(), String> {
+        let Some(melt) = self.melt.as_deref_mut() else {
+            return Ok(());
+        };
+        let (Some(pores), Some(sol)) = (melt.pores.as_mut(), melt.solutes.as_mut()) else {
+            return Ok(());
+        };
+        let alloy = sol.closure.alloy();
+        let (rl, rs) = (alloy.rho_l, alloy.rho_s);
+        let h = pores.hydrogen;
+        let k_h = sol.closure.solutes()[h].k;
+        let mut conditions = std::mem::take(&mut pores.conditions);
+        conditions.clear();
+        for k in 0..self.mesh.len() {
+            let g = self.liquid_fraction[k];
+            conditions.push(CellConditions {
+                surroundings: Surroundings {
+                    temperature: self.temperature[k],
+                    pressure: self.pressure[k],
+                    liquid_fraction: g,
+                    liquid_hydrogen: sol.field.liquid_concentration(h)[k],
+                },
+                capacity: rl * g + rs * k_h * (1.0 - g),
+                inclusions: pores.inclusions_in(sol, k),
+            });
+        }
+        let mut exchange = std::mem::take(&mut pores.exchange);
+        pores
+            .field
+            .step(
+                &pores.params,
+                &conditions,
+                self.time + dt,
+                dt,
+                &mut exchange,
+            )
+            .map_err(|e| e.to_string())?;
+        for (k, ex) in exchange.iter().enumerate() {
+            if ex.hydrogen > 0.0 {
+                sol.field.withdraw(&sol.closure, h, k, ex.hydrogen);
+            }
+            if ex.inclusions > 0.0 {
+                if let Some(j) = pores.inclusions {
+                    let free = pores.inclusions_in(sol, k);
+                    let keep = if free > 0.0 {
+                        (1.0 - ex.inclusions / free).max(0.0)
+                    } else {
+                        0.0
+                    };
+                    sol.field.scale(j, k, keep);
+                }
+            }
+        }
+        pores.conditions = conditions;
+        pores.exchange = exchange;
         Ok(())
     }
 }

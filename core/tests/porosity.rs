@@ -1,0 +1,221 @@
+//! Hydrogen microporosity in the casting (issue 5): pores originate on inclusions
+//! (2.5), grow by diffusion (2.6)–(2.10), and the sink (2.12) removes exactly what
+//! enters them — in `CastingSimulation` with the flow and the solutes.
+use castfmu_core::porosity::{PoreFlux, HYDROGEN_GAS_CONSTANT};
+use castfmu_core::verification::plate_config;
+use castfmu_core::{CastingConfig, CastingSimulation, Preset};
+
+/// The A356 plate (fast preset, 5 × 60) with flow, Si, Mg, H and the pores of the
+/// thesis (d0 3 µm, n0 2e11 m⁻³) at `h0` cc/100 g and shape factor `alpha`, with
+/// the Epstein–Plesset gradient.
+fn porous_plate(h0: f64, alpha: f64) -> CastingConfig {
+    let mut cfg = plate_config().expect("plate scene");
+    cfg.preset = Preset::Fast;
+    cfg.physics.flow = true;
+    cfg.physics.solutes.si = true;
+    cfg.physics.solutes.mg = true;
+    cfg.physics.solutes.h = true;
+    cfg.physics.porosity = true;
+    cfg.alloy.h.c0 = h0;
+    cfg.porosity.alpha = alpha;
+    cfg.porosity.flux = PoreFlux::EpsteinPlesset;
+    cfg
+}
+
+/// Runs to complete solidification; returns the simulation and the relative
+/// hydrogen balance error `(H_dissolved + H_pores − H_0 − H_in_through_top) / H_0`.
+fn run(cfg: &CastingConfig) -> (CastingSimulation, f64) {
+    let mut sim = CastingSimulation::new(cfg).expect("plate");
+    let h0 = sim.solute_mass("H").expect("H transported");
+    sim.run_to_end(2.0, |_| {}).expect("plate run");
+    assert!(sim.totals().fully_solid);
+    let h = sim.solute_mass("H").expect("H") + sim.pore_hydrogen_mass();
+    let inflow = sim.solute_boundary_inflow("H").expect("H");
+    (sim, (h - h0 - inflow) / h0)
+}
+
+/// Mean cooling rate through the mushy zone per cell, (T_liq − T_sol)/t_f (K/s).
+fn cooling_rates(sim: &CastingSimulation) -> Vec<f64> {
+    let tab = sim.enthalpy_table();
+    let range = tab.liquidus() - tab.solidus();
+    sim.fields()
+        .solidification_time
+        .iter()
+        .map(|&t| if t > 0.0 { range / t } else { -1.0 })
+        .collect()
+}
+
+/// Least-squares slope of log10 y against log10 x over the points with x, y > 0.
+fn log_slope(x: &[f64], y: &[f64]) -> f64 {
+    let pts: Vec<(f64, f64)> = x
+        .iter()
+        .zip(y)
+        .filter(|(a, b)| **a > 0.0 && **b > 0.0)
+        .map(|(a, b)| (a.log10(), b.log10()))
+        .collect();
+    let n = pts.len() as f64;
+    let mx = pts.iter().map(|p| p.0).sum::<f64>() / n;
+    let my = pts.iter().map(|p| p.1).sum::<f64>() / n;
+    let sxy: f64 = pts.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
+    let sxx: f64 = pts.iter().map(|p| (p.0 - mx).powi(2)).sum();
+    sxy / sxx
+}
+
+#[test]
+fn hydrogen_in_liquid_solid_and_pores_is_conserved_and_porosity_follows_cooling_and_hydrogen() {
+    let mut mean = Vec::new();
+    for (h0, alpha) in [(0.11, 4.0), (0.25, 1.0), (0.31, 1.0)] {
+        let cfg = porous_plate(h0, alpha);
+        let (sim, balance) = run(&cfg);
+        // (2.12): every kg that enters a pore leaves the dissolved hydrogen; the
+        // only other change is the nominal melt fed through the top. 1e-8 is the
+        // must-show; the updates are exact, round-off gives ~1e-16.
+        assert!(balance.abs() < 1e-8, "H0 {h0}: balance {balance:e}");
+        let pore_h = sim.pore_hydrogen_mass();
+        let dissolved = sim.solute_mass("H").expect("H");
+        assert!(
+            pore_h > 1e-3 * dissolved,
+            "H0 {h0}: pores hold too little to test"
+        );
+        // Porosity and pore diameter fall as the cooling rate rises (fig. 2.1 of
+        // the thesis): negative least-squares slopes in log–log.
+        let rate = cooling_rates(&sim);
+        let f = sim.porosity().expect("porosity");
+        let d = sim.pore_diameter().expect("diameter");
+        let (sf, sd) = (log_slope(&rate, &f), log_slope(&rate, &d));
+        assert!(sf < 0.0 && sd < 0.0, "H0 {h0}: slopes {sf}, {sd}");
+        // The hydrogen mass-balance bound (PHYSICS.md): pores cannot hold more gas
+        // than the casting's hydrogen at the lowest gas pressure (ambient) and the
+        // highest temperature (the liquidus): f_P ≤ m_H R_H T_liq / (p V).
+        let area = cfg.domain.width * cfg.domain.height;
+        let t_liq = sim.enthalpy_table().liquidus();
+        let bound = (dissolved + pore_h) * HYDROGEN_GAS_CONSTANT * t_liq
+            / (cfg.flow.ambient_pressure * area);
+        let f_p = sim.mean_porosity();
+        assert!(
+            f_p > 0.0 && f_p < bound,
+            "H0 {h0}: f_P {f_p:e}, bound {bound:e}"
+        );
+        eprintln!(
+            "H0 {h0}: f_P {f_p:.3e} (bound {bound:.3e}), slopes {sf:.3} / {sd:.3}, balance {balance:.1e}"
+        );
+        mean.push(f_p);
+    }
+    // Porosity grows with the initial hydrogen.
+    assert!(mean[0] < mean[1] && mean[1] < mean[2], "{mean:?}");
+}
+
+#[test]
+fn no_pore_forms_where_there_are_no_inclusions() {
+    // Flow off: the inclusions stay where they start, in the lower half only.
+    let mut cfg = porous_plate(0.31, 1.0);
+    cfg.physics.flow = false;
+    cfg.physics.solutes.si = false;
+    cfg.physics.solutes.mg = false;
+    cfg.porosity.inclusion_y_max = 0.15;
+    let (sim, balance) = run(&cfg);
+    assert!(balance.abs() < 1e-8, "balance {balance:e}");
+    let f = sim.porosity().expect("porosity");
+    let m = sim.mesh();
+    let (mut below, mut above) = (0, 0);
+    for j in 0..m.ny {
+        for i in 0..m.nx {
+            let k = m.index(i, j);
+            if m.yc[j] > 0.15 {
+                assert_eq!(f[k], 0.0, "a pore at y = {} without inclusions", m.yc[j]);
+                above += 1;
+            } else if f[k] > 0.0 {
+                below += 1;
+            }
+        }
+    }
+    assert!(above > 0 && below > 0, "{above} {below}");
+    // n0 = 0 everywhere, with flow: no pore anywhere (the nominal melt fed through
+    // the top carries no inclusions either).
+    let mut cfg = porous_plate(0.31, 1.0);
+    cfg.porosity.n0 = 0.0;
+    let (sim, _) = run(&cfg);
+    assert_eq!(sim.mean_porosity(), 0.0);
+    assert_eq!(sim.pore_hydrogen_mass(), 0.0);
+}
+
+#[test]
+fn external_pore_origins_grow_where_they_are_added() {
+    // No inclusions: only the origins an external model (the bifilm) adds.
+    let mut cfg = porous_plate(0.31, 1.0);
+    cfg.porosity.n0 = 0.0;
+    let mut sim = CastingSimulation::new(&cfg).expect("plate");
+    let (x, y) = (0.013, 0.05);
+    sim.add_pore_origins(x, y, 1e11)
+        .expect("inside the casting");
+    sim.run_to_end(2.0, |_| {}).expect("run");
+    let f = sim.porosity().expect("porosity");
+    let cell = sim.mesh().cell_at(x, y);
+    assert!(f[cell] > 0.0);
+    assert!(f.iter().enumerate().all(|(k, &v)| k == cell || v == 0.0));
+    // Bad requests are refused with what was wrong.
+    let e = sim.add_pore_origins(0.5, y, 1e11).unwrap_err().to_string();
+    assert!(
+        e.contains("pore origin x") && e.contains("inside the casting"),
+        "{e}"
+    );
+    let e = sim
+        .add_pore_origins(x, y, f64::NAN)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("density"), "{e}");
+    let mut off = CastingSimulation::new(&plate_config().expect("plate")).expect("plate");
+    let e = off.add_pore_origins(x, y, 1.0).unwrap_err().to_string();
+    assert!(e.contains("physics.porosity"), "{e}");
+}
+
+#[test]
+fn porosity_needs_hydrogen_and_refuses_origins_beyond_the_model() {
+    let mut cfg = porous_plate(0.25, 1.0);
+    cfg.physics.solutes.h = false;
+    let e = cfg.validate().unwrap_err().to_string();
+    assert!(e.contains("physics.solutes.h = true"), "{e}");
+    let mut cfg = porous_plate(0.25, 1.0);
+    cfg.porosity.n0 = 1e15;
+    cfg.porosity.d0 = 50e-6;
+    let e = cfg.validate().unwrap_err().to_string();
+    assert!(e.contains("porosity.n0") && e.contains("smaller d0"), "{e}");
+}
+
+#[test]
+fn porosity_extremes_conserve_hydrogen_or_fail_clearly() {
+    // Issue 5: hydrogen 0.02–0.6 cc/100 g, n0 1e6–1e15 m⁻³, d0 0.1–50 µm, one at a
+    // time from the 0.25 casting, both gradient closures at the corners.
+    let mut cases: Vec<(&str, CastingConfig)> = Vec::new();
+    for h0 in [0.02, 0.6] {
+        let mut c = porous_plate(h0, 1.0);
+        c.alloy.h.c0 = h0;
+        cases.push(("hydrogen", c));
+    }
+    for n0 in [1e6, 1e15] {
+        let mut c = porous_plate(0.25, 1.0);
+        c.porosity.n0 = n0;
+        cases.push(("n0", c));
+    }
+    for d0 in [0.1e-6, 50e-6] {
+        for flux in [PoreFlux::BoundaryLayer, PoreFlux::EpsteinPlesset] {
+            let mut c = porous_plate(0.6, 4.0);
+            c.porosity.d0 = d0;
+            c.porosity.flux = flux;
+            cases.push(("d0", c));
+        }
+    }
+    for (what, cfg) in cases {
+        let (sim, balance) = run(&cfg);
+        let f = sim.porosity().expect("porosity");
+        assert!(f.iter().all(|v| v.is_finite() && *v >= 0.0), "{what}");
+        assert!(balance.abs() < 1e-8, "{what}: balance {balance:e}");
+        eprintln!(
+            "{what}: H0 {} n0 {:e} d0 {:e}: f_P {:.3e}, balance {balance:.1e}",
+            cfg.alloy.h.c0,
+            cfg.porosity.n0,
+            cfg.porosity.d0,
+            sim.mean_porosity()
+        );
+    }
+}
