@@ -358,10 +358,60 @@ mod pore_model {
                 assert!((-0.31..-0.075).contains(&e), "model EP {e}");
             }
             assert!(ep[0] < -0.25 && ep[TIMES.len() - 1] > -0.095, "{ep:?}");
+            // The cause: the same closure integrated with (2.7)'s volume rate follows the
+            // model, measured −0.58 % at 0.1 s falling to −0.02 % at 100 s (the rest: the
+            // model's volume update takes p_g at the piece's start radius, first order).
+            let rate_form = epstein_plesset_with_volume_rate(&c);
+            let gaps: Vec<f64> = ep
+                .iter()
+                .zip(&c.reference)
+                .zip(&rate_form)
+                .map(|((e, r), v)| (1.0 + e) * r / v - 1.0)
+                .collect();
+            let shown: Vec<String> = gaps.iter().map(|g| format!("{g:+.2e}")).collect();
+            println!("    model vs the (2.7)-form closure: {}", shown.join(" "));
+            assert!(gaps.iter().all(|g| g.abs() < 0.01), "{gaps:?}");
             for e in deviation(&c, PoreFlux::BoundaryLayer, GasPressure::Mechanical) {
                 assert!((-0.99..-0.88).contains(&e), "model BL {e}");
             }
         }
+    }
+
+    /// The Epstein–Plesset closure with the volume rate of (2.7), dV = R_H T dm/p_g,
+    /// p_g = p + 2σ/r (instead of the ideal gas m = p_g V/(R_H T)): RK4 in z = √t on V,
+    /// steps h = 0.01 (z + z₀). Radii at TIMES.
+    fn epstein_plesset_with_volume_rate(c: &Case) -> Vec<f64> {
+        let prm = &c.params;
+        let s = &c.surroundings;
+        let d = prm.diffusivity(T, 1.0);
+        let radius = |v: f64| (3.0 * v / (4.0 * std::f64::consts::PI)).cbrt();
+        // dV/dz = R_H T/p_g · 8π r² ρ_l D ΔC (z/r + 1/√(π D)).
+        let rate = |v: f64, z: f64| {
+            let r = radius(v);
+            let p_g = P + 2.0 * prm.surface_tension / r;
+            let dc = s.liquid_hydrogen - prm.solubility(T, p_g);
+            let dm = 8.0 * std::f64::consts::PI * r * r * prm.liquid_density * d * dc;
+            porosity::HYDROGEN_GAS_CONSTANT * T / p_g
+                * dm
+                * (z / r + 1.0 / (std::f64::consts::PI * d).sqrt())
+        };
+        let z0 = 0.01 * prm.initial_radius() / d.sqrt();
+        let (mut z, mut v) = (0.0, prm.initial_volume());
+        TIMES
+            .iter()
+            .map(|&t| {
+                while z < t.sqrt() {
+                    let h = (0.01 * (z + z0)).min(t.sqrt() - z);
+                    let k1 = rate(v, z);
+                    let k2 = rate(v + 0.5 * h * k1, z + 0.5 * h);
+                    let k3 = rate(v + 0.5 * h * k2, z + 0.5 * h);
+                    let k4 = rate(v + h * k3, z + h);
+                    v += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+                    z = if t.sqrt() - z <= h { t.sqrt() } else { z + h };
+                }
+                radius(v)
+            })
+            .collect()
     }
 
     /// True when the reference bubble dissolves at C∞ = k S, σ = 0.86 N/m, R₀ = 1.5 µm.
@@ -378,5 +428,40 @@ mod pore_model {
         let r = grow_bubble(&p, &BubbleGrid::default(), &TIMES);
         println!("reference at C_inf {k} S, sigma 0.86, R0 1.5 um: {r:?}");
         matches!(r, Err(BubbleError::Dissolved { .. }))
+    }
+}
+
+#[test]
+fn dissolution_of_a_bubble_held_by_surface_tension() {
+    // Epstein & Plesset's (1950) problem: a bubble in liquid saturated at the ambient
+    // pressure dissolves because 2σ/R raises its gas pressure. σ = 0.86 N/m, C∞ = S(870 K),
+    // the reference (collapse: R < 1e-3 R₀; halved steps near it) against the closure
+    // (epstein_plesset_growth, θ = 1e-3 in √t: the crossing of m = 0 to ≤ 0.2 %).
+    // Measured t_d: R₀ = 50 µm 5.312 s, 20 µm 0.5238 s (N = 400: +3e-4), 10 µm 0.1108 s;
+    // the closure is shorter by 0.15 % at 50 µm, 0.57 % at 20 µm and 0.9 % at 10 µm
+    // (ε = ρ_l ΔC/ρ_g at R₀ is −3.7e-3 … −1.6e-2). Assert within 1.5 %, and R(t) within 0.5 % while R > R₀/2.
+    for &r0 in &[50e-6, 20e-6] {
+        let p = melt(s_h(T), r0, 0.86, true);
+        let td = match grow_bubble(&p, &BubbleGrid::default(), &[1e3]) {
+            Err(BubbleError::Dissolved { time }) => time,
+            other => panic!("the bubble must dissolve: {other:?}"),
+        };
+        let td_ep = match epstein_plesset_growth(&p, 1e-3, &[1e3]) {
+            Err(BubbleError::Dissolved { time }) => time,
+            other => panic!("the closure must dissolve: {other:?}"),
+        };
+        println!(
+            "R0 {r0:.0e} m dissolves in {td:.4} s (Epstein-Plesset {td_ep:.4} s, {:+.2e})",
+            td_ep / td - 1.0
+        );
+        assert!((td_ep / td - 1.0).abs() < 0.015);
+        let times: Vec<f64> = [0.25, 0.5, 0.75].iter().map(|f| f * td).collect();
+        let r = grow_bubble(&p, &BubbleGrid::default(), &times).expect("reference");
+        let ep = epstein_plesset_growth(&p, 0.01, &times).expect("closure");
+        for (a, b) in r.iter().zip(&ep) {
+            if a.radius > 0.5 * r0 {
+                assert!((b.radius / a.radius - 1.0).abs() < 5e-3, "{a:?} {b:?}");
+            }
+        }
     }
 }
