@@ -298,21 +298,103 @@ pub fn run_plate_config(cfg: &CastingConfig, h: f64) -> Result<PlateResult, Veri
     })
 }
 
-/// Smallest and largest mean cooling rate through the mushy zone,
-/// `(T_liq − T_sol) / t_f` with t_f the local solidification time, over the cells
-/// of the vertical centre column of a solidified casting (K/s).
-pub fn cooling_rate_range(sim: &CastingSimulation) -> (f64, f64) {
-    let m = sim.mesh();
+/// Mean cooling rate through the mushy zone per cell, `(T_liq − T_sol) / t_f` with
+/// t_f the local solidification time (K/s); −1 where the cell is not solid yet.
+/// The "local cooling rate" of the plate figures (issue 4 cooling-rate map, the
+/// thesis's fig. 2.1).
+pub fn mushy_cooling_rate(sim: &CastingSimulation) -> Vec<f64> {
     let tab = sim.enthalpy_table();
     let range = tab.liquidus() - tab.solidus();
-    let tf = sim.fields().solidification_time;
+    sim.fields()
+        .solidification_time
+        .iter()
+        .map(|&t| if t > 0.0 { range / t } else { -1.0 })
+        .collect()
+}
+
+/// Smallest and largest mean cooling rate through the mushy zone
+/// ([`mushy_cooling_rate`]) over the cells of the vertical centre column of a
+/// solidified casting (K/s).
+pub fn cooling_rate_range(sim: &CastingSimulation) -> (f64, f64) {
+    let m = sim.mesh();
+    let rate = mushy_cooling_rate(sim);
     let i = m.nx / 2;
     let rates: Vec<f64> = (0..m.ny)
-        .map(|j| tf[m.index(i, j)])
-        .filter(|&t| t > 0.0)
-        .map(|t| range / t)
+        .map(|j| rate[m.index(i, j)])
+        .filter(|&r| r > 0.0)
         .collect();
     let lo = rates.iter().copied().fold(f64::INFINITY, f64::min);
     let hi = rates.iter().copied().fold(0.0, f64::max);
     (lo, hi)
+}
+
+/// A least-squares line through points (log10 x, log10 y), i.e. the power law
+/// `y = 10^intercept x^slope`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PowerFit {
+    /// Exponent (slope in log–log).
+    pub slope: f64,
+    /// log10 of the prefactor.
+    pub intercept: f64,
+    /// Points used (x > 0 and y > 0).
+    pub points: usize,
+}
+
+impl PowerFit {
+    /// The fitted y at x.
+    pub fn at(&self, x: f64) -> f64 {
+        10f64.powf(self.intercept + self.slope * x.log10())
+    }
+}
+
+/// Least-squares power law through the pairs with x > 0 and y > 0; `None` with
+/// fewer than two such points or all x equal.
+pub fn power_fit(x: &[f64], y: &[f64]) -> Option<PowerFit> {
+    let pts: Vec<(f64, f64)> = x
+        .iter()
+        .zip(y)
+        .filter(|(a, b)| **a > 0.0 && **b > 0.0)
+        .map(|(a, b)| (a.log10(), b.log10()))
+        .collect();
+    if pts.len() < 2 {
+        return None;
+    }
+    let n = pts.len() as f64;
+    let mx = pts.iter().map(|p| p.0).sum::<f64>() / n;
+    let my = pts.iter().map(|p| p.1).sum::<f64>() / n;
+    let sxy: f64 = pts.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
+    let sxx: f64 = pts.iter().map(|p| (p.0 - mx).powi(2)).sum();
+    (sxx > 0.0).then(|| PowerFit {
+        slope: sxy / sxx,
+        intercept: my - sxy / sxx * mx,
+        points: pts.len(),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_power_law_is_fitted_exactly_and_nonpositive_points_are_skipped() {
+        // y = 3 x^-0.7 sampled at 5 points plus two that must be ignored: the
+        // least-squares line in log–log is the law itself (round-off).
+        let x = [0.1, 0.5, 1.0, 4.0, 10.0, -1.0, 2.0];
+        let y: Vec<f64> = x
+            .iter()
+            .enumerate()
+            .map(|(i, &v): (usize, &f64)| {
+                if i == 6 {
+                    0.0
+                } else {
+                    3.0 * v.abs().powf(-0.7)
+                }
+            })
+            .collect();
+        let fit = power_fit(&x, &y).expect("five points");
+        assert_eq!(fit.points, 5);
+        assert!((fit.slope + 0.7).abs() < 1e-12);
+        assert!((fit.at(2.0) / (3.0 * 2f64.powf(-0.7)) - 1.0).abs() < 1e-12);
+        assert!(power_fit(&[1.0], &[1.0]).is_none());
+    }
 }

@@ -2,7 +2,7 @@
 //! (2.5), grow by diffusion (2.6)–(2.10), and the sink (2.12) removes exactly what
 //! enters them — in `CastingSimulation` with the flow and the solutes.
 use castfmu_core::porosity::{PoreFlux, HYDROGEN_GAS_CONSTANT};
-use castfmu_core::verification::plate_config;
+use castfmu_core::verification::{mushy_cooling_rate, plate_config, power_fit};
 use castfmu_core::{CastingConfig, CastingSimulation, Preset};
 
 /// The A356 plate (fast preset, 5 × 60) with flow, Si, Mg, H and the pores of the
@@ -34,33 +34,6 @@ fn run(cfg: &CastingConfig) -> (CastingSimulation, f64) {
     (sim, (h - h0 - inflow) / h0)
 }
 
-/// Mean cooling rate through the mushy zone per cell, (T_liq − T_sol)/t_f (K/s).
-fn cooling_rates(sim: &CastingSimulation) -> Vec<f64> {
-    let tab = sim.enthalpy_table();
-    let range = tab.liquidus() - tab.solidus();
-    sim.fields()
-        .solidification_time
-        .iter()
-        .map(|&t| if t > 0.0 { range / t } else { -1.0 })
-        .collect()
-}
-
-/// Least-squares slope of log10 y against log10 x over the points with x, y > 0.
-fn log_slope(x: &[f64], y: &[f64]) -> f64 {
-    let pts: Vec<(f64, f64)> = x
-        .iter()
-        .zip(y)
-        .filter(|(a, b)| **a > 0.0 && **b > 0.0)
-        .map(|(a, b)| (a.log10(), b.log10()))
-        .collect();
-    let n = pts.len() as f64;
-    let mx = pts.iter().map(|p| p.0).sum::<f64>() / n;
-    let my = pts.iter().map(|p| p.1).sum::<f64>() / n;
-    let sxy: f64 = pts.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
-    let sxx: f64 = pts.iter().map(|p| (p.0 - mx).powi(2)).sum();
-    sxy / sxx
-}
-
 #[test]
 fn hydrogen_in_liquid_solid_and_pores_is_conserved_and_porosity_follows_cooling_and_hydrogen() {
     let mut mean = Vec::new();
@@ -79,10 +52,11 @@ fn hydrogen_in_liquid_solid_and_pores_is_conserved_and_porosity_follows_cooling_
         );
         // Porosity and pore diameter fall as the cooling rate rises (fig. 2.1 of
         // the thesis): negative least-squares slopes in log–log.
-        let rate = cooling_rates(&sim);
+        let rate = mushy_cooling_rate(&sim);
         let f = sim.porosity().expect("porosity");
         let d = sim.pore_diameter().expect("diameter");
-        let (sf, sd) = (log_slope(&rate, &f), log_slope(&rate, &d));
+        let slope = |y: &[f64]| power_fit(&rate, y).expect("pores at many rates").slope;
+        let (sf, sd) = (slope(&f), slope(&d));
         assert!(sf < 0.0 && sd < 0.0, "H0 {h0}: slopes {sf}, {sd}");
         // The hydrogen mass-balance bound (PHYSICS.md): pores cannot hold more gas
         // than the casting's hydrogen at the lowest gas pressure (ambient) and the
