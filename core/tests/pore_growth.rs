@@ -465,3 +465,56 @@ fn dissolution_of_a_bubble_held_by_surface_tension() {
         }
     }
 }
+
+#[test]
+fn bad_input_is_a_typed_error() {
+    let p = scriven_problem(0.1, true);
+    let g = BubbleGrid::default();
+    let bad_d = BubbleProblem {
+        diffusivity: -1.0,
+        ..p
+    };
+    assert!(matches!(
+        grow_bubble(&bad_d, &g, &[1.0]),
+        Err(BubbleError::InvalidParameter {
+            name: "diffusivity",
+            ..
+        })
+    ));
+    let bad_c = BubbleProblem {
+        far_concentration: f64::NAN,
+        ..p
+    };
+    assert!(matches!(
+        grow_bubble(&bad_c, &g, &[1.0]),
+        Err(BubbleError::InvalidParameter {
+            name: "far_concentration",
+            ..
+        })
+    ));
+    let coarse = BubbleGrid { cells: 2, ..g };
+    assert!(matches!(
+        grow_bubble(&p, &coarse, &[1.0]),
+        Err(BubbleError::InvalidParameter { name: "cells", .. })
+    ));
+    for times in [&[1.0, 0.5][..], &[f64::NAN], &[0.0]] {
+        assert!(matches!(
+            grow_bubble(&p, &g, times),
+            Err(BubbleError::BadOutputTime { .. })
+        ));
+    }
+    assert!(matches!(
+        scriven_beta(-0.1, 1.0),
+        Err(BubbleError::InvalidParameter {
+            name: "epsilon",
+            ..
+        })
+    ));
+    assert!(matches!(
+        epstein_plesset_growth(&p, 0.0, &[1.0]),
+        Err(BubbleError::InvalidParameter {
+            name: "step_growth",
+            ..
+        })
+    ));
+}

@@ -53,6 +53,15 @@
 //!   ∂c/∂r|_R = (C_∞ − C_s)(1/R + 1/√(π D t)) with R₀ → 0 gives
 //!   β² − (ε/√π) β − ε/2 = 0. [`epstein_plesset_growth`] integrates that closure for finite
 //!   R₀ and σ (exact ideal-gas mass m(R)).
+//!
+//! # Measured (core/tests/pore_growth.rs)
+//! * Scriven β = 0.0753100, 0.273395, 1.31897 for ε = 0.01, 0.1, 1 (ρ_g/ρ_l = 1.17e-5);
+//!   the solver's R/(2√(D t)) is within 3.8e-4, 3.1e-4, 2.9e-4 at the default grid
+//!   (N = 200) and converges at second order (×4 per refinement).
+//! * Epstein–Plesset: (β − β_EP)/β = 0.23 √ε; within 1 % of the reference for
+//!   ε ≲ 1.7e-3 only (C∞ ≲ 1.055 S at 870 K); 4–8 % low at C∞ = 2–5 S.
+//! * The thesis boundary layer (2.9): β_BL = ε/2, i.e. R is ε/(2β_S) of the reference
+//!   (0.11–0.18 at C∞ = 2–5 S).
 
 use std::f64::consts::PI;
 
