@@ -302,7 +302,7 @@ mod pore_model {
         // (2.9) δ = √(4 D τ): R_BL ≈ ε √(D t) (β_BL = ε/2) against Scriven's β: the thesis
         // closure gives 4 … 57 % of the reference radius for σ = 0, C∞ = 1.02 … 5 S
         // (measured R/R_ref − 1 ∈ [−0.962, −0.438]); by 100 s at C∞ ≥ 2 S it is the
-        // similarity ratio ε/(2β_S) to 3 % (measured 0.115, 0.153, 0.183 for 2, 3, 5 S).
+        // similarity ratio ε/(2β_S) to 3 % (measured 0.115, 0.153, 0.202 for 2, 3, 5 S).
         // With the thesis gas pressure p_g = p_S (the scene default) it is smaller still:
         // measured [−0.991, −0.439].
         for k in [1.02, 1.1, 1.5, 2.0, 3.0, 5.0] {

@@ -61,7 +61,7 @@
 //! * Epstein–Plesset: (β − β_EP)/β = 0.23 √ε; within 1 % of the reference for
 //!   ε ≲ 1.7e-3 only (C∞ ≲ 1.055 S at 870 K); 4–8 % low at C∞ = 2–5 S.
 //! * The thesis boundary layer (2.9): β_BL = ε/2, i.e. R is ε/(2β_S) of the reference
-//!   (0.11–0.18 at C∞ = 2–5 S).
+//!   (0.115–0.20 at C∞ = 2–5 S).
 
 use std::f64::consts::PI;
 
