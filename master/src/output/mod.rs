@@ -10,6 +10,7 @@ pub mod frame;
 pub mod png;
 pub mod progress;
 pub mod summary;
+pub mod table;
 pub mod vtk;
 
 pub use field::{FieldError, StructuredField};

@@ -1,6 +1,7 @@
 //! Pictures a person looks at first: a field map (one cell array in colour, with a
-//! colour bar, its min/max, a title and the time) and probe curves (lines over time
-//! with axes, labels and a legend).
+//! colour bar, its min/max, a title and the time), probe curves (lines over time
+//! with axes, labels and a legend) and log–log scatter panels (a dot per cell with a
+//! power-law fit line).
 //!
 //! Drawn with plotters' bitmap backend. Text uses a TrueType font embedded at build
 //! time (`build.rs`: DejaVu Sans from Debian's fonts-dejavu-core), so no font lookup
@@ -537,6 +538,159 @@ pub fn write_curves(
     Ok(())
 }
 
+/// A power law `y = prefactor · x^exponent`, a straight line on log axes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PowerLaw {
+    /// Legend entry.
+    pub label: String,
+    pub prefactor: f64,
+    pub exponent: f64,
+}
+
+/// One panel of a log–log scatter plot: a dot per (x, y) pair, optionally a power
+/// law drawn across the dots' x range.
+#[derive(Debug, Clone)]
+pub struct ScatterPanel<'a> {
+    pub title: &'a str,
+    pub x_label: &'a str,
+    pub y_label: &'a str,
+    /// Pairs with x ≤ 0, y ≤ 0 or non-finite values cannot sit on log axes and are
+    /// left out.
+    pub x: &'a [f64],
+    pub y: &'a [f64],
+    pub line: Option<PowerLaw>,
+}
+
+/// Height of the common title above the panels of [`write_log_scatter`] (pixels).
+const SCATTER_TITLE_H: u32 = 40;
+
+/// Draws `panels` side by side, each `panel_size` pixels, under `title`, with
+/// logarithmic axes. Returns the picture size. A panel with no drawable pair is an
+/// error naming it.
+pub fn write_log_scatter(
+    path: &Path,
+    title: &str,
+    panels: &[ScatterPanel],
+    panel_size: (u32, u32),
+) -> Result<(u32, u32), PngError> {
+    ensure_font()?;
+    let no_data = |reason: String| PngError::NoData {
+        path: path.to_path_buf(),
+        reason,
+    };
+    if panels.is_empty() {
+        return Err(no_data("no panel given".into()));
+    }
+    let mut points = Vec::with_capacity(panels.len());
+    for p in panels {
+        if p.x.len() != p.y.len() {
+            return Err(no_data(format!(
+                "panel `{}` has {} x and {} y values",
+                p.title,
+                p.x.len(),
+                p.y.len()
+            )));
+        }
+        let pts = log_points(p.x, p.y);
+        if pts.is_empty() {
+            return Err(no_data(format!(
+                "panel `{}` has no pair with x > 0 and y > 0",
+                p.title
+            )));
+        }
+        points.push(pts);
+    }
+    let size = (
+        panel_size.0 * panels.len() as u32,
+        panel_size.1 + SCATTER_TITLE_H,
+    );
+    let e = draw_err(path);
+    let root = BitMapBackend::new(path, size).into_drawing_area();
+    root.fill(&WHITE).map_err(&e)?;
+    let body = root.titled(title, (FAMILY, 22)).map_err(&e)?;
+    let areas = body.split_evenly((1, panels.len()));
+    for ((panel, pts), area) in panels.iter().zip(&points).zip(&areas) {
+        let xs: Vec<f64> = pts.iter().map(|p| p.0).collect();
+        let ys: Vec<f64> = pts.iter().map(|p| p.1).collect();
+        // Both ranges: nonempty by the check above, so finite_range is Some.
+        let (x0, x1) = log_widen(finite_range(&xs).unwrap_or((1.0, 1.0)));
+        let (y0, y1) = log_widen(finite_range(&ys).unwrap_or((1.0, 1.0)));
+        let mut chart = ChartBuilder::on(area)
+            .caption(panel.title, (FAMILY, 18))
+            .margin(PAD)
+            .x_label_area_size(45)
+            .y_label_area_size(80)
+            .build_cartesian_2d((x0..x1).log_scale(), (y0..y1).log_scale())
+            .map_err(&e)?;
+        chart
+            .configure_mesh()
+            .x_desc(panel.x_label)
+            .y_desc(panel.y_label)
+            .x_labels(6)
+            .y_labels(6)
+            .x_label_formatter(&|v| number_label(*v))
+            .y_label_formatter(&|v| number_label(*v))
+            .label_style((FAMILY, 14))
+            .axis_desc_style((FAMILY, 16))
+            .light_line_style(RGBColor(245, 245, 245))
+            .draw()
+            .map_err(&e)?;
+        let dots = PALETTE[4];
+        chart
+            .draw_series(pts.iter().map(|&p| Circle::new(p, 2, dots.filled())))
+            .map_err(&e)?
+            .label(format!("cells ({})", pts.len()))
+            .legend(move |(lx, ly)| Circle::new((lx + 10, ly), 3, dots.filled()));
+        if let Some(law) = &panel.line {
+            let (a, b) = (law.prefactor, law.exponent);
+            let (lo, hi) = finite_range(&xs).unwrap_or((x0, x1));
+            // A straight line on log axes: its ends suffice, sampled for clipping.
+            let line: Vec<(f64, f64)> = (0..=32)
+                .map(|k| lo * (hi / lo).powf(k as f64 / 32.0))
+                .map(|x| (x, a * x.powf(b)))
+                .filter(|&(_, y)| y.is_finite() && y > 0.0)
+                .collect();
+            chart
+                .draw_series(LineSeries::new(line, BLACK.stroke_width(2)))
+                .map_err(&e)?
+                .label(law.label.clone())
+                .legend(|(lx, ly)| {
+                    PathElement::new([(lx, ly), (lx + 20, ly)], BLACK.stroke_width(2))
+                });
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .label_font((FAMILY, 14))
+            .position(SeriesLabelPosition::UpperRight)
+            .draw()
+            .map_err(&e)?;
+    }
+    root.present().map_err(&e)?;
+    Ok(size)
+}
+
+/// The pairs of `x`, `y` that log axes can show (both finite and positive).
+fn log_points(x: &[f64], y: &[f64]) -> Vec<(f64, f64)> {
+    x.iter()
+        .zip(y)
+        .map(|(&a, &b)| (a, b))
+        .filter(|&(a, b)| a.is_finite() && b.is_finite() && a > 0.0 && b > 0.0)
+        .collect()
+}
+
+/// A log-axis range around positive `(lo, hi)`: 10 % of a decade either side, a
+/// decade around a single value.
+fn log_widen((lo, hi): (f64, f64)) -> (f64, f64) {
+    if hi > lo {
+        let pad = (hi / lo).powf(0.05).max(1.05);
+        (lo / pad, hi * pad)
+    } else {
+        (lo / 10f64.sqrt(), hi * 10f64.sqrt())
+    }
+}
+
 /// A range a chart can draw: a single value gets a width.
 fn widen(lo: f64, hi: f64) -> (f64, f64) {
     if hi > lo {
@@ -660,6 +814,48 @@ mod tests {
         if let Ok(keep) = std::env::var("CASTFMU_KEEP_PNG") {
             std::fs::copy(&path, Path::new(&keep).join("curves.png")).unwrap();
         }
+    }
+
+    #[test]
+    fn log_scatter_decodes_and_refuses_an_empty_panel() {
+        let x: Vec<f64> = (0..50).map(|k| 0.1 * 1.1f64.powi(k)).collect();
+        let y: Vec<f64> = x.iter().map(|r| 1e-3 * r.powf(-0.5)).collect();
+        let mut with_bad = y.clone();
+        with_bad[3] = 0.0; // no pore in that cell: left out, not an error
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("scatter.png");
+        let panel = ScatterPanel {
+            title: "f",
+            x_label: "rate (K/s)",
+            y_label: "f (1)",
+            x: &x,
+            y: &with_bad,
+            line: Some(PowerLaw {
+                label: "fit slope -0.5".into(),
+                prefactor: 1e-3,
+                exponent: -0.5,
+            }),
+        };
+        let size = write_log_scatter(
+            &path,
+            "two panels",
+            &[panel.clone(), panel.clone()],
+            (400, 300),
+        )
+        .unwrap();
+        assert_eq!(size, (800, 340));
+        assert_eq!(png_size(&path), size);
+        if let Ok(keep) = std::env::var("CASTFMU_KEEP_PNG") {
+            std::fs::copy(&path, Path::new(&keep).join("scatter.png")).unwrap();
+        }
+        let zeros = vec![0.0; x.len()];
+        let empty = ScatterPanel {
+            title: "no pores",
+            y: &zeros,
+            ..panel
+        };
+        let err = write_log_scatter(&path, "t", &[empty], (400, 300)).unwrap_err();
+        assert!(err.to_string().contains("no pores"), "{err}");
     }
 
     #[test]
