@@ -1,5 +1,6 @@
-//! The `castfmu` command line as a library: the commands (`run`, `pack`, `bench`) and
-//! the output writers they share. `main.rs` only parses arguments and prints errors.
+//! The `castfmu` command line as a library: the commands (`run`, `sweep`, `pack`,
+//! `bench`) and the output writers they share. `main.rs` only parses arguments and
+//! prints errors.
 
 pub mod bench;
 pub mod bench_bifilm;
@@ -9,4 +10,5 @@ pub mod bench_disk;
 pub mod cli;
 pub mod output;
 pub mod pack;
+pub mod porosity;
 pub mod run;

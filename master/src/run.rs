@@ -21,10 +21,13 @@ use castfmu_core::{CastingConfig, CastingSimulation, Preset};
 
 use crate::output::csv::TimeSeriesWriter;
 use crate::output::field::StructuredField;
-use crate::output::png::{write_curves, write_field_map, Curve, CurveStyle, FieldMapStyle};
+use crate::output::png::{
+    number_label, write_curves, write_field_map, Curve, CurveStyle, FieldMapStyle,
+};
 use crate::output::progress::Progress;
 use crate::output::summary::Summary;
 use crate::output::vtk::{FieldSeries, VtkEncoding};
+use crate::porosity::{write_cooling_rate_figure, PoreFields, PoreStats};
 
 /// What `castfmu run` was asked to do.
 #[derive(Debug, Clone)]
@@ -112,7 +115,7 @@ fn run_scene(opts: &RunOptions, scene_toml: &str) -> anyhow::Result<Summary> {
     Ok(summary)
 }
 
-fn parse_preset(name: &str) -> anyhow::Result<Preset> {
+pub(crate) fn parse_preset(name: &str) -> anyhow::Result<Preset> {
     Preset::ALL
         .into_iter()
         .find(|p| p.name() == name)
@@ -176,6 +179,8 @@ struct RunWriter {
     time: Vec<f64>,
     probe_temperature: Vec<f64>,
     probe_liquid_fraction: Vec<f64>,
+    /// Dissolved hydrogen at t = 0 (kg per metre of depth), for the balance of (2.12).
+    initial_hydrogen: f64,
 }
 
 /// The time-series columns: the FMU's output names, so CSVs of a native run and of an
@@ -197,10 +202,24 @@ const SERIES: [&str; 14] = [
     "casting.advected_heat_in",
 ];
 
-fn series_values(sim: &CastingSimulation) -> [f64; 14] {
+/// The pore columns, written when the scene has `physics.porosity`: the pore volume
+/// fraction (–) and mean pore diameter (m) at the probe, and the casting's f_P (2.11).
+const PORE_SERIES: [&str; 3] = ["probe.porosity", "probe.pore_diameter", "casting.porosity"];
+
+/// The columns of a run of `sim`.
+fn series_names(sim: &CastingSimulation) -> Vec<&'static str> {
+    let mut names = SERIES.to_vec();
+    if sim.has_porosity() {
+        names.extend(PORE_SERIES);
+    }
+    names
+}
+
+/// One row of the columns of [`series_names`].
+fn series_values(sim: &CastingSimulation) -> Vec<f64> {
     let p = sim.probe();
     let t = sim.totals();
-    [
+    let mut row = vec![
         p.temperature,
         p.liquid_fraction,
         p.cooling_rate,
@@ -215,7 +234,16 @@ fn series_values(sim: &CastingSimulation) -> [f64; 14] {
         p.pressure,
         sim.max_speed(),
         t.advected_heat_in,
-    ]
+    ];
+    if sim.has_porosity() {
+        let probe = &sim.config().probe;
+        row.extend([
+            sim.porosity_at(probe.x, probe.y),
+            sim.pore_diameter_at(probe.x, probe.y),
+            sim.mean_porosity(),
+        ]);
+    }
+    row
 }
 
 /// (cell array name, picture title, unit) of every field written.
@@ -235,6 +263,21 @@ const SEGREGATION_FIELDS: [(&str, &str, &str, &str); 2] = [
     ("segregation_mg", "Mg", "Mg macrosegregation C - C0", "wt%"),
 ];
 
+/// (array name, picture title, unit) of the pore fields (written when the scene has
+/// `physics.porosity`; pore diameter in µm in the files, like wt% for segregation).
+/// "inclusions" are the free inclusions (1/m³), the pseudo-solute of (2.5a) — a
+/// field of their own, never a segregation map.
+const PORE_FIELDS: [(&str, &str, &str); 4] = [
+    ("porosity", "Pore volume fraction f", "1"),
+    ("pore_diameter", "Mean pore diameter", "µm"),
+    (
+        "pore_origin_fraction",
+        "Liquid fraction at pore origin (-1: none)",
+        "1",
+    ),
+    ("inclusions", "Free inclusions n", "1/m³"),
+];
+
 /// The flow fields (written when the scene has `physics.flow`).
 const FLOW_FIELDS: [(&str, &str, &str); 3] = [
     ("u", "Superficial velocity u", "m/s"),
@@ -248,7 +291,7 @@ impl RunWriter {
         let csv_path = out_dir.join("probes.csv");
         let mut writer = Self {
             out_dir: out_dir.to_path_buf(),
-            csv: TimeSeriesWriter::create(&csv_path, &SERIES)?,
+            csv: TimeSeriesWriter::create(&csv_path, &series_names(sim))?,
             vtk: FieldSeries::create(&out_dir.join("fields"), "casting", VtkEncoding::Base64)?,
             x_edges: mesh.x_faces.clone(),
             y_edges: mesh.y_faces.clone(),
@@ -259,6 +302,7 @@ impl RunWriter {
             time: Vec::new(),
             probe_temperature: Vec::new(),
             probe_liquid_fraction: Vec::new(),
+            initial_hydrogen: sim.solute_mass("H").unwrap_or(0.0),
         };
         writer.write_row(sim)?;
         writer.write_frame(sim)?;
@@ -396,6 +440,8 @@ impl RunWriter {
             write_field_map(&path, &field, name, &style)?;
             maps.push(path);
         }
+        let pores =
+            write_pore_pictures(&self.out_dir, &mut maps, self.initial_hydrogen, sim, &field)?;
         self.files.extend(maps);
         let curves_path = self.out_dir.join("probe_temperature.png");
         write_curves(
@@ -515,6 +561,9 @@ impl RunWriter {
                 );
             }
         }
+        if let Some(p) = &pores {
+            pore_metrics(&mut summary, p);
+        }
         if config.physics.flow || config.physics.solutes.any() {
             summary.metric(
                 "coupling_cycles",
@@ -535,6 +584,103 @@ impl RunWriter {
         summary.write_json(&self.out_dir.join("summary.json"))?;
         Ok(summary)
     }
+}
+
+/// With porosity: maps of the pore volume fraction and diameter into `out_dir`, and
+/// the thesis's figure 2.1 (both against the local cooling rate), the paths pushed
+/// to `files`; returns the statistics (`None` without porosity).
+fn write_pore_pictures(
+    out_dir: &Path,
+    files: &mut Vec<PathBuf>,
+    initial_hydrogen: f64,
+    sim: &CastingSimulation,
+    field: &StructuredField,
+) -> anyhow::Result<Option<PoreStats>> {
+    let Some(fields) = PoreFields::of(sim) else {
+        return Ok(None);
+    };
+    let Some(stats) = PoreStats::of(sim, initial_hydrogen) else {
+        return Ok(None);
+    };
+    for (name, title, unit) in &PORE_FIELDS[..2] {
+        let path = out_dir.join(format!("{name}_final.png"));
+        let style = FieldMapStyle {
+            title,
+            unit,
+            time: Some(sim.time()),
+            ..Default::default()
+        };
+        write_field_map(&path, field, name, &style)?;
+        files.push(path);
+    }
+    // The scatter needs cells that are solid and hold pores; a run stopped before
+    // any has nothing to draw, which is not an error of the run.
+    if stats.porosity_fit.is_some() {
+        let path = out_dir.join("porosity_cooling_rate.png");
+        let title = format!(
+            "Pores vs local cooling rate, {} cc/100g H, f_P {}",
+            number_label(sim.config().alloy.h.c0),
+            number_label(stats.mean_porosity)
+        );
+        write_cooling_rate_figure(&path, &title, &fields, &stats)?;
+        files.push(path);
+    }
+    Ok(Some(stats))
+}
+
+/// The pore lines of the summary.
+fn pore_metrics(summary: &mut Summary, p: &PoreStats) {
+    summary.metric(
+        "porosity_mean",
+        p.mean_porosity,
+        "1",
+        "casting porosity f_P (2.11), the area average of the pore volume fraction",
+    );
+    summary.metric(
+        "porosity_max",
+        p.max_porosity,
+        "1",
+        "largest pore volume fraction of a cell",
+    );
+    summary.metric(
+        "pore_diameter_mean",
+        1e6 * p.mean_diameter,
+        "µm",
+        "area-weighted mean pore diameter over the cells with pores",
+    );
+    summary.metric(
+        "pore_diameter_max",
+        1e6 * p.max_diameter,
+        "µm",
+        "largest mean pore diameter of a cell",
+    );
+    summary.metric(
+        "activation_liquid_fraction_mean",
+        p.mean_activation_fraction,
+        "1",
+        &format!(
+            "area-weighted mean liquid fraction at pore origin over the {} of {} cells with pores",
+            p.cells_with_pores, p.cells
+        ),
+    );
+    summary.metric(
+        "porosity_cooling_rate_slope",
+        p.porosity_slope(),
+        "1",
+        "least-squares exponent of pore volume fraction against local cooling rate",
+    );
+    summary.metric(
+        "pore_diameter_cooling_rate_slope",
+        p.diameter_slope(),
+        "1",
+        "least-squares exponent of pore diameter against local cooling rate",
+    );
+    summary.metric(
+        "hydrogen_balance",
+        p.hydrogen_balance,
+        "1",
+        "(H dissolved + H in pores - H at t = 0 - H fed through the top) / H at t = 0",
+    );
 }
 
 /// The fields of `sim` on the mesh with edges `x_edges` × `y_edges`.
@@ -559,6 +705,17 @@ fn field_arrays<'s>(
             // Mass fraction inside, wt% in the files.
             derived.push((name, seg.iter().map(|v| 100.0 * v).collect()));
         }
+    }
+    if let (Some(f), Some(d), Some(g), Some(n)) = (
+        sim.porosity(),
+        sim.pore_diameter(),
+        sim.pore_origin_fraction(),
+        sim.inclusion_density(),
+    ) {
+        derived.push((PORE_FIELDS[0].0, f));
+        derived.push((PORE_FIELDS[1].0, d.iter().map(|d| 1e6 * d).collect()));
+        derived.push((PORE_FIELDS[2].0, g.to_vec()));
+        derived.push((PORE_FIELDS[3].0, n));
     }
     FieldArrays {
         x_edges,
@@ -616,6 +773,77 @@ mod tests {
         };
         let err = run(&opts).unwrap_err();
         assert!(format!("{err:#}").contains("no/such/scene.toml"), "{err:#}");
+    }
+
+    /// scenes/a356-plate.toml with the pores of the thesis at 0.25 cc/100g (EP).
+    pub(crate) fn porous_plate_scene() -> String {
+        let plate = include_str!("../../scenes/a356-plate.toml");
+        assert!(
+            plate.contains("\nflow = true\n"),
+            "the plate scene turns flow on"
+        );
+        plate.replacen("\nflow = true\n", "\nflow = true\nporosity = true\n", 1)
+            + "\n[porosity]\nflux = \"epstein-plesset\"\nalpha = 1.0\n"
+    }
+
+    #[test]
+    fn a_porosity_run_writes_pore_columns_arrays_maps_figure_and_summary() {
+        let dir = tempfile::tempdir().unwrap();
+        let scene = dir.path().join("porous.toml");
+        std::fs::write(&scene, porous_plate_scene()).unwrap();
+        let out = dir.path().join("out");
+        let summary = run(&RunOptions {
+            scene,
+            out: Some(out.clone()),
+            preset: Some("fast".into()),
+        })
+        .unwrap();
+        let metric = |name: &str| {
+            summary
+                .metrics
+                .iter()
+                .find(|m| m.name == name)
+                .unwrap_or_else(|| panic!("metric {name} missing"))
+                .value
+        };
+        // (2.12) conserves hydrogen to round-off (core/tests/porosity.rs: 1e-8 is
+        // the must-show); the summary must report that, not a sign-flipped sum.
+        assert!(metric("hydrogen_balance").abs() < 1e-8);
+        let f_p = metric("porosity_mean");
+        assert!(f_p > 0.0 && f_p <= metric("porosity_max"));
+        assert!(metric("pore_diameter_mean") <= metric("pore_diameter_max"));
+        let g = metric("activation_liquid_fraction_mean");
+        assert!((0.0..=1.0).contains(&g), "{g}");
+        let csv = crate::output::csv::read_time_series(&out.join("probes.csv")).unwrap();
+        let cast = csv
+            .column("casting.porosity")
+            .expect("casting.porosity column");
+        // The last row is the summary's f_P (same function, same state).
+        assert_eq!(*cast.last().unwrap(), f_p);
+        assert!(
+            csv.column("probe.porosity").is_some() && csv.column("probe.pore_diameter").is_some()
+        );
+        let frames: Vec<_> = std::fs::read_dir(out.join("fields"))
+            .unwrap()
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| p.extension().is_some_and(|x| x == "vtu"))
+            .collect();
+        let vtu = std::fs::read_to_string(&frames[0]).unwrap();
+        for (name, _, _) in PORE_FIELDS {
+            assert!(
+                vtu.contains(&format!("Name=\"{name}\"")),
+                "{name} not in the VTK frame"
+            );
+        }
+        for png in [
+            "porosity_final.png",
+            "pore_diameter_final.png",
+            "porosity_cooling_rate.png",
+        ] {
+            assert!(out.join(png).is_file(), "{png} not written");
+        }
+        // The inclusions are a pseudo-solute, never a segregation map.
+        assert!(!out.join("segregation_inclusions_final.png").exists());
     }
 
     #[test]
