@@ -36,6 +36,35 @@ pub enum Command {
         #[arg(long, value_enum, value_name = "PRESET")]
         preset: Option<PresetArg>,
     },
+    /// Calibration aid for the pore model: run a porosity scene over a grid of d0, n0
+    /// and alpha and tabulate the pores.
+    ///
+    /// Runs the full-factorial grid of the lists (a list left out keeps the scene's
+    /// value), each to complete solidification, and prints a markdown table per run:
+    /// casting porosity f_P, max porosity, mean pore diameter, mean liquid fraction
+    /// at pore origin, the slopes of porosity and pore diameter against the local
+    /// cooling rate (log-log least squares), the hydrogen balance and the wall time.
+    /// Writes the same table at full precision to <out>/sweep.csv.
+    Sweep {
+        /// Porosity scene file (TOML with physics.porosity = true).
+        #[arg(value_name = "SCENE.toml")]
+        scene: PathBuf,
+        /// Initial pore diameters d0 in m, comma-separated, e.g. 2e-6,3e-6,5e-6.
+        #[arg(long, value_name = "LIST", allow_hyphen_values = true)]
+        d0: Option<String>,
+        /// Inclusion densities n0 in 1/m^3, comma-separated, e.g. 1e11,2e11,5e11.
+        #[arg(long, value_name = "LIST", allow_hyphen_values = true)]
+        n0: Option<String>,
+        /// Pore shape factors alpha (1 = spherical), comma-separated, e.g. 1,2,4.
+        #[arg(long, value_name = "LIST", allow_hyphen_values = true)]
+        alpha: Option<String>,
+        /// Speed/accuracy preset for every run; overrides the scene's.
+        #[arg(long, value_enum, value_name = "PRESET")]
+        preset: Option<PresetArg>,
+        /// Output directory of sweep.csv [default: out/sweep-<scene name>].
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+    },
     /// Build the FMUs: target/fmu/Casting.fmu and target/fmu/Bifilm.fmu (load on Linux
     /// with glibc >= 2.28).
     ///
@@ -61,7 +90,9 @@ pub enum Command {
     },
     /// Measure error against the analytic answer and wall time for every preset.
     ///
-    /// Prints a table: preset, mesh, time step, error, wall time.
+    /// Prints a table: preset, mesh, time step, error, wall time. `porosity`: the
+    /// cost of the pores on the balanced plate (off vs on, medians of 3) and the
+    /// three castings' pores against the cooling rate.
     Bench {
         /// Benchmark name, e.g. `stefan`.
         #[arg(value_name = "NAME")]
@@ -107,6 +138,38 @@ mod tests {
             Command::Run { scene, out, preset } => {
                 assert_eq!(scene, PathBuf::from("s.toml"));
                 assert_eq!(out, None);
+                assert_eq!(preset, Some(PresetArg::Fast));
+            }
+            other => panic!("parsed as {other:?}"),
+        }
+    }
+
+    #[test]
+    fn sweep_parses_lists_as_text() {
+        let cli = Cli::try_parse_from([
+            "castfmu",
+            "sweep",
+            "p.toml",
+            "--d0",
+            "2e-6,3e-6",
+            "--alpha",
+            "-1",
+            "--preset",
+            "fast",
+        ])
+        .unwrap();
+        match cli.command {
+            Command::Sweep {
+                d0,
+                n0,
+                alpha,
+                preset,
+                ..
+            } => {
+                assert_eq!(d0.as_deref(), Some("2e-6,3e-6"));
+                assert_eq!(n0, None);
+                // A negative value reaches the list parser, which names the flag.
+                assert_eq!(alpha.as_deref(), Some("-1"));
                 assert_eq!(preset, Some(PresetArg::Fast));
             }
             other => panic!("parsed as {other:?}"),

@@ -12,3 +12,4 @@ pub mod output;
 pub mod pack;
 pub mod porosity;
 pub mod run;
+pub mod sweep;

@@ -8,7 +8,7 @@ use std::process::ExitCode;
 use clap::Parser;
 
 use castfmu::cli::{Cli, Command};
-use castfmu::{bench, pack, run};
+use castfmu::{bench, pack, run, sweep};
 
 fn main() -> ExitCode {
     // A panic is a bug; say so in one line instead of the default panic report.
@@ -50,6 +50,36 @@ fn execute(cli: Cli) -> anyhow::Result<()> {
                 preset: preset.map(|p| p.name().to_string()),
             })?;
             println!("{summary}");
+        }
+        Command::Sweep {
+            scene,
+            d0,
+            n0,
+            alpha,
+            preset,
+            out,
+        } => {
+            let opts = sweep::SweepOptions {
+                scene,
+                d0,
+                n0,
+                alpha,
+                preset: preset.map(|p| p.name().to_string()),
+                out,
+            };
+            let report = sweep::sweep(&opts, |k, n, row| {
+                let status = match &row.outcome {
+                    Ok(r) => format!("done in {:.1} s", r.wall_time),
+                    Err(e) => format!("failed: {e}"),
+                };
+                let p = row.point;
+                eprintln!(
+                    "sweep {k}/{n}: d0 {:e} m, n0 {:e} 1/m^3, alpha {}: {status}",
+                    p.d0, p.n0, p.alpha
+                );
+            })?;
+            print!("{}", report.markdown());
+            println!("wrote {}", report.csv.display());
         }
         Command::Pack {
             out,

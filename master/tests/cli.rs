@@ -28,7 +28,7 @@ fn help_lists_every_command() {
     let out = castfmu(&["--help"]);
     assert!(out.status.success());
     let stdout = String::from_utf8_lossy(&out.stdout);
-    for cmd in ["run", "pack", "bench"] {
+    for cmd in ["run", "sweep", "pack", "bench"] {
         assert!(stdout.contains(cmd), "`{cmd}` missing in --help:\n{stdout}");
     }
     let run = castfmu(&["run", "--help"]);
@@ -53,4 +53,65 @@ fn bad_arguments_are_a_message_with_status_1() {
     );
     assert_message_error(&castfmu(&["frobnicate"]), "unrecognized subcommand");
     assert_message_error(&castfmu(&["bench", "nope"]), "stefan");
+}
+
+/// scenes/a356-plate.toml with the thesis's pores at 0.25 cc/100 g, written to `dir`.
+fn porous_scene(dir: &std::path::Path) -> std::path::PathBuf {
+    let plate = include_str!("../../scenes/a356-plate.toml");
+    let text = plate.replacen("\nflow = true\n", "\nflow = true\nporosity = true\n", 1)
+        + "\n[porosity]\nflux = \"epstein-plesset\"\n";
+    let path = dir.join("porous.toml");
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+#[test]
+fn sweep_refuses_bad_lists_naming_the_flag() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = porous_scene(dir.path());
+    let scene = scene.to_str().unwrap();
+    for (flag, value, needle) in [
+        ("--d0", "", "--d0: the list is empty"),
+        ("--n0", "2e11,-1", "--n0: -1 is not allowed"),
+        ("--alpha", "1,x", "--alpha: `x` is not a number"),
+    ] {
+        assert_message_error(&castfmu(&["sweep", scene, flag, value]), needle);
+    }
+    // A scene without pores is refused with what to change.
+    assert_message_error(
+        &castfmu(&["sweep", "../scenes/a356-plate.toml", "--alpha", "1"]),
+        "physics.porosity = false",
+    );
+}
+
+#[test]
+fn sweep_smoke_fast_preset_prints_the_table_and_writes_the_csv() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = porous_scene(dir.path());
+    let out = dir.path().join("sweep");
+    let run = castfmu(&[
+        "sweep",
+        scene.to_str().unwrap(),
+        "--alpha",
+        "1,4",
+        "--preset",
+        "fast",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let stdout = String::from_utf8_lossy(&run.stdout);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    // Header, rule, one row per alpha.
+    let table: Vec<&str> = stdout.lines().filter(|l| l.starts_with('|')).collect();
+    assert_eq!(table.len(), 4, "{stdout}");
+    assert!(
+        table[0].contains("f_P") && table[0].contains("H balance"),
+        "{stdout}"
+    );
+    let csv = std::fs::read_to_string(out.join("sweep.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 3, "{csv}");
 }
