@@ -74,6 +74,7 @@ pub const BENCHMARKS: &[&str] = &[
     "stability",
     "modes",
     "plate-flow",
+    "porosity",
 ];
 
 /// Runs benchmark `name` at every preset.
@@ -90,6 +91,7 @@ pub fn bench(name: &str) -> anyhow::Result<BenchTable> {
         "stability" => crate::bench_bifilm::stability(),
         "modes" => crate::bench_bifilm::modes(),
         "plate-flow" => crate::bench_casting::plate_flow(),
+        "porosity" => crate::bench_porosity::porosity(),
         _ => bail!(
             "unknown benchmark `{name}`; known: {}",
             BENCHMARKS.join(", ")

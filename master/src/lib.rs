@@ -7,6 +7,7 @@ pub mod bench_bifilm;
 pub mod bench_casting;
 pub mod bench_cavity;
 pub mod bench_disk;
+pub mod bench_porosity;
 pub mod cli;
 pub mod output;
 pub mod pack;

@@ -1,0 +1,262 @@
+//! `castfmu bench porosity`: what the pores cost and what they come to (issue 5).
+//!
+//! (a) The balanced plate of scenes/a356-plate.toml (flow, Si, Mg, H) with porosity
+//!     off and on (0.25 cc/100 g, the thesis's d0 3 µm, n0 2e11 m⁻³, α 1, the
+//!     Epstein–Plesset gradient), alternated, the median wall time of
+//!     [`COST_REPEATS`] runs each, and their ratio (goal: ≤ 1.30, "porosity on adds
+//!     at most 30 % to the plate's run time").
+//! (b) The three castings of the thesis (0.11, 0.25, 0.31 cc/100 g; α 4, 1, 1) at the
+//!     balanced preset: f_P (2.11), porosity and pore diameter from the least-squares
+//!     power laws at 0.1, 1 and 10 K/s, the mean activation liquid fraction beside
+//!     the thesis's ≈ 0.45, 0.75, 0.85, the slopes and the hydrogen balance; the
+//!     figure 2.1 analogue of each casting is written to out/bench-porosity/.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::anyhow;
+use castfmu_core::porosity::PoreFlux;
+use castfmu_core::{CastingConfig, Preset};
+
+use crate::bench::{BenchRow, BenchTable};
+use crate::output::table::{sci, sig, Table};
+use crate::porosity::{run_casting, write_cooling_rate_figure, CastingRun};
+
+/// Runs of each of porosity off and on for the cost ratio (medians; the balanced
+/// plate takes ~25 s a run on this machine).
+pub const COST_REPEATS: usize = 3;
+
+/// The three castings: (initial hydrogen cc/100 g, shape factor α, the thesis's
+/// activation liquid fraction, scene file the lead's scenes/ may hold).
+pub const CASTINGS: [(f64, f64, f64, &str); 3] = [
+    (0.11, 4.0, 0.45, "a356-porosity-011.toml"),
+    (0.25, 1.0, 0.75, "a356-porosity-025.toml"),
+    (0.31, 1.0, 0.85, "a356-porosity-031.toml"),
+];
+
+/// Cooling rates (K/s) at which the fits are tabulated.
+pub const RATES: [f64; 3] = [0.1, 1.0, 10.0];
+
+/// The balanced plate of scenes/a356-plate.toml (flow, Si, Mg, H).
+pub fn plate() -> anyhow::Result<CastingConfig> {
+    let mut cfg = CastingConfig::from_toml_str(include_str!("../../scenes/a356-plate.toml"))?;
+    cfg.preset = Preset::Balanced;
+    Ok(cfg)
+}
+
+/// The plate with the thesis's pores at `h0` cc/100 g and shape factor `alpha`
+/// (Epstein–Plesset gradient, d0 and n0 the defaults: 3 µm, 2e11 m⁻³).
+pub fn porous_plate(h0: f64, alpha: f64) -> anyhow::Result<CastingConfig> {
+    let mut cfg = plate()?;
+    cfg.physics.porosity = true;
+    cfg.alloy.h.c0 = h0;
+    cfg.porosity.alpha = alpha;
+    cfg.porosity.flux = PoreFlux::EpsteinPlesset;
+    cfg.validate()?;
+    Ok(cfg)
+}
+
+/// A casting's configuration: the scene file in scenes/ when there is one (at the
+/// balanced preset), else [`porous_plate`]; with where it came from.
+fn casting(h0: f64, alpha: f64, file: &str) -> anyhow::Result<(CastingConfig, String)> {
+    let path = crate::pack::workspace_root()
+        .map(|r| r.join("scenes").join(file))
+        .unwrap_or_else(|_| PathBuf::from(file));
+    if path.is_file() {
+        let text = std::fs::read_to_string(&path)?;
+        let mut cfg = CastingConfig::from_toml_str(&text)
+            .map_err(|e| anyhow!("scene file `{}`: {e}", path.display()))?;
+        cfg.preset = Preset::Balanced;
+        cfg.validate()?;
+        return Ok((cfg, format!("scenes/{file}")));
+    }
+    Ok((
+        porous_plate(h0, alpha)?,
+        "a356-plate.toml + porosity (EP)".into(),
+    ))
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+/// The table of the three castings' runs, numbers to 3 significant digits.
+pub fn castings_table(runs: &[(f64, f64, f64, &CastingRun)]) -> Table {
+    let mut header = vec!["H0 (cc/100g)".to_string(), "alpha".into(), "f_P".into()];
+    header.extend(RATES.iter().map(|r| format!("f @ {r} K/s")));
+    header.extend(RATES.iter().map(|r| format!("d @ {r} K/s (µm)")));
+    header.extend([
+        "rates with pores (K/s)".into(),
+        "mean g_l at origin (thesis)".into(),
+        "slope f".into(),
+        "slope d".into(),
+        "H balance".into(),
+        "wall (s)".into(),
+    ]);
+    let mut t = Table {
+        header,
+        rows: Vec::new(),
+    };
+    for &(h0, alpha, thesis, run) in runs {
+        let mut row = vec![sig(h0, 2), sig(alpha, 2)];
+        match &run.pores {
+            Some(s) => {
+                row.push(sci(s.mean_porosity, 3));
+                row.extend(RATES.iter().map(|&r| sci(s.porosity_at_rate(r), 3)));
+                row.extend(RATES.iter().map(|&r| sig(1e6 * s.diameter_at_rate(r), 3)));
+                row.push(format!(
+                    "{}–{}",
+                    sig(s.rate_range.0, 2),
+                    sig(s.rate_range.1, 2)
+                ));
+                row.push(format!("{} ({thesis})", sig(s.mean_activation_fraction, 3)));
+                row.push(sig(s.porosity_slope(), 3));
+                row.push(sig(s.diameter_slope(), 3));
+                row.push(sci(s.hydrogen_balance, 2));
+            }
+            None => row.resize(t.header.len() - 1, String::new()),
+        }
+        row.push(sig(run.wall_time, 3));
+        t.push(row);
+    }
+    t
+}
+
+/// The benchmark: the cost rows (porosity off, on), the castings table in the notes.
+pub fn porosity() -> anyhow::Result<BenchTable> {
+    let off_cfg = plate()?;
+    let on_cfg = porous_plate(0.25, 1.0)?;
+    let (mut off_walls, mut on_walls) = (Vec::new(), Vec::new());
+    let (mut off, mut on) = (None, None);
+    // Alternate off and on so that a slow spell of the shared machine hits both.
+    for _ in 0..COST_REPEATS {
+        let r = run_casting(&off_cfg)?;
+        off_walls.push(r.wall_time);
+        off = Some(r);
+        let r = run_casting(&on_cfg)?;
+        on_walls.push(r.wall_time);
+        on = Some(r);
+    }
+    // COST_REPEATS ≥ 1 runs of each happened.
+    let (off, on) = (off.expect("a run"), on.expect("a run"));
+    let (off_wall, on_wall) = (median(off_walls.clone()), median(on_walls.clone()));
+    let ratio = on_wall / off_wall;
+    let row = |label: &str, r: &CastingRun, wall: f64| BenchRow {
+        preset: label.to_string(),
+        mesh: format!("{}×{}", r.cells.0, r.cells.1),
+        dt: r.dt,
+        error: wall / off_wall,
+        wall_time: wall,
+        order: None,
+    };
+    let rows = vec![row("off", &off, off_wall), row("on", &on, on_wall)];
+    let mut notes =
+        vec![
+            format!(
+            "balanced plate (scenes/a356-plate.toml: flow, Si, Mg, H) to complete solidification \
+             (off {:.0} s, on {:.0} s simulated), medians of {COST_REPEATS} alternated runs each; \
+             off walls {:?} s, on walls {:?} s",
+            off.end_time,
+            on.end_time,
+            off_walls.iter().map(|w| (w * 100.0).round() / 100.0).collect::<Vec<_>>(),
+            on_walls.iter().map(|w| (w * 100.0).round() / 100.0).collect::<Vec<_>>(),
+        ),
+            format!(
+                "porosity on / off = {ratio:.3} (goal ≤ 1.30: {})",
+                if ratio <= 1.30 { "met" } else { "NOT met" }
+            ),
+        ];
+    // (b) the three castings; the 0.25 casting is the cost run when it is the same
+    // configuration.
+    let out_dir = Path::new("out").join("bench-porosity");
+    std::fs::create_dir_all(&out_dir)?;
+    let mut runs = Vec::new();
+    for (h0, alpha, thesis, file) in CASTINGS {
+        let (cfg, source) = casting(h0, alpha, file)?;
+        let run = if cfg == on_cfg {
+            on.clone()
+        } else {
+            run_casting(&cfg)?
+        };
+        if let (Some(fields), Some(stats)) = (&run.fields, &run.pores) {
+            let path = out_dir.join(format!("porosity_cooling_rate_{:03.0}.png", 100.0 * h0));
+            let title = format!(
+                "Pores vs local cooling rate, {h0} cc/100g H, alpha {alpha} (balanced plate)"
+            );
+            match write_cooling_rate_figure(&path, &title, fields, stats) {
+                Ok(_) => notes.push(format!("figure 2.1 analogue: {}", path.display())),
+                Err(e) => notes.push(format!("{h0} cc/100g: no figure: {e}")),
+            }
+        }
+        notes.push(format!("{h0} cc/100g from {source}"));
+        runs.push((h0, alpha, thesis, run));
+    }
+    let refs: Vec<_> = runs.iter().map(|(h, a, t, r)| (*h, *a, *t, r)).collect();
+    notes.push(
+        "the three castings, balanced preset (f: pore volume fraction, d: mean pore diameter, \
+         at the rates from the least-squares power law over the cells; the thesis reports \
+         fig. 2.1 only as a picture, its activation liquid fractions in brackets):"
+            .into(),
+    );
+    notes.push(castings_table(&refs).markdown());
+    Ok(BenchTable {
+        name: "porosity".into(),
+        error_meaning: "wall time relative to porosity off (the cost ratio)".into(),
+        rows,
+        notes,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::porosity::PoreStats;
+    use castfmu_core::verification::PowerFit;
+
+    #[test]
+    fn the_castings_table_evaluates_the_fits_at_the_rates() {
+        // f = 1e-3 · rate^-0.5, d = 20 µm · rate^-0.1.
+        let fit = |prefactor: f64, slope: f64| PowerFit {
+            slope,
+            intercept: prefactor.log10(),
+            points: 10,
+        };
+        let run = CastingRun {
+            wall_time: 30.0,
+            end_time: 516.0,
+            cells: (13, 150),
+            dt: 0.25,
+            pores: Some(PoreStats {
+                mean_porosity: 1.1e-3,
+                max_porosity: 5e-3,
+                mean_diameter: 20e-6,
+                max_diameter: 40e-6,
+                mean_activation_fraction: 0.5,
+                cells_with_pores: 100,
+                cells: 1950,
+                hydrogen_balance: 1e-16,
+                rate_range: (0.09, 3.1),
+                porosity_fit: Some(fit(1e-3, -0.5)),
+                diameter_fit: Some(fit(20e-6, -0.1)),
+            }),
+            fields: None,
+        };
+        let t = castings_table(&[(0.25, 1.0, 0.75, &run)]);
+        let r = &t.rows[0];
+        assert_eq!(r.len(), t.header.len());
+        // At 0.1, 1, 10 K/s: 1e-3 · 10^(0.5, 0, -0.5); 20 · 10^(0.1, 0, -0.1) µm.
+        assert_eq!(&r[3..6], ["3.16e-3", "1.00e-3", "3.16e-4"]);
+        assert_eq!(&r[6..9], ["25.2", "20.0", "15.9"]);
+        assert_eq!(r[9], "0.090–3.1");
+        assert_eq!(r[10], "0.500 (0.75)");
+    }
+
+    #[test]
+    fn the_castings_are_valid_porosity_scenes() {
+        for (h0, alpha, _, _) in CASTINGS {
+            let cfg = porous_plate(h0, alpha).unwrap();
+            assert!(cfg.physics.porosity && cfg.physics.flow && cfg.physics.solutes.h);
+            assert_eq!(cfg.alloy.h.c0, h0);
+        }
+    }
+}
