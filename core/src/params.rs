@@ -360,7 +360,11 @@ macro_rules! count_param {
 type Spec = ParamSpec<CastingConfig>;
 
 const MICRO: &[(i32, &str)] = &[(0, "lever"), (1, "scheil")];
-const PORE_FLUX: &[(i32, &str)] = &[(0, "boundary-layer"), (1, "epstein-plesset")];
+const PORE_FLUX: &[(i32, &str)] = &[
+    (0, "boundary-layer"),
+    (1, "epstein-plesset"),
+    (2, "similarity"),
+];
 const GAS_PRESSURE: &[(i32, &str)] = &[(0, "sievert"), (1, "mechanical")];
 const WALLS: &[(i32, &str)] = &[(0, "insulated"), (1, "fixed"), (2, "convective")];
 const MESH_COUNT: ParamKind = ParamKind::Integer {
@@ -901,18 +905,20 @@ fn build_params() -> Vec<ParamSpec> {
             description: "Radial hydrogen gradient at the pore (2.9)",
             kind: ParamKind::Integer {
                 min: 0,
-                max: 1,
+                max: 2,
                 meanings: PORE_FLUX,
             },
             get: |c| {
                 ParamValue::Integer(match c.porosity.flux {
                     PoreFlux::BoundaryLayer => 0,
                     PoreFlux::EpsteinPlesset => 1,
+                    PoreFlux::Similarity => 2,
                 })
             },
             set: |c, v| match v.as_integer() {
                 Some(0) => c.porosity.flux = PoreFlux::BoundaryLayer,
                 Some(1) => c.porosity.flux = PoreFlux::EpsteinPlesset,
+                Some(2) => c.porosity.flux = PoreFlux::Similarity,
                 _ => {}
             },
         },

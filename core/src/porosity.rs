@@ -21,8 +21,11 @@
 //! Chem. Phys. 18 (1950) 1505). C_P is the solubility at the pore pressure
 //! `p + 2σ/r` and the local temperature. D is the liquid/solid average
 //! `g D_l + (1 − g) D_s` and α the shape factor (2.10), applied in the mushy zone
-//! (g_l < 1; α = 1 in the bulk liquid). Ideal gas (2.7): `dV = R_H T dm / p_g` with
-//! `p_g = p_S` (the thesis) or `p + 2σ/r` ([`GasPressure`]); (2.8) `r = (3V/4π)^⅓`.
+//! (g_l < 1; α = 1 in the bulk liquid). Ideal gas (2.7): the thesis's rate form
+//! `dV = R_H T dm / p_S`, or the pore in mechanical equilibrium, `p_g = p + 2σ/r`,
+//! with the equation of state itself `p_g V = m R_H T` ([`GasPressure`]; the rate
+//! form with that p_g would drop the `−V dp_g` of the falling Laplace pressure);
+//! (2.8) `r = (3V/4π)^⅓`.
 //! Pores grow only while liquid surrounds them (g_l > 0) and never shrink; they lock
 //! at complete solidification.
 //!
@@ -78,6 +81,49 @@ pub enum PoreFlux {
     BoundaryLayer,
     /// Epstein–Plesset: `(C_l − C_P)(1/r + 1/√(π D τ))`.
     EpsteinPlesset,
+    /// Epstein–Plesset scaled by χ(ε) so that a bubble growing from zero radius
+    /// follows Scriven's (1959) exact similarity solution at any supersaturation
+    /// ε = ρl (C_l − C_P)/ρ_g ([`similarity_factor`]); → Epstein–Plesset as ε → 0.
+    Similarity,
+}
+
+/// The factor χ(ε) of [`PoreFlux::Similarity`]: with the Epstein–Plesset gradient
+/// times χ, growth from R → 0 gives `R = 2β√(Dt)` with `β² − χε β/√π − χε/2 = 0`;
+/// χ makes that β Scriven's exact β_S(ε) (liquid displaced by the growth, κ = 1):
+/// `χ = β_S² / ((β_S/√π + 1/2) ε)`. Tabulated once over ε ∈ [1e-8, 10] (20 points
+/// per decade, linear in log ε: interpolation error in β < 1e-4, tested) from
+/// [`crate::verification::bubble::scriven_beta`]; 1 below, the last value above.
+pub fn similarity_factor(eps: f64) -> f64 {
+    use std::sync::OnceLock;
+    const LO: f64 = -8.0;
+    const HI: f64 = 1.0;
+    const PER_DECADE: f64 = 20.0;
+    static TABLE: OnceLock<Vec<f64>> = OnceLock::new();
+    let table = TABLE.get_or_init(|| {
+        let n = ((HI - LO) * PER_DECADE) as usize + 1;
+        (0..n)
+            .map(|i| {
+                let e = 10f64.powf(LO + i as f64 / PER_DECADE);
+                match crate::verification::bubble::scriven_beta(e, 1.0) {
+                    Ok(b) => b * b / ((b / PI.sqrt() + 0.5) * e),
+                    Err(_) => 1.0,
+                }
+            })
+            .collect()
+    });
+    if eps.is_nan() || eps <= 0.0 {
+        return 1.0;
+    }
+    let x = (eps.log10() - LO) * PER_DECADE;
+    if x <= 0.0 {
+        return table[0];
+    }
+    let i = x.floor() as usize;
+    if i + 1 >= table.len() {
+        return table[table.len() - 1];
+    }
+    let w = x - i as f64;
+    table[i] * (1.0 - w) + table[i + 1] * w
 }
 
 /// Gas pressure of the ideal-gas volume rate (2.7).
@@ -292,6 +338,44 @@ impl PoreParams {
         .max(MIN_GAS_PRESSURE)
     }
 
+    /// Volume (m³) of a pore holding `m` kg of hydrogen at temperature `t` in liquid
+    /// at pressure `p`, in mechanical equilibrium: `(p + 2σ/r) 4πr³/3 = m R_H T`,
+    /// i.e. `p r³ + 2σ r² = 3 m R_H T/(4π)`, solved for r by Newton from above (the
+    /// left side is increasing and convex in r > 0, so the iterates decrease
+    /// monotonically to the root). The gas pressure is floored at
+    /// [`MIN_GAS_PRESSURE`] like everywhere else.
+    pub fn equilibrium_volume(&self, m: f64, t: f64, p: f64) -> f64 {
+        let rhs = 3.0 * m.max(0.0) * HYDROGEN_GAS_CONSTANT * t / (4.0 * PI);
+        if rhs <= 0.0 {
+            return 0.0;
+        }
+        let pl = p.max(0.0);
+        let sigma2 = 2.0 * self.surface_tension;
+        // Start above the root: each term alone bounds r from above.
+        let mut r = f64::INFINITY;
+        if pl > 0.0 {
+            r = r.min((rhs / pl).cbrt());
+        }
+        if sigma2 > 0.0 {
+            r = r.min((rhs / sigma2).sqrt());
+        }
+        if !r.is_finite() {
+            return m * HYDROGEN_GAS_CONSTANT * t / MIN_GAS_PRESSURE;
+        }
+        for _ in 0..60 {
+            let f = pl * r * r * r + sigma2 * r * r - rhs;
+            let df = 3.0 * pl * r * r + 2.0 * sigma2 * r;
+            let step = f / df;
+            r -= step;
+            if step.abs() <= 1e-15 * r {
+                break;
+            }
+        }
+        let volume = 4.0 / 3.0 * PI * r.powi(3);
+        // The floor: a gas pressure below MIN_GAS_PRESSURE counts as that.
+        volume.min(m * HYDROGEN_GAS_CONSTANT * t / MIN_GAS_PRESSURE)
+    }
+
     /// True when (2.5b) holds for a pore of radius r0 in `s`:
     /// `p + 2σ/r0 < p_S(C_l, T)`.
     pub fn can_originate(&self, s: &Surroundings) -> bool {
@@ -380,6 +464,14 @@ fn grow_population(
             break;
         }
         let area_rate = alpha * 4.0 * PI * r * r * params.liquid_density * d;
+        // Supersaturation ε = ρl (C_l − C_P)/ρ_g for the similarity factor.
+        let chi = if params.flux == PoreFlux::Similarity {
+            let rho_g =
+                params.pore_pressure(s.pressure, r) / (HYDROGEN_GAS_CONSTANT * s.temperature);
+            similarity_factor(params.liquid_density * (c - c_p) / rho_g)
+        } else {
+            1.0
+        };
         // ∫ G dτ over [τ, τ + h] of the gradient factor G (module doc).
         let age = pore.age;
         let integral_at = |h: f64, r: f64| {
@@ -388,6 +480,7 @@ fn grow_population(
             match params.flux {
                 PoreFlux::BoundaryLayer => transient(4.0 * d),
                 PoreFlux::EpsteinPlesset => h / r + transient(PI * d),
+                PoreFlux::Similarity => chi * (h / r + transient(PI * d)),
             }
         };
         let integral = |h: f64| integral_at(h, r);
@@ -421,9 +514,19 @@ fn grow_population(
             Some(a) if a > 0.0 => count * dm / a,
             _ => 0.0,
         };
-        let p_g = params.volume_pressure(s, c, r);
-        pore.volume += HYDROGEN_GAS_CONSTANT * s.temperature * dm / p_g;
         pore.hydrogen += dm;
+        pore.volume = match params.gas_pressure {
+            // (2.7) as the thesis writes it: dV = R_H T dm / p_S.
+            GasPressure::Sievert => {
+                pore.volume
+                    + HYDROGEN_GAS_CONSTANT * s.temperature * dm / params.volume_pressure(s, c, r)
+            }
+            // The ideal gas itself, (p + 2σ/r) V = m R_H T: the volume rate then
+            // includes −V dp_g/p_g (the Laplace pressure falls as the pore grows).
+            GasPressure::Mechanical => {
+                params.equilibrium_volume(pore.hydrogen, s.temperature, s.pressure)
+            }
+        };
         pore.age += h;
         taken += dm;
         remaining -= h;
@@ -725,6 +828,47 @@ mod tests {
                 pore.radius()
             );
         }
+    }
+
+    #[test]
+    fn the_similarity_factor_reproduces_scriven_growth() {
+        // χ(ε) turns the Epstein–Plesset root β_EP(χ ε) into Scriven's β_S(ε):
+        // checked at table nodes and between them (interpolation < 1e-4).
+        for eps in [1e-6, 1e-3, 0.0123, 0.1, 1.0, 7.0] {
+            let chi = similarity_factor(eps);
+            let e = chi * eps;
+            let beta_ep = 0.5 * (e / PI.sqrt() + (e * e / PI + 2.0 * e).sqrt());
+            let beta_s = crate::verification::bubble::scriven_beta(eps, 1.0).unwrap();
+            assert!(
+                (beta_ep / beta_s - 1.0).abs() < 1e-4,
+                "eps {eps}: {beta_ep} vs {beta_s}"
+            );
+        }
+        assert_eq!(similarity_factor(0.0), 1.0);
+        assert!((similarity_factor(1e-9) - 1.0).abs() < 1e-3);
+    }
+
+    #[test]
+    fn the_mechanical_volume_solves_the_equation_of_state() {
+        // (p + 2σ/r) V = m R T at the returned V, to round-off; σ = 0 gives
+        // V = m R T/p exactly.
+        let p = PoreParams::a356();
+        for (m, t, pr) in [
+            (1e-18, 870.0, 1e5),
+            (1e-12, 850.0, 2e5),
+            (1e-20, 900.0, 0.0),
+        ] {
+            let v = p.equilibrium_volume(m, t, pr);
+            let r = (3.0 * v / (4.0 * PI)).cbrt();
+            let lhs = (pr + 2.0 * p.surface_tension / r) * v;
+            assert!((lhs / (m * HYDROGEN_GAS_CONSTANT * t) - 1.0).abs() < 1e-12);
+        }
+        let q = PoreParams {
+            surface_tension: 0.0,
+            ..PoreParams::a356()
+        };
+        let v = q.equilibrium_volume(1e-15, 870.0, 1e5);
+        assert!((v / (1e-15 * HYDROGEN_GAS_CONSTANT * 870.0 / 1e5) - 1.0).abs() < 1e-14);
     }
 
     #[test]

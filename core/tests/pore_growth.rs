@@ -333,11 +333,12 @@ mod pore_model {
         // 0.127), measured R/R_ref − 1 over 0.1 … 100 s:
         // * the Epstein–Plesset closure with the exact ideal gas (epstein_plesset_growth):
         //   −9.5 … −7.2 % (the √ε deficit above);
-        // * the model's Epstein–Plesset closure with p_g = p + 2σ/r: −30 % at 0.1 s, −8 % at
-        //   100 s: (2.7) dV = R_H T dm/p_g omits the V dp_g term of the ideal gas
-        //   (R_H T dm = 4π r² (p + 4σ/(3r)) dr exactly, (p + 2σ/r) in (2.7)), so a small pore
-        //   needs up to 1.5× the hydrogen per unit of radius;
-        // * the thesis boundary layer: −99 … −88 %.
+        // * the model's Epstein–Plesset closure with GasPressure::Mechanical, which takes V
+        //   from the ideal gas (p + 2σ/r) V = m R_H T (porosity::PoreParams::
+        //   equilibrium_volume): the same, within 0.5 % of the exact-gas integration
+        //   (the rate form dV = R_H T dm/p_g, without −V dp_g, measured −30 % at 0.1 s
+        //   before this was fixed);
+        // * the thesis boundary layer: −98 … −86 %.
         let dissolving = case_dissolves(3.0);
         assert!(
             dissolving,
@@ -354,64 +355,22 @@ mod pore_model {
                 assert!((-0.10..-0.07).contains(&e), "exact-gas EP {e}");
             }
             let ep = deviation(&c, PoreFlux::EpsteinPlesset, GasPressure::Mechanical);
-            for &e in &ep {
-                assert!((-0.31..-0.075).contains(&e), "model EP {e}");
-            }
-            assert!(ep[0] < -0.25 && ep[TIMES.len() - 1] > -0.095, "{ep:?}");
-            // The cause: the same closure integrated with (2.7)'s volume rate follows the
-            // model, measured −0.58 % at 0.1 s falling to −0.02 % at 100 s (the rest: the
-            // model's volume update takes p_g at the piece's start radius, first order).
-            let rate_form = epstein_plesset_with_volume_rate(&c);
             let gaps: Vec<f64> = ep
                 .iter()
                 .zip(&c.reference)
-                .zip(&rate_form)
-                .map(|((e, r), v)| (1.0 + e) * r / v - 1.0)
+                .zip(&ode)
+                .map(|((e, r), o)| (1.0 + e) * r / o.radius - 1.0)
                 .collect();
             let shown: Vec<String> = gaps.iter().map(|g| format!("{g:+.2e}")).collect();
-            println!("    model vs the (2.7)-form closure: {}", shown.join(" "));
-            assert!(gaps.iter().all(|g| g.abs() < 0.01), "{gaps:?}");
+            println!(
+                "    model EP vs the exact-gas EP integration: {}",
+                shown.join(" ")
+            );
+            assert!(gaps.iter().all(|g| g.abs() < 5e-3), "{gaps:?}");
             for e in deviation(&c, PoreFlux::BoundaryLayer, GasPressure::Mechanical) {
-                assert!((-0.99..-0.88).contains(&e), "model BL {e}");
+                assert!((-0.99..-0.85).contains(&e), "model BL {e}");
             }
         }
-    }
-
-    /// The Epstein–Plesset closure with the volume rate of (2.7), dV = R_H T dm/p_g,
-    /// p_g = p + 2σ/r (instead of the ideal gas m = p_g V/(R_H T)): RK4 in z = √t on V,
-    /// steps h = 0.01 (z + z₀). Radii at TIMES.
-    fn epstein_plesset_with_volume_rate(c: &Case) -> Vec<f64> {
-        let prm = &c.params;
-        let s = &c.surroundings;
-        let d = prm.diffusivity(T, 1.0);
-        let radius = |v: f64| (3.0 * v / (4.0 * std::f64::consts::PI)).cbrt();
-        // dV/dz = R_H T/p_g · 8π r² ρ_l D ΔC (z/r + 1/√(π D)).
-        let rate = |v: f64, z: f64| {
-            let r = radius(v);
-            let p_g = P + 2.0 * prm.surface_tension / r;
-            let dc = s.liquid_hydrogen - prm.solubility(T, p_g);
-            let dm = 8.0 * std::f64::consts::PI * r * r * prm.liquid_density * d * dc;
-            porosity::HYDROGEN_GAS_CONSTANT * T / p_g
-                * dm
-                * (z / r + 1.0 / (std::f64::consts::PI * d).sqrt())
-        };
-        let z0 = 0.01 * prm.initial_radius() / d.sqrt();
-        let (mut z, mut v) = (0.0, prm.initial_volume());
-        TIMES
-            .iter()
-            .map(|&t| {
-                while z < t.sqrt() {
-                    let h = (0.01 * (z + z0)).min(t.sqrt() - z);
-                    let k1 = rate(v, z);
-                    let k2 = rate(v + 0.5 * h * k1, z + 0.5 * h);
-                    let k3 = rate(v + 0.5 * h * k2, z + 0.5 * h);
-                    let k4 = rate(v + h * k3, z + h);
-                    v += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-                    z = if t.sqrt() - z <= h { t.sqrt() } else { z + h };
-                }
-                radius(v)
-            })
-            .collect()
     }
 
     /// True when the reference bubble dissolves at C∞ = k S, σ = 0.86 N/m, R₀ = 1.5 µm.
