@@ -42,6 +42,16 @@
 //! (`∫ dτ/√τ`), so a single pore in a fixed liquid follows the closure's ODE to
 //! O(piece²).
 //!
+//! # Pressure
+//! The pores see the cell's liquid pressure p (the flow's, including the Darcy
+//! feeding pressure; metallostatic without flow), floored at 0: a liquid under
+//! tension does not pull the gas below its Laplace pressure 2σ/r. In liquid pockets
+//! cut off from every feeding path the flow's pressure falls without bound
+//! (measured −2.7e10 Pa on the fast plate); pores there grow against 2σ/r alone,
+//! which is shrinkage porosity in all but name — outside this hydrogen model (its
+//! gas phase does not feed the shrinkage). [`PoreField::porosity`] reports what the
+//! model gives; the casting-wide figures stay below 1 % at the thesis's n0.
+//!
 //! # Results
 //! Porosity `f = N V_P` (pore volume fraction), mean pore diameter `2 r_P`, the
 //! liquid fraction at which the cell's pores originated, and the casting average

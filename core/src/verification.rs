@@ -19,6 +19,12 @@ use crate::thermal::{CastingSimulation, StepError, Totals};
 pub const STEFAN_SCENE: &str = include_str!("../../scenes/stefan.toml");
 /// The A356 plate scene, embedded at compile time.
 pub const PLATE_SCENE: &str = include_str!("../../scenes/a356-plate-thermal.toml");
+/// The three porous A356 castings of the thesis (0.11, 0.25, 0.31 cc/100 g), embedded.
+pub const POROSITY_SCENES: [(f64, &str); 3] = [
+    (0.11, include_str!("../../scenes/a356-porosity-011.toml")),
+    (0.25, include_str!("../../scenes/a356-porosity-025.toml")),
+    (0.31, include_str!("../../scenes/a356-porosity-031.toml")),
+];
 
 /// Error of a verification or benchmark run.
 #[derive(Debug, thiserror::Error)]
@@ -250,6 +256,19 @@ pub fn run_stefan_preset(preset: Preset) -> Result<StefanResult, VerificationErr
 /// `log(e_coarse/e_fine) / log(h_coarse/h_fine)`.
 pub fn observed_order(e_coarse: f64, e_fine: f64, h_coarse: f64, h_fine: f64) -> f64 {
     (e_coarse / e_fine).ln() / (h_coarse / h_fine).ln()
+}
+
+/// The porous casting at `hydrogen` cc/100 g (0.11, 0.25 or 0.31), its scene file.
+pub fn porosity_config(hydrogen: f64) -> Result<CastingConfig, ConfigError> {
+    let (_, text) = POROSITY_SCENES
+        .iter()
+        .find(|(h, _)| *h == hydrogen)
+        .ok_or_else(|| ConfigError::Inconsistent {
+            key: "alloy.h.c0".into(),
+            value: format!("{hydrogen}"),
+            reason: "the porous castings are at 0.11, 0.25 and 0.31 cc/100g".into(),
+        })?;
+    CastingConfig::from_toml_str(text)
 }
 
 /// The plate scene configuration.

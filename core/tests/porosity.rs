@@ -2,23 +2,14 @@
 //! (2.5), grow by diffusion (2.6)–(2.10), and the sink (2.12) removes exactly what
 //! enters them — in `CastingSimulation` with the flow and the solutes.
 use castfmu_core::porosity::{PoreFlux, HYDROGEN_GAS_CONSTANT};
-use castfmu_core::verification::{mushy_cooling_rate, plate_config, power_fit};
+use castfmu_core::verification::{mushy_cooling_rate, plate_config, porosity_config, power_fit};
 use castfmu_core::{CastingConfig, CastingSimulation, Preset};
 
-/// The A356 plate (fast preset, 5 × 60) with flow, Si, Mg, H and the pores of the
-/// thesis (d0 3 µm, n0 2e11 m⁻³) at `h0` cc/100 g and shape factor `alpha`, with
-/// the Epstein–Plesset gradient.
-fn porous_plate(h0: f64, alpha: f64) -> CastingConfig {
-    let mut cfg = plate_config().expect("plate scene");
+/// The thesis's porous casting at `h0` cc/100 g (scenes/a356-porosity-*.toml: flow,
+/// Si, Mg, H, d0 3 µm, n0 2e11 m⁻³, α 4/1/1) at the fast preset (5 × 60).
+fn porous_plate(h0: f64) -> CastingConfig {
+    let mut cfg = porosity_config(h0).expect("porosity scene");
     cfg.preset = Preset::Fast;
-    cfg.physics.flow = true;
-    cfg.physics.solutes.si = true;
-    cfg.physics.solutes.mg = true;
-    cfg.physics.solutes.h = true;
-    cfg.physics.porosity = true;
-    cfg.alloy.h.c0 = h0;
-    cfg.porosity.alpha = alpha;
-    cfg.porosity.flux = PoreFlux::EpsteinPlesset;
     cfg
 }
 
@@ -37,8 +28,8 @@ fn run(cfg: &CastingConfig) -> (CastingSimulation, f64) {
 #[test]
 fn hydrogen_in_liquid_solid_and_pores_is_conserved_and_porosity_follows_cooling_and_hydrogen() {
     let mut mean = Vec::new();
-    for (h0, alpha) in [(0.11, 4.0), (0.25, 1.0), (0.31, 1.0)] {
-        let cfg = porous_plate(h0, alpha);
+    for h0 in [0.11, 0.25, 0.31] {
+        let cfg = porous_plate(h0);
         let (sim, balance) = run(&cfg);
         // (2.12): every kg that enters a pore leaves the dissolved hydrogen; the
         // only other change is the nominal melt fed through the top. 1e-8 is the
@@ -82,7 +73,7 @@ fn hydrogen_in_liquid_solid_and_pores_is_conserved_and_porosity_follows_cooling_
 #[test]
 fn no_pore_forms_where_there_are_no_inclusions() {
     // Flow off: the inclusions stay where they start, in the lower half only.
-    let mut cfg = porous_plate(0.31, 1.0);
+    let mut cfg = porous_plate(0.31);
     cfg.physics.flow = false;
     cfg.physics.solutes.si = false;
     cfg.physics.solutes.mg = false;
@@ -106,7 +97,7 @@ fn no_pore_forms_where_there_are_no_inclusions() {
     assert!(above > 0 && below > 0, "{above} {below}");
     // n0 = 0 everywhere, with flow: no pore anywhere (the nominal melt fed through
     // the top carries no inclusions either).
-    let mut cfg = porous_plate(0.31, 1.0);
+    let mut cfg = porous_plate(0.31);
     cfg.porosity.n0 = 0.0;
     let (sim, _) = run(&cfg);
     assert_eq!(sim.mean_porosity(), 0.0);
@@ -116,7 +107,7 @@ fn no_pore_forms_where_there_are_no_inclusions() {
 #[test]
 fn external_pore_origins_grow_where_they_are_added() {
     // No inclusions: only the origins an external model (the bifilm) adds.
-    let mut cfg = porous_plate(0.31, 1.0);
+    let mut cfg = porous_plate(0.31);
     cfg.porosity.n0 = 0.0;
     let mut sim = CastingSimulation::new(&cfg).expect("plate");
     let (x, y) = (0.013, 0.05);
@@ -145,11 +136,11 @@ fn external_pore_origins_grow_where_they_are_added() {
 
 #[test]
 fn porosity_needs_hydrogen_and_refuses_origins_beyond_the_model() {
-    let mut cfg = porous_plate(0.25, 1.0);
+    let mut cfg = porous_plate(0.25);
     cfg.physics.solutes.h = false;
     let e = cfg.validate().unwrap_err().to_string();
     assert!(e.contains("physics.solutes.h = true"), "{e}");
-    let mut cfg = porous_plate(0.25, 1.0);
+    let mut cfg = porous_plate(0.25);
     cfg.porosity.n0 = 1e15;
     cfg.porosity.d0 = 50e-6;
     let e = cfg.validate().unwrap_err().to_string();
@@ -162,18 +153,20 @@ fn porosity_extremes_conserve_hydrogen_or_fail_clearly() {
     // time from the 0.25 casting, both gradient closures at the corners.
     let mut cases: Vec<(&str, CastingConfig)> = Vec::new();
     for h0 in [0.02, 0.6] {
-        let mut c = porous_plate(h0, 1.0);
+        let mut c = porous_plate(0.25);
         c.alloy.h.c0 = h0;
         cases.push(("hydrogen", c));
     }
     for n0 in [1e6, 1e15] {
-        let mut c = porous_plate(0.25, 1.0);
+        let mut c = porous_plate(0.25);
         c.porosity.n0 = n0;
         cases.push(("n0", c));
     }
     for d0 in [0.1e-6, 50e-6] {
         for flux in [PoreFlux::BoundaryLayer, PoreFlux::EpsteinPlesset] {
-            let mut c = porous_plate(0.6, 4.0);
+            let mut c = porous_plate(0.31);
+            c.alloy.h.c0 = 0.6;
+            c.porosity.alpha = 4.0;
             c.porosity.d0 = d0;
             c.porosity.flux = flux;
             cases.push(("d0", c));
