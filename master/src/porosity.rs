@@ -216,17 +216,14 @@ pub fn write_cooling_rate_figure(
     let micron: Vec<f64> = fields.diameter.iter().map(|d| 1e6 * d).collect();
     let line = |fit: Option<PowerFit>, scale: f64, what: &str| {
         fit.map(|f| PowerLaw {
-            label: format!("least squares: {what} ∝ rate^{:.3}", f.slope),
+            label: format!("line: least squares {what} ∝ rate^{:.3}", f.slope),
             prefactor: scale * 10f64.powf(f.intercept),
             exponent: f.slope,
         })
     };
     let panels = [
         ScatterPanel {
-            title: &format!(
-                "Pore volume fraction (slope {})",
-                slope_text(stats.porosity_fit)
-            ),
+            title: "Pore volume fraction",
             x_label: "local cooling rate (K/s)",
             y_label: "pore volume fraction (%)",
             x: &fields.cooling_rate,
@@ -234,7 +231,7 @@ pub fn write_cooling_rate_figure(
             line: line(stats.porosity_fit, 100.0, "f"),
         },
         ScatterPanel {
-            title: &format!("Pore diameter (slope {})", slope_text(stats.diameter_fit)),
+            title: "Pore diameter",
             x_label: "local cooling rate (K/s)",
             y_label: "pore diameter (µm)",
             x: &fields.cooling_rate,
@@ -243,10 +240,6 @@ pub fn write_cooling_rate_figure(
         },
     ];
     write_log_scatter(path, title, &panels, (640, 520))
-}
-
-fn slope_text(fit: Option<PowerFit>) -> String {
-    fit.map_or("n/a".into(), |f| format!("{:.3}", f.slope))
 }
 
 /// One casting run to complete solidification.

@@ -541,7 +541,8 @@ pub fn write_curves(
 /// A power law `y = prefactor · x^exponent`, a straight line on log axes.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PowerLaw {
-    /// Legend entry.
+    /// What the line is, shown in the panel's caption (e.g. "least squares, slope
+    /// -0.17").
     pub label: String,
     pub prefactor: f64,
     pub exponent: f64,
@@ -615,8 +616,14 @@ pub fn write_log_scatter(
         // Both ranges: nonempty by the check above, so finite_range is Some.
         let (x0, x1) = log_widen(finite_range(&xs).unwrap_or((1.0, 1.0)));
         let (y0, y1) = log_widen(finite_range(&ys).unwrap_or((1.0, 1.0)));
+        // The caption carries what a legend would (a box would hide dots): the
+        // count of dots and the line's label.
+        let caption = match &panel.line {
+            Some(law) => format!("{} ({} cells; {})", panel.title, pts.len(), law.label),
+            None => format!("{} ({} cells)", panel.title, pts.len()),
+        };
         let mut chart = ChartBuilder::on(area)
-            .caption(panel.title, (FAMILY, 18))
+            .caption(caption, (FAMILY, 17))
             .margin(PAD)
             .x_label_area_size(45)
             .y_label_area_size(80)
@@ -626,10 +633,12 @@ pub fn write_log_scatter(
             .configure_mesh()
             .x_desc(panel.x_label)
             .y_desc(panel.y_label)
-            .x_labels(6)
-            .y_labels(6)
-            .x_label_formatter(&|v| number_label(*v))
-            .y_label_formatter(&|v| number_label(*v))
+            // Ask for many ticks (plotters then marks 1..9 per decade on a narrow
+            // range) and label only 1, 2 and 5 of each decade.
+            .x_labels(20)
+            .y_labels(20)
+            .x_label_formatter(&|v| log_tick_label(*v))
+            .y_label_formatter(&|v| log_tick_label(*v))
             .label_style((FAMILY, 14))
             .axis_desc_style((FAMILY, 16))
             .light_line_style(RGBColor(245, 245, 245))
@@ -638,9 +647,7 @@ pub fn write_log_scatter(
         let dots = PALETTE[4];
         chart
             .draw_series(pts.iter().map(|&p| Circle::new(p, 2, dots.filled())))
-            .map_err(&e)?
-            .label(format!("cells ({})", pts.len()))
-            .legend(move |(lx, ly)| Circle::new((lx + 10, ly), 3, dots.filled()));
+            .map_err(&e)?;
         if let Some(law) = &panel.line {
             let (a, b) = (law.prefactor, law.exponent);
             let (lo, hi) = finite_range(&xs).unwrap_or((x0, x1));
@@ -652,23 +659,28 @@ pub fn write_log_scatter(
                 .collect();
             chart
                 .draw_series(LineSeries::new(line, BLACK.stroke_width(2)))
-                .map_err(&e)?
-                .label(law.label.clone())
-                .legend(|(lx, ly)| {
-                    PathElement::new([(lx, ly), (lx + 20, ly)], BLACK.stroke_width(2))
-                });
+                .map_err(&e)?;
         }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .label_font((FAMILY, 14))
-            .position(SeriesLabelPosition::UpperRight)
-            .draw()
-            .map_err(&e)?;
     }
     root.present().map_err(&e)?;
     Ok(size)
+}
+
+/// The label of a log-axis tick: 1, 2 and 5 times a power of ten labelled, the
+/// other ticks left blank (a readable axis over a fraction of a decade or many).
+fn log_tick_label(v: f64) -> String {
+    if !(v.is_finite() && v > 0.0) {
+        return String::new();
+    }
+    let mantissa = v / 10f64.powf(v.log10().floor());
+    if [1.0, 2.0, 5.0, 10.0]
+        .iter()
+        .any(|m| (mantissa - m).abs() < 1e-6 * m)
+    {
+        number_label(v)
+    } else {
+        String::new()
+    }
 }
 
 /// The pairs of `x`, `y` that log axes can show (both finite and positive).
@@ -856,6 +868,16 @@ mod tests {
         };
         let err = write_log_scatter(&path, "t", &[empty], (400, 300)).unwrap_err();
         assert!(err.to_string().contains("no pores"), "{err}");
+    }
+
+    #[test]
+    fn log_ticks_label_one_two_five() {
+        assert_eq!(log_tick_label(0.1), "0.1");
+        assert_eq!(log_tick_label(0.2), "0.2");
+        assert_eq!(log_tick_label(0.3), "");
+        assert_eq!(log_tick_label(50.0), "50");
+        assert_eq!(log_tick_label(1e-4), "1.000e-4");
+        assert_eq!(log_tick_label(0.0), "");
     }
 
     #[test]
