@@ -7,7 +7,12 @@
 //! one [`CastingConfig`] struct that scene files fill too, and `fmi2DoStep` calls
 //! [`CastingSimulation::advance`], the same function `castfmu run` calls, so that a
 //! run through the FMU and a native run agree bit for bit on the same step grid.
+//!
+//! Inputs: the bifilm feedback [`origins`] (`origin.x`, `origin.y`,
+//! `origin.density`), pore origins an external model adds in the window; their
+//! semantics and refusals are documented there.
 
+pub mod origins;
 pub mod outputs;
 pub mod units;
 
@@ -21,6 +26,7 @@ use castfmu_fmi2::params;
 use castfmu_fmi2::variables::{DefaultExperiment, LogCategory, ModelInfo, ScalarVariable};
 use serde::{Deserialize, Serialize};
 
+use origins::{OriginInput, PoreOrigins};
 use outputs::{Output, WINDOW_NX, WINDOW_NY};
 
 /// Value references of parameters start here: `PARAMETER_VR_BASE + index` in
@@ -64,6 +70,8 @@ pub struct CastingModel {
     /// `fmi2SetupExperiment`'s start time: the simulation counts from 0, outputs that
     /// are instants (the end of solidification) add this.
     start_time: f64,
+    /// The bifilm feedback inputs and the pore origins already added.
+    origins: PoreOrigins,
 }
 
 impl CastingModel {
@@ -89,6 +97,7 @@ impl CastingModel {
         let name = Self::param(vr)
             .map(|p| p.key.to_string())
             .or_else(|| Output::from_vr(vr).map(|o| o.name()))
+            .or_else(|| OriginInput::from_vr(vr).map(|i| i.name().to_string()))
             .unwrap_or_default();
         if name.is_empty() {
             VariableError::UnknownReference(vr)
@@ -130,13 +139,23 @@ fn build_model_info() -> ModelInfo {
         .map(|(i, p)| param_variable(i, p))
         .collect();
     variables.extend(Output::all().map(|o| o.variable()));
+    variables.extend(OriginInput::all().map(OriginInput::variable));
     ModelInfo {
         model_name: "Casting".into(),
         model_identifier: "Casting".into(),
         description: "Casting-scale solidification of an A356 plate: energy with latent heat, \
                       multicomponent mushy zone (lever rule or Scheil), eutectic plateau; \
-                      cooling rate, thermal gradient, solidification time, Niyama criterion \
-                      and a sampling window of the temperature field (PHYSICS.md part A)"
+                      cooling rate, thermal gradient, solidification time, Niyama criterion, \
+                      optional mushy-zone flow, macrosegregation and hydrogen microporosity \
+                      (physics.porosity: pore volume fraction and diameter at the probe, the \
+                      casting porosity f_P), and a sampling window of the temperature and \
+                      velocity fields (PHYSICS.md part A). Inputs origin.x, origin.y, \
+                      origin.density: the bifilm feedback, pore origins an external model \
+                      adds in the window; origin.density is cumulative (1/m3 requested so \
+                      far), each fmi2DoStep adds its increase since the previous step at \
+                      (origin.x, origin.y) before advancing; a decrease, a non-finite value, \
+                      an increase with physics.porosity off or with the point outside the \
+                      window is an fmi2Error that leaves the state untouched"
             .into(),
         version: env!("CARGO_PKG_VERSION").into(),
         units: units::declared_units(&variables),
@@ -166,6 +185,7 @@ impl Fmi2Model for CastingModel {
             simulation: None,
             outputs: Vec::new(),
             start_time: 0.0,
+            origins: PoreOrigins::start(),
         }
     }
 
@@ -182,7 +202,9 @@ impl Fmi2Model for CastingModel {
                 .copied()
                 .unwrap_or_else(|| output.initial_value(&self.config))),
             Some(_) => Err(Self::wrong_type(vr, "Real")),
-            None => Err(VariableError::UnknownReference(vr)),
+            None => OriginInput::from_vr(vr)
+                .map(|input| self.origins.get(input))
+                .ok_or(VariableError::UnknownReference(vr)),
         }
     }
 
@@ -192,6 +214,12 @@ impl Fmi2Model for CastingModel {
         value: f64,
         phase: SetPhase,
     ) -> Result<(), VariableError> {
+        if let Some(input) = OriginInput::from_vr(vr) {
+            return self
+                .origins
+                .set(input, value, phase, &self.config)
+                .map_err(VariableError::Invalid);
+        }
         self.set_param(vr, ParamValue::Real(value), phase, "Real")
     }
 
@@ -244,6 +272,9 @@ impl Fmi2Model for CastingModel {
     }
 
     fn exit_initialization(&mut self, start_time: f64, log: &mut dyn Log) -> Result<(), String> {
+        // Origins requested before initialization need the porosity and a point in
+        // the window: refused here, where the configuration is final.
+        self.origins.request(&self.config)?;
         // `new` validates every parameter together (ranges and cross-field rules).
         let sim = CastingSimulation::new(&self.config).map_err(|e| e.to_string())?;
         self.start_time = start_time;
@@ -269,6 +300,36 @@ impl Fmi2Model for CastingModel {
                     .into(),
             };
         };
+        // The bifilm feedback: the increase of the cumulative origin.density goes in
+        // before the step; a bad request changes nothing (checked before adding).
+        let added = self.origins.request(&self.config).and_then(|request| {
+            request
+                .map(|r| sim.add_pore_origins(r.x, r.y, r.density).map(|()| r))
+                .transpose()
+                .map_err(|e| e.to_string())
+        });
+        match added {
+            Ok(Some(r)) => {
+                self.origins.mark_applied();
+                log.log(
+                    LogLevel::Info,
+                    "logSolver",
+                    &format!(
+                        "t = {current} s: {:e} pore origins per m3 added at ({} m, {} m), {:e} \
+                         in all",
+                        r.density, r.x, r.y, self.origins.applied
+                    ),
+                );
+            }
+            Ok(None) => {}
+            Err(reason) => {
+                return StepOutcome::Failed {
+                    reason: format!(
+                        "{reason}; nothing was done, the state is kept at t = {current} s"
+                    ),
+                }
+            }
+        }
         match sim.advance(h) {
             Ok(report) => {
                 let substeps = i32::try_from(report.substeps).unwrap_or(i32::MAX);

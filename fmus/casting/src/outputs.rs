@@ -2,6 +2,7 @@
 //! window `window.T[i,j]`, `window.u[i,j]`, `window.v[i,j]` (DESIGN.md "Exchanging
 //! fields": the temperature and superficial velocity the bifilm needs).
 
+use castfmu_core::porosity::MASS_FRACTION_PER_CC_100G;
 use castfmu_core::solidification::EnthalpyTable;
 use castfmu_core::{CastingConfig, CastingSimulation};
 use castfmu_fmi2::model::ValueReference;
@@ -95,12 +96,18 @@ pub enum Output {
     MinSegregationSi,
     FedVolume,
     UnfedVolume,
+    ProbePorosity,
+    ProbePoreDiameter,
+    ProbeHydrogen,
+    MeanPorosity,
+    MaxPorosity,
+    PoreHydrogen,
     /// `window.<field>[i,j]` with 0-based (i, j).
     Window(WindowField, usize, usize),
 }
 
 /// (output, value reference, name, unit, description) of the scalar outputs.
-const SCALARS: [(Output, ValueReference, &str, &str, &str); 24] = [
+const SCALARS: [(Output, ValueReference, &str, &str, &str); 30] = [
     (Output::ProbeTemperature, 1, "probe.T", "K", "Temperature at the probe"),
     (Output::ProbeLiquidFraction, 2, "probe.liquid_fraction", "1", "Liquid volume fraction g_l at the probe"),
     (Output::ProbeCoolingRate, 3, "probe.cooling_rate", "K/s", "Local cooling rate -dT/dt at the probe"),
@@ -125,6 +132,12 @@ const SCALARS: [(Output, ValueReference, &str, &str, &str); 24] = [
     (Output::MinSegregationSi, 30, "casting.min_segregation_si", "wt%", "Smallest (most negative) Si macrosegregation in the casting"),
     (Output::FedVolume, 31, "casting.fed_volume", "m2", "Melt volume fed through open walls since the start, per metre of depth"),
     (Output::UnfedVolume, 32, "casting.unfed_shrinkage", "m2", "Shrinkage of liquid pockets cut off from every opening since the start, per metre of depth (where shrinkage porosity forms)"),
+    (Output::ProbePorosity, 12, "probe.porosity", "1", "Hydrogen pore volume fraction N V_P at the probe (PHYSICS.md (2.11) integrand; zero when physics.porosity is off)"),
+    (Output::ProbePoreDiameter, 13, "probe.pore_diameter", "m", "Mean pore diameter at the probe, bilinear among cell centres, so below d0 next to a cell without pores (zero when physics.porosity is off or before any pore originated)"),
+    (Output::ProbeHydrogen, 14, "probe.hydrogen", "cc/100g", "Hydrogen dissolved in the liquid at the probe, C_l,H, cc(STP) per 100 g (zero unless physics.solutes.h)"),
+    (Output::MeanPorosity, 33, "casting.porosity", "1", "Porosity of the whole casting f_P = (1/V) integral of N V_P (PHYSICS.md (2.11); zero when physics.porosity is off)"),
+    (Output::MaxPorosity, 34, "casting.max_porosity", "1", "Largest pore volume fraction of any cell (zero when physics.porosity is off)"),
+    (Output::PoreHydrogen, 35, "casting.pore_hydrogen", "kg/m", "Hydrogen held in the pores per metre of depth: with the dissolved hydrogen it closes the hydrogen balance (2.12) (zero when physics.porosity is off)"),
 ];
 
 impl Output {
@@ -257,6 +270,9 @@ impl Output {
                         * (config.domain.height - config.probe.y)
             }
             Output::ProbeLiquidFraction => liquid_fraction(),
+            // The melt starts at the nominal hydrogen c0 (above the liquidus; a mushy
+            // start enriches the liquid, which only the built simulation computes).
+            Output::ProbeHydrogen if config.physics.solutes.h => config.alloy.h.c0,
             Output::SolidFraction => 1.0 - liquid_fraction(),
             Output::SolidificationEnd
             | Output::MinNiyama
@@ -280,6 +296,11 @@ pub fn output_values(sim: &CastingSimulation, start_time: f64, substeps: i32) ->
     let si_range = sim
         .segregation_range("Si")
         .map_or((0.0, 0.0), |(lo, hi)| (100.0 * lo, 100.0 * hi));
+    let (probe_x, probe_y) = (sim.config().probe.x, sim.config().probe.y);
+    // Pore volume fractions are >= 0: 0 is also the value without porosity.
+    let max_porosity = sim
+        .porosity()
+        .map_or(0.0, |f| f.into_iter().fold(0.0, f64::max));
     let mut values: Vec<f64> = SCALARS
         .iter()
         .map(|s| match s.0 {
@@ -312,6 +333,12 @@ pub fn output_values(sim: &CastingSimulation, start_time: f64, substeps: i32) ->
             Output::MinSegregationSi => si_range.0,
             Output::FedVolume => sim.feeding().0,
             Output::UnfedVolume => sim.feeding().1,
+            Output::ProbePorosity => sim.porosity_at(probe_x, probe_y),
+            Output::ProbePoreDiameter => sim.pore_diameter_at(probe_x, probe_y),
+            Output::ProbeHydrogen => probe_hydrogen(sim, probe_x, probe_y),
+            Output::MeanPorosity => sim.mean_porosity(),
+            Output::MaxPorosity => max_porosity,
+            Output::PoreHydrogen => sim.pore_hydrogen_mass(),
             Output::Window(..) => f64::NAN,
         })
         .collect();
@@ -320,6 +347,20 @@ pub fn output_values(sim: &CastingSimulation, start_time: f64, substeps: i32) ->
     values.extend(velocity.iter().map(|v| v[0]));
     values.extend(velocity.iter().map(|v| v[1]));
     values
+}
+
+/// Dissolved hydrogen in the liquid at (x, y), bilinear among cell centres
+/// (cc/100g; 0 when hydrogen is not transported).
+pub fn probe_hydrogen(sim: &CastingSimulation, x: f64, y: f64) -> f64 {
+    sim.liquid_concentration("H").map_or(0.0, |c| {
+        let mass_fraction: f64 = sim
+            .mesh()
+            .bilinear(x, y)
+            .iter()
+            .map(|&(k, a)| a * c[k])
+            .sum();
+        mass_fraction / MASS_FRACTION_PER_CC_100G
+    })
 }
 
 #[cfg(test)]

@@ -1,6 +1,7 @@
 //! The Casting model through the `Fmi2Model` trait (the C ABI is tested on the packed
 //! FMU in the workspace's `tests/` crate).
 
+use castfmu_core::porosity::MASS_FRACTION_PER_CC_100G;
 use castfmu_core::{CastingConfig, CastingSimulation};
 use castfmu_fmi2::fmu_state::{self, Identity, LayerState, Snapshot};
 use castfmu_fmi2::model::{Fmi2Model, Log, LogLevel, SetPhase, StepOutcome, VariableError};
@@ -45,8 +46,32 @@ fn the_variable_table_is_valid_fmi() {
         .iter()
         .filter(|v| v.causality == Causality::Output)
         .count();
-    // 24 scalars and the 11 × 21 window of T, u and v.
-    assert_eq!(outputs, 24 + 3 * WINDOW_NX * WINDOW_NY);
+    // 30 scalars and the 11 × 21 window of T, u and v.
+    assert_eq!(outputs, 30 + 3 * WINDOW_NX * WINDOW_NY);
+    let inputs: Vec<&str> = info
+        .variables
+        .iter()
+        .filter(|v| v.causality == Causality::Input)
+        .map(|v| v.name.as_str())
+        .collect();
+    assert_eq!(inputs, ["origin.x", "origin.y", "origin.density"]);
+    // The porosity parameters come from the core's registry by themselves.
+    for key in [
+        "physics.porosity",
+        "porosity.d0",
+        "porosity.n0",
+        "porosity.alpha",
+        "porosity.sigma",
+        "porosity.flux",
+        "porosity.gas_pressure",
+        "porosity.inclusion_y_max",
+    ] {
+        let v = info.variables.iter().find(|v| v.name == key);
+        assert!(
+            v.is_some_and(|v| v.causality == Causality::Parameter),
+            "{key} is not an FMU parameter"
+        );
+    }
     assert_eq!(
         info.variables
             .iter()
@@ -354,6 +379,325 @@ fn a_serialized_state_with_the_melt_physics_continues_bit_for_bit() {
         );
         assert_eq!(serialized.do_step(t, h, &mut log), StepOutcome::Completed);
         assert_eq!(restored.do_step(t, h, &mut log), StepOutcome::Completed);
+        let reference = all_output_bits(&uninterrupted);
+        assert!(
+            all_output_bits(&serialized) == reference,
+            "the serialized instance differs at t = {}",
+            t + h
+        );
+        assert!(
+            all_output_bits(&restored) == reference,
+            "the restored instance differs at t = {}",
+            t + h
+        );
+    }
+}
+
+/// The coarse plate with flow, dissolved hydrogen and pores (PHYSICS.md (2.5)–(2.12)),
+/// `porosity.n0` = `n0` inclusions per m³.
+fn porous(model: &mut CastingModel, n0: f64) {
+    coarse(model);
+    for name in ["physics.flow", "physics.solutes.h", "physics.porosity"] {
+        model
+            .set_boolean(vr_of(name), true, SetPhase::Instantiated)
+            .unwrap();
+    }
+    model
+        .set_real(vr_of("porosity.n0"), n0, SetPhase::Instantiated)
+        .unwrap();
+}
+
+/// The native configuration of [`porous`].
+fn porous_config(n0: f64) -> CastingConfig {
+    let mut config = start_config();
+    config.mesh.nx = Some(6);
+    config.mesh.ny = Some(40);
+    config.physics.flow = true;
+    config.physics.solutes.h = true;
+    config.physics.porosity = true;
+    config.porosity.n0 = n0;
+    config
+}
+
+/// The six porosity outputs, as bits.
+const POROSITY_OUTPUTS: [&str; 6] = [
+    "probe.porosity",
+    "probe.pore_diameter",
+    "probe.hydrogen",
+    "casting.porosity",
+    "casting.max_porosity",
+    "casting.pore_hydrogen",
+];
+
+fn porosity_output_bits(m: &CastingModel) -> Vec<u64> {
+    POROSITY_OUTPUTS
+        .iter()
+        .map(|n| m.get_real(vr_of(n)).unwrap().to_bits())
+        .collect()
+}
+
+/// The same six quantities from the native simulation's own accessors.
+fn native_porosity_bits(sim: &CastingSimulation) -> Vec<u64> {
+    let p = &sim.config().probe;
+    let c = sim.liquid_concentration("H").expect("H transported");
+    let hydrogen: f64 = sim
+        .mesh()
+        .bilinear(p.x, p.y)
+        .iter()
+        .map(|&(k, a)| a * c[k])
+        .sum::<f64>()
+        / MASS_FRACTION_PER_CC_100G;
+    let max = sim
+        .porosity()
+        .expect("porosity on")
+        .into_iter()
+        .fold(0.0, f64::max);
+    [
+        sim.porosity_at(p.x, p.y),
+        sim.pore_diameter_at(p.x, p.y),
+        hydrogen,
+        sim.mean_porosity(),
+        max,
+        sim.pore_hydrogen_mass(),
+    ]
+    .iter()
+    .map(|v| v.to_bits())
+    .collect()
+}
+
+/// Porosity switched on through parameters: the FMU's porosity outputs are the native
+/// simulation's accessors, bit for bit (the same deterministic `advance`), and pores
+/// form at the probe within the run.
+#[test]
+fn porosity_switched_on_by_parameters_steps_like_the_native_model() {
+    let n0 = CastingConfig::default().porosity.n0;
+    let mut model = CastingModel::instantiate();
+    porous(&mut model, n0);
+    let mut log = Collect::default();
+    model.exit_initialization(0.0, &mut log).unwrap();
+    let mut native = CastingSimulation::new(&porous_config(n0)).unwrap();
+    assert_eq!(porosity_output_bits(&model), native_porosity_bits(&native));
+    // The uniform melt holds the nominal hydrogen: cc/100g → mass fraction → cc/100g
+    // round-trips to a few ulp.
+    let c0 = CastingConfig::default().alloy.h.c0;
+    let h = model.get_real(vr_of("probe.hydrogen")).unwrap();
+    assert!((h - c0).abs() < 1e-12 * c0, "probe.hydrogen {h} vs c0 {c0}");
+    let mut t = 0.0;
+    for _ in 0..30 {
+        assert_eq!(model.do_step(t, 4.0, &mut log), StepOutcome::Completed);
+        native.advance(4.0).unwrap();
+        t += 4.0;
+        assert_eq!(
+            porosity_output_bits(&model),
+            native_porosity_bits(&native),
+            "t = {t} s"
+        );
+    }
+    let get = |n: &str| model.get_real(vr_of(n)).unwrap();
+    // By 120 s the probe (50 mm above the chill) is solid and holds pores.
+    assert!(get("probe.porosity") > 0.0 && get("probe.pore_diameter") > 0.0);
+    assert!(get("casting.porosity") > 0.0);
+    assert!(get("casting.porosity") <= get("casting.max_porosity"));
+    assert!(get("casting.pore_hydrogen") > 0.0);
+}
+
+/// With porosity off the porosity outputs are zero; the hydrogen output is zero unless
+/// hydrogen is transported.
+#[test]
+fn porosity_outputs_are_zero_with_porosity_off() {
+    let mut model = CastingModel::instantiate();
+    coarse(&mut model);
+    let mut log = Collect::default();
+    model.exit_initialization(0.0, &mut log).unwrap();
+    for k in 0..5 {
+        assert_eq!(
+            model.do_step(4.0 * k as f64, 4.0, &mut log),
+            StepOutcome::Completed
+        );
+    }
+    for name in POROSITY_OUTPUTS {
+        assert_eq!(model.get_real(vr_of(name)).unwrap(), 0.0, "{name}");
+    }
+}
+
+/// The bifilm feedback: with no inclusions (n0 = 0) only the origins sent through
+/// `origin.density` make pores, in the cell at (origin.x, origin.y). The FMU adds the
+/// increase of the cumulative input before each step: the native run that calls
+/// `add_pore_origins` with those increases is reproduced bit for bit. Bad inputs on
+/// the way are refused with the variable, the value and what would be right, and
+/// change nothing: the comparison goes on bit-identical after them.
+#[test]
+fn external_pore_origins_grow_and_bad_requests_change_nothing() {
+    // A cell of the coarse plate where pores originate: with inclusions everywhere,
+    // the 6 × 40 mesh has pores in the row at y = 56 mm, none in the row at 49 mm.
+    let (x, y) = (0.011, 0.056);
+    let mut model = CastingModel::instantiate();
+    porous(&mut model, 0.0);
+    let set = |m: &mut CastingModel, name: &str, v: f64, phase: SetPhase| {
+        m.set_real(vr_of(name), v, phase)
+    };
+    // Requested before initialization: added at the first step.
+    for (name, v) in [("origin.x", x), ("origin.y", y), ("origin.density", 4e10)] {
+        set(&mut model, name, v, SetPhase::Instantiated).unwrap();
+    }
+    let mut log = Collect::default();
+    model.exit_initialization(0.0, &mut log).unwrap();
+    let mut native = CastingSimulation::new(&porous_config(0.0)).unwrap();
+    native.add_pore_origins(x, y, 4e10).unwrap();
+    let mut t = 0.0;
+    for k in 0..50 {
+        if k == 5 {
+            // Cumulative: 1e11 in all, 6e10 more.
+            set(&mut model, "origin.density", 1e11, SetPhase::StepMode).unwrap();
+            native.add_pore_origins(x, y, 6e10).unwrap();
+        }
+        if k == 10 {
+            let before = all_output_bits(&model);
+            let e = set(&mut model, "origin.density", f64::NAN, SetPhase::StepMode)
+                .unwrap_err()
+                .to_string();
+            assert!(e.contains("origin.density") && e.contains("finite"), "{e}");
+            // A decrease: those origins are in the casting already.
+            let e = set(&mut model, "origin.density", 5e10, SetPhase::StepMode)
+                .unwrap_err()
+                .to_string();
+            assert!(
+                e.contains("origin.density = 5e10") && e.contains(">= 1e11"),
+                "{e}"
+            );
+            assert_eq!(model.get_real(vr_of("origin.density")).unwrap(), 1e11);
+            // A point outside the window (window.x0 = 3 mm) with an increase: the
+            // step is refused before anything changes.
+            set(&mut model, "origin.x", 0.001, SetPhase::StepMode).unwrap();
+            set(&mut model, "origin.density", 1.5e11, SetPhase::StepMode).unwrap();
+            match model.do_step(t, 4.0, &mut log) {
+                StepOutcome::Failed { reason } => assert!(
+                    reason.contains("origin.x = 0.001")
+                        && reason.contains("outside the window [0.003, 0.023]")
+                        && reason.contains(&format!("kept at t = {t} s")),
+                    "{reason}"
+                ),
+                other => panic!("expected a refusal, got {other:?}"),
+            }
+            assert!(
+                all_output_bits(&model) == before,
+                "a refused step changed outputs"
+            );
+            // Corrected, the same request goes in.
+            set(&mut model, "origin.x", x, SetPhase::StepMode).unwrap();
+            native.add_pore_origins(x, y, 5e10).unwrap();
+        }
+        assert_eq!(model.do_step(t, 4.0, &mut log), StepOutcome::Completed);
+        native.advance(4.0).unwrap();
+        t += 4.0;
+        assert_eq!(
+            porosity_output_bits(&model),
+            native_porosity_bits(&native),
+            "t = {t} s"
+        );
+    }
+    assert!(log.0.iter().any(|l| l.contains("5e10 pore origins per m3")));
+    // Pores only in the cell the origins went to, and they grew from d0.
+    let cell = native.mesh().cell_at(x, y);
+    let f = native.porosity().unwrap();
+    assert!(f[cell] > 0.0);
+    assert!(f.iter().enumerate().all(|(k, &v)| k == cell || v == 0.0));
+    let d = native.pore_diameter().unwrap()[cell];
+    let d0 = CastingConfig::default().porosity.d0;
+    assert!(d > d0, "pore diameter {d} m, d0 {d0} m");
+    // Every origin sent became a pore: 4e10 + 6e10 + 5e10, exact in binary.
+    assert_eq!(native.pore_count().unwrap()[cell], 1.5e11);
+    assert_eq!(
+        model.get_real(vr_of("casting.max_porosity")).unwrap(),
+        f[cell]
+    );
+}
+
+/// Origins asked for with porosity off: refused at initialization (the configuration
+/// is final there) or, in step mode, by the setter; the model goes on.
+#[test]
+fn pore_origins_without_porosity_are_refused_and_the_model_goes_on() {
+    let mut model = CastingModel::instantiate();
+    coarse(&mut model);
+    let vr = vr_of("origin.density");
+    model.set_real(vr, 1e10, SetPhase::Instantiated).unwrap();
+    let mut log = Collect::default();
+    let e = model.exit_initialization(0.0, &mut log).unwrap_err();
+    assert!(
+        e.contains("origin.density = 1e10") && e.contains("physics.porosity = true"),
+        "{e}"
+    );
+    model.set_real(vr, 0.0, SetPhase::Instantiated).unwrap();
+    model.exit_initialization(0.0, &mut log).unwrap();
+    let e = model
+        .set_real(vr, 1e10, SetPhase::StepMode)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("physics.porosity is off"), "{e}");
+    assert_eq!(model.get_real(vr).unwrap(), 0.0);
+    assert_eq!(model.do_step(0.0, 4.0, &mut log), StepOutcome::Completed);
+}
+
+/// fmi2SerializeFMUstate with porosity on and external origins applied: the restored
+/// instance continues bit for bit, carries the applied cumulative density (a
+/// decrease below it is refused there too), and adds later origins like the
+/// uninterrupted run. Bit-identity, as for the melt physics above.
+#[test]
+fn a_serialized_state_with_pores_continues_bit_for_bit() {
+    let n0 = CastingConfig::default().porosity.n0;
+    let porous_model = || {
+        let mut m = CastingModel::instantiate();
+        porous(&mut m, n0);
+        m
+    };
+    let id = Identity {
+        model_identifier: "Casting",
+        guid: "test",
+    };
+    let mut log = Collect::default();
+    let (h, split, end) = (4.0, 26, 40);
+    let mut uninterrupted = porous_model();
+    let mut serialized = porous_model();
+    for m in [&mut uninterrupted, &mut serialized] {
+        m.set_real(vr_of("origin.density"), 2e10, SetPhase::Instantiated)
+            .unwrap();
+        m.exit_initialization(0.0, &mut log).unwrap();
+    }
+    for k in 0..split {
+        let t = k as f64 * h;
+        assert_eq!(
+            uninterrupted.do_step(t, h, &mut log),
+            StepOutcome::Completed
+        );
+        assert_eq!(serialized.do_step(t, h, &mut log), StepOutcome::Completed);
+    }
+    // Pores exist at the split (so their state is in the blob).
+    assert!(serialized.get_real(vr_of("casting.porosity")).unwrap() > 0.0);
+    let snapshot = |m: &CastingModel| Snapshot {
+        layer: LayerState::instantiated(),
+        model: m.clone(),
+    };
+    let blob = fmu_state::serialize(&snapshot(&serialized), id).unwrap();
+    let restored: Snapshot<CastingModel> = fmu_state::deserialize(&blob, id).unwrap();
+    let mut restored = restored.model;
+    assert!(fmu_state::serialize(&snapshot(&restored), id).unwrap() == blob);
+    assert_eq!(all_output_bits(&restored), all_output_bits(&uninterrupted));
+    assert!(restored
+        .set_real(vr_of("origin.density"), 1e10, SetPhase::StepMode)
+        .is_err());
+    for k in split..end {
+        let t = k as f64 * h;
+        if k == split + 2 {
+            for m in [&mut uninterrupted, &mut serialized, &mut restored] {
+                m.set_real(vr_of("origin.y"), 0.07, SetPhase::StepMode)
+                    .unwrap();
+                m.set_real(vr_of("origin.density"), 5e10, SetPhase::StepMode)
+                    .unwrap();
+            }
+        }
+        for m in [&mut uninterrupted, &mut serialized, &mut restored] {
+            assert_eq!(m.do_step(t, h, &mut log), StepOutcome::Completed);
+        }
         let reference = all_output_bits(&uninterrupted);
         assert!(
             all_output_bits(&serialized) == reference,
