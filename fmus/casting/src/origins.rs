@@ -11,7 +11,8 @@
 //!   pores as soon as (2.5b) holds there. A cumulative input does not depend on the
 //!   communication step: whatever the steps, the casting holds the last value sent
 //!   (missed or merged steps lose nothing), and a state restored by fmi2SetFMUstate
-//!   carries the density it had applied, so a repeated step adds nothing twice.
+//!   carries the inputs and the density it had applied, so a step repeated with the
+//!   same inputs adds the same origins as the first time, not more.
 //! - `origin.x`, `origin.y` (m, casting coordinates): where the increase goes. They are
 //!   read only when `origin.density` has increased; the point must then lie in the
 //!   window [window.x0, window.x0 + window.width] × [window.y0, window.y0 +
