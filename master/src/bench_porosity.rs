@@ -11,10 +11,10 @@
 //!     the thesis's ≈ 0.45, 0.75, 0.85, the slopes and the hydrogen balance; the
 //!     figure 2.1 analogue of each casting is written to out/bench-porosity/.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
-use anyhow::anyhow;
 use castfmu_core::porosity::PoreFlux;
+use castfmu_core::verification::porosity_config;
 use castfmu_core::{CastingConfig, Preset};
 
 use crate::bench::{BenchRow, BenchTable};
@@ -25,13 +25,9 @@ use crate::porosity::{run_casting, write_cooling_rate_figure, CastingRun};
 /// plate takes ~25 s a run on this machine).
 pub const COST_REPEATS: usize = 3;
 
-/// The three castings: (initial hydrogen cc/100 g, shape factor α, the thesis's
-/// activation liquid fraction, scene file the lead's scenes/ may hold).
-pub const CASTINGS: [(f64, f64, f64, &str); 3] = [
-    (0.11, 4.0, 0.45, "a356-porosity-011.toml"),
-    (0.25, 1.0, 0.75, "a356-porosity-025.toml"),
-    (0.31, 1.0, 0.85, "a356-porosity-031.toml"),
-];
+/// The three castings (scenes/a356-porosity-011/025/031.toml): initial hydrogen
+/// (cc/100 g) and the thesis's activation liquid fraction.
+pub const CASTINGS: [(f64, f64); 3] = [(0.11, 0.45), (0.25, 0.75), (0.31, 0.85)];
 
 /// Cooling rates (K/s) at which the fits are tabulated.
 pub const RATES: [f64; 3] = [0.1, 1.0, 10.0];
@@ -55,24 +51,13 @@ pub fn porous_plate(h0: f64, alpha: f64) -> anyhow::Result<CastingConfig> {
     Ok(cfg)
 }
 
-/// A casting's configuration: the scene file in scenes/ when there is one (at the
-/// balanced preset), else [`porous_plate`]; with where it came from.
-fn casting(h0: f64, alpha: f64, file: &str) -> anyhow::Result<(CastingConfig, String)> {
-    let path = crate::pack::workspace_root()
-        .map(|r| r.join("scenes").join(file))
-        .unwrap_or_else(|_| PathBuf::from(file));
-    if path.is_file() {
-        let text = std::fs::read_to_string(&path)?;
-        let mut cfg = CastingConfig::from_toml_str(&text)
-            .map_err(|e| anyhow!("scene file `{}`: {e}", path.display()))?;
-        cfg.preset = Preset::Balanced;
-        cfg.validate()?;
-        return Ok((cfg, format!("scenes/{file}")));
-    }
-    Ok((
-        porous_plate(h0, alpha)?,
-        "a356-plate.toml + porosity (EP)".into(),
-    ))
+/// The casting scene at `h0` cc/100 g (embedded scenes/a356-porosity-*.toml) at
+/// the balanced preset.
+fn casting(h0: f64) -> anyhow::Result<CastingConfig> {
+    let mut cfg = porosity_config(h0)?;
+    cfg.preset = Preset::Balanced;
+    cfg.validate()?;
+    Ok(cfg)
 }
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -126,21 +111,29 @@ pub fn castings_table(runs: &[(f64, f64, f64, &CastingRun)]) -> Table {
 pub fn porosity() -> anyhow::Result<BenchTable> {
     let off_cfg = plate()?;
     let on_cfg = porous_plate(0.25, 1.0)?;
-    let (mut off_walls, mut on_walls) = (Vec::new(), Vec::new());
-    let (mut off, mut on) = (None, None);
+    let (mut off_runs, mut on_runs) = (Vec::new(), Vec::new());
     // Alternate off and on so that a slow spell of the shared machine hits both.
     for _ in 0..COST_REPEATS {
-        let r = run_casting(&off_cfg)?;
-        off_walls.push(r.wall_time);
-        off = Some(r);
-        let r = run_casting(&on_cfg)?;
-        on_walls.push(r.wall_time);
-        on = Some(r);
+        off_runs.push(run_casting(&off_cfg)?);
+        on_runs.push(run_casting(&on_cfg)?);
     }
-    // COST_REPEATS ≥ 1 runs of each happened.
-    let (off, on) = (off.expect("a run"), on.expect("a run"));
-    let (off_wall, on_wall) = (median(off_walls.clone()), median(on_walls.clone()));
+    let wall = |runs: &[CastingRun]| median(runs.iter().map(|r| r.wall_time).collect());
+    let cpu = |runs: &[CastingRun]| {
+        median(
+            runs.iter()
+                .map(|r| r.cpu_time.unwrap_or(f64::NAN))
+                .collect(),
+        )
+    };
+    let (off_wall, on_wall) = (wall(&off_runs), wall(&on_runs));
+    let (off_cpu, on_cpu) = (cpu(&off_runs), cpu(&on_runs));
     let ratio = on_wall / off_wall;
+    let cpu_ratio = on_cpu / off_cpu;
+    // COST_REPEATS ≥ 1 runs of each happened.
+    let (off, on) = (
+        off_runs.last().expect("a run").clone(),
+        on_runs.last().expect("a run").clone(),
+    );
     let row = |label: &str, r: &CastingRun, wall: f64| BenchRow {
         preset: label.to_string(),
         mesh: format!("{}×{}", r.cells.0, r.cells.1),
@@ -150,29 +143,54 @@ pub fn porosity() -> anyhow::Result<BenchTable> {
         order: None,
     };
     let rows = vec![row("off", &off, off_wall), row("on", &on, on_wall)];
-    let mut notes =
-        vec![
-            format!(
-            "balanced plate (scenes/a356-plate.toml: flow, Si, Mg, H) to complete solidification \
-             (off {:.0} s, on {:.0} s simulated), medians of {COST_REPEATS} alternated runs each; \
-             off walls {:?} s, on walls {:?} s",
-            off.end_time,
-            on.end_time,
-            off_walls.iter().map(|w| (w * 100.0).round() / 100.0).collect::<Vec<_>>(),
-            on_walls.iter().map(|w| (w * 100.0).round() / 100.0).collect::<Vec<_>>(),
+    let list = |runs: &[CastingRun], f: fn(&CastingRun) -> f64| {
+        runs.iter()
+            .map(|r| format!("{:.2}", f(r)))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let mut notes = vec![
+        format!(
+            "balanced plate (scenes/a356-plate.toml: flow, Si, Mg, H) to complete \
+             solidification (off {:.0} s, on {:.0} s simulated); on: 0.25 cc/100g, d0 3 µm, \
+             n0 2e11 1/m³, alpha 1, Epstein-Plesset gradient; {COST_REPEATS} alternated runs \
+             each, medians",
+            off.end_time, on.end_time
         ),
-            format!(
-                "porosity on / off = {ratio:.3} (goal ≤ 1.30: {})",
-                if ratio <= 1.30 { "met" } else { "NOT met" }
-            ),
-        ];
-    // (b) the three castings; the 0.25 casting is the cost run when it is the same
-    // configuration.
+        format!(
+            "wall (s): off {}; on {}",
+            list(&off_runs, |r| r.wall_time),
+            list(&on_runs, |r| r.wall_time)
+        ),
+        format!(
+            "CPU (s, user + system of the process): off {}; on {}",
+            list(&off_runs, |r| r.cpu_time.unwrap_or(f64::NAN)),
+            list(&on_runs, |r| r.cpu_time.unwrap_or(f64::NAN))
+        ),
+        format!(
+            "porosity on / off: wall {ratio:.3}, CPU {cpu_ratio:.3} (goal ≤ 1.30: {})",
+            if ratio.max(cpu_ratio) <= 1.30 {
+                "met"
+            } else if ratio.min(cpu_ratio) <= 1.30 {
+                "met on one measure only"
+            } else {
+                "NOT met"
+            }
+        ),
+    ];
+    // (b) the three castings (the cost run is reused if a scene is the same).
     let out_dir = Path::new("out").join("bench-porosity");
     std::fs::create_dir_all(&out_dir)?;
     let mut runs = Vec::new();
-    for (h0, alpha, thesis, file) in CASTINGS {
-        let (cfg, source) = casting(h0, alpha, file)?;
+    for (h0, thesis) in CASTINGS {
+        let cfg = casting(h0)?;
+        let alpha = cfg.porosity.alpha;
+        let source = format!(
+            "scenes/a356-porosity-{:03.0}.toml (flux {:?}, gas pressure {:?})",
+            100.0 * h0,
+            cfg.porosity.flux,
+            cfg.porosity.gas_pressure
+        );
         let run = if cfg == on_cfg {
             on.clone()
         } else {
@@ -188,7 +206,14 @@ pub fn porosity() -> anyhow::Result<BenchTable> {
                 Err(e) => notes.push(format!("{h0} cc/100g: no figure: {e}")),
             }
         }
-        notes.push(format!("{h0} cc/100g from {source}"));
+        notes.push(format!(
+            "{h0} cc/100g from {source}: wall {:.1} s ({:.2} x the off median), CPU {:.1} s \
+             ({:.2} x)",
+            run.wall_time,
+            run.wall_time / off_wall,
+            run.cpu_time.unwrap_or(f64::NAN),
+            run.cpu_time.unwrap_or(f64::NAN) / off_cpu
+        ));
         runs.push((h0, alpha, thesis, run));
     }
     let refs: Vec<_> = runs.iter().map(|(h, a, t, r)| (*h, *a, *t, r)).collect();
@@ -223,6 +248,7 @@ mod tests {
         };
         let run = CastingRun {
             wall_time: 30.0,
+            cpu_time: None,
             end_time: 516.0,
             cells: (13, 150),
             dt: 0.25,
@@ -253,9 +279,12 @@ mod tests {
 
     #[test]
     fn the_castings_are_valid_porosity_scenes() {
-        for (h0, alpha, _, _) in CASTINGS {
-            let cfg = porous_plate(h0, alpha).unwrap();
-            assert!(cfg.physics.porosity && cfg.physics.flow && cfg.physics.solutes.h);
+        let cfg = porous_plate(0.25, 1.0).unwrap();
+        assert!(cfg.physics.porosity && cfg.physics.flow && cfg.physics.solutes.h);
+        assert_eq!(cfg.porosity.flux, PoreFlux::EpsteinPlesset);
+        for (h0, _) in CASTINGS {
+            let cfg = casting(h0).unwrap();
+            assert!(cfg.physics.porosity && cfg.preset == Preset::Balanced);
             assert_eq!(cfg.alloy.h.c0, h0);
         }
     }

@@ -247,6 +247,8 @@ pub fn write_cooling_rate_figure(
 pub struct CastingRun {
     /// Wall-clock time of the run (s), construction included.
     pub wall_time: f64,
+    /// CPU time of the process during the run (s), where the OS tells it.
+    pub cpu_time: Option<f64>,
     /// Simulated end time (s).
     pub end_time: f64,
     /// Mesh (nx, ny).
@@ -263,6 +265,7 @@ pub struct CastingRun {
 /// 2 s communication grid, the grid of the plate scenes' output interval.
 pub fn run_casting(cfg: &CastingConfig) -> anyhow::Result<CastingRun> {
     let start = Instant::now();
+    let cpu_start = crate::bench::process_cpu_time();
     let mut sim = CastingSimulation::new(cfg)?;
     let initial_h = sim.solute_mass("H").unwrap_or(0.0);
     sim.run_to_end(2.0, |_| {}).map_err(|e| {
@@ -273,8 +276,12 @@ pub fn run_casting(cfg: &CastingConfig) -> anyhow::Result<CastingRun> {
         )
     })?;
     let wall_time = start.elapsed().as_secs_f64();
+    let cpu_time = cpu_start
+        .zip(crate::bench::process_cpu_time())
+        .map(|(a, b)| b - a);
     Ok(CastingRun {
         wall_time,
+        cpu_time,
         end_time: sim.time(),
         cells: (sim.mesh().nx, sim.mesh().ny),
         dt: sim.numerics().dt,

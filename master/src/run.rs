@@ -775,22 +775,13 @@ mod tests {
         assert!(format!("{err:#}").contains("no/such/scene.toml"), "{err:#}");
     }
 
-    /// scenes/a356-plate.toml with the pores of the thesis at 0.25 cc/100g (EP).
-    pub(crate) fn porous_plate_scene() -> String {
-        let plate = include_str!("../../scenes/a356-plate.toml");
-        assert!(
-            plate.contains("\nflow = true\n"),
-            "the plate scene turns flow on"
-        );
-        plate.replacen("\nflow = true\n", "\nflow = true\nporosity = true\n", 1)
-            + "\n[porosity]\nflux = \"epstein-plesset\"\nalpha = 1.0\n"
-    }
-
     #[test]
     fn a_porosity_run_writes_pore_columns_arrays_maps_figure_and_summary() {
         let dir = tempfile::tempdir().unwrap();
         let scene = dir.path().join("porous.toml");
-        std::fs::write(&scene, porous_plate_scene()).unwrap();
+        // scenes/a356-porosity-025.toml, the thesis's 0.25 cc/100g casting.
+        let (_, text) = castfmu_core::verification::POROSITY_SCENES[1];
+        std::fs::write(&scene, text).unwrap();
         let out = dir.path().join("out");
         let summary = run(&RunOptions {
             scene,

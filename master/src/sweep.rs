@@ -356,6 +356,7 @@ mod tests {
             },
             outcome: Ok(CastingRun {
                 wall_time: 25.04,
+                cpu_time: None,
                 end_time: 516.0,
                 cells: (5, 60),
                 dt: 0.5,

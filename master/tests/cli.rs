@@ -55,21 +55,12 @@ fn bad_arguments_are_a_message_with_status_1() {
     assert_message_error(&castfmu(&["bench", "nope"]), "stefan");
 }
 
-/// scenes/a356-plate.toml with the thesis's pores at 0.25 cc/100 g, written to `dir`.
-fn porous_scene(dir: &std::path::Path) -> std::path::PathBuf {
-    let plate = include_str!("../../scenes/a356-plate.toml");
-    let text = plate.replacen("\nflow = true\n", "\nflow = true\nporosity = true\n", 1)
-        + "\n[porosity]\nflux = \"epstein-plesset\"\n";
-    let path = dir.join("porous.toml");
-    std::fs::write(&path, text).unwrap();
-    path
-}
+/// The thesis's 0.25 cc/100g casting (tests run in master/).
+const POROUS_SCENE: &str = "../scenes/a356-porosity-025.toml";
 
 #[test]
 fn sweep_refuses_bad_lists_naming_the_flag() {
-    let dir = tempfile::tempdir().unwrap();
-    let scene = porous_scene(dir.path());
-    let scene = scene.to_str().unwrap();
+    let scene = POROUS_SCENE;
     for (flag, value, needle) in [
         ("--d0", "", "--d0: the list is empty"),
         ("--n0", "2e11,-1", "--n0: -1 is not allowed"),
@@ -87,11 +78,10 @@ fn sweep_refuses_bad_lists_naming_the_flag() {
 #[test]
 fn sweep_smoke_fast_preset_prints_the_table_and_writes_the_csv() {
     let dir = tempfile::tempdir().unwrap();
-    let scene = porous_scene(dir.path());
     let out = dir.path().join("sweep");
     let run = castfmu(&[
         "sweep",
-        scene.to_str().unwrap(),
+        POROUS_SCENE,
         "--alpha",
         "1,4",
         "--preset",
