@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Casting"
-  guid="{318ee244-461b-578d-8ab5-302d7f5f5fa8}"
+  guid="{22e815ab-25c2-5a19-a818-cbaa6b7cf3ac}"
   description="Casting-scale solidification of an A356 plate: energy with latent heat, multicomponent mushy zone (lever rule or Scheil), eutectic plateau; cooling rate, thermal gradient, solidification time, Niyama criterion, optional mushy-zone flow, macrosegregation and hydrogen microporosity (physics.porosity: pore volume fraction and diameter at the probe, the casting porosity f_P), and a sampling window of the temperature and velocity fields (PHYSICS.md part A). Inputs origin.x, origin.y, origin.density: the bifilm feedback, pore origins an external model adds in the window; origin.density is cumulative (1/m3 requested so far), each fmi2DoStep adds its increase since the previous step at (origin.x, origin.y) before advancing; a decrease, a non-finite value, an increase with physics.porosity off or with the point outside the window is an fmi2Error that leaves the state untouched"
   version="0.1.0"
   generationTool="castfmu-fmi2 0.1.0"
@@ -438,8 +438,8 @@
       <Real unit="1" min="0.0" max="10.0" start="1.0"/>
     </ScalarVariable>
     <!-- 81 -->
-    <ScalarVariable name="porosity.flux" valueReference="1080" description="Radial hydrogen gradient at the pore (2.9) (0 = boundary-layer, 1 = epstein-plesset)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="1" start="0"/>
+    <ScalarVariable name="porosity.flux" valueReference="1080" description="Radial hydrogen gradient at the pore (2.9) (0 = boundary-layer, 1 = epstein-plesset, 2 = similarity)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
     <!-- 82 -->
     <ScalarVariable name="porosity.gas_pressure" valueReference="1081" description="Gas pressure of the pore volume rate (2.7) (0 = sievert, 1 = mechanical)" causality="parameter" variability="fixed" initial="exact">
