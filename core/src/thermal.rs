@@ -85,6 +85,15 @@ pub const MAX_SUBSTEPS_PER_ADVANCE: u64 = 10_000_000;
 
 /// Halvings of a sub-step after a Newton failure before giving up (Δt / 1024).
 const MAX_HALVINGS: u32 = 10;
+/// Accepted sub-steps at a halved size after which `step_to` doubles it again (up
+/// to the nominal size): one hard sub-step does not set the size for the rest of
+/// the interval.
+const REGROW_AFTER: usize = 2;
+/// Sub-step attempts (accepted + failed) of one `step_to` interval. With regrowth
+/// the count is bounded by ≈ 1.5 × 2^MAX_HALVINGS (each accepted piece is at least
+/// Δt/1024 of a gap of at most Δt, and at most MAX_HALVINGS failures more than
+/// regrowths); the cap only guards against a bug turning into a hang.
+const MAX_ATTEMPTS: usize = 4 << MAX_HALVINGS;
 /// Backtracking steps of the line search.
 const LINE_SEARCH_STEPS: usize = 6;
 /// Smallest cooling rate used in the Niyama criterion (K/s), avoids 1/0.
@@ -116,15 +125,43 @@ pub enum StepError {
         /// Time of the simulation (s).
         reached: f64,
     },
-    /// Newton did not converge even with the smallest sub-step.
+    /// A sub-step failed (energy Newton or the energy–solute–flow coupling, see
+    /// `reason`) even halved 10 times.
     #[error(
-        "Newton did not converge at t = {reached} s with a sub-step of {substep:e} s: {reason}"
+        "no convergence at t = {reached} s even with the sub-step halved to {substep:e} s: {reason}"
     )]
     NotConverged {
         /// Time reached (s).
         reached: f64,
         /// Smallest sub-step tried (s).
         substep: f64,
+        /// Last failure.
+        reason: String,
+    },
+    /// One interval of Δt took more sub-step attempts than the cap: sub-steps kept
+    /// failing at every size (no single one failed at the smallest).
+    #[error(
+        "sub-step cap reached at t = {reached} s, short of {target} s: {accepted} sub-steps \
+         accepted and {failed} failed within one time step of {nominal} s (the cap is {cap} \
+         attempts; smallest sub-step {smallest:e} s); last failure: {reason}. Sub-steps keep \
+         failing at every size: raise solver.coupling_iterations or solver.max_iterations, \
+         loosen solver.coupling_tolerance, or use a smaller time.dt"
+    )]
+    SubstepCap {
+        /// Time reached (s).
+        reached: f64,
+        /// End of the interval (s).
+        target: f64,
+        /// Nominal sub-step Δt of the interval (s).
+        nominal: f64,
+        /// Sub-steps accepted in the interval.
+        accepted: usize,
+        /// Sub-steps that failed and were halved.
+        failed: usize,
+        /// The attempt cap.
+        cap: usize,
+        /// Smallest sub-step tried (s).
+        smallest: f64,
         /// Last failure.
         reason: String,
     },
@@ -136,7 +173,8 @@ impl StepError {
         match self {
             StepError::InvalidStep { reached, .. }
             | StepError::TooManySubsteps { reached, .. }
-            | StepError::NotConverged { reached, .. } => *reached,
+            | StepError::NotConverged { reached, .. }
+            | StepError::SubstepCap { reached, .. } => *reached,
         }
     }
 
@@ -1026,9 +1064,10 @@ impl CastingSimulation {
 
     /// Advances by `h` seconds in `n = ceil(h/Δt)` equal sub-steps (the same
     /// arithmetic for every caller, so FMU and native runs on the same
-    /// communication grid are bit-identical). A sub-step whose Newton iteration
-    /// fails is halved, down to 1/1024 of its size; if that fails too, the error
-    /// carries the time reached, where the state is consistent.
+    /// communication grid are bit-identical). A sub-step that fails is halved,
+    /// down to 1/1024 of its size, and grows back after accepted sub-steps
+    /// (`step_to`); if the smallest fails too, the error carries the time reached,
+    /// where the state is consistent.
     pub fn advance(&mut self, h: f64) -> Result<StepReport, StepError> {
         let mut report = StepReport {
             time: self.time,
@@ -1070,42 +1109,64 @@ impl CastingSimulation {
         Ok(report)
     }
 
-    /// Reaches `target` with sub-steps of `sub` or, after failures, halves of it.
+    /// Reaches `target` with sub-steps of `sub`: a failed sub-step is halved (down
+    /// to `sub`/1024, below which the step fails with the time reached), and after
+    /// [`REGROW_AFTER`] accepted sub-steps a halved size doubles again.
     fn step_to(&mut self, target: f64, sub: f64, report: &mut StepReport) -> Result<(), StepError> {
         let mut size = sub;
-        let mut halvings = 0;
-        // Each accepted piece is ≥ sub/1024 and the gap ≤ ~sub, so ≤ 1025 pieces.
-        for _ in 0..=(1usize << MAX_HALVINGS) + 1 {
+        // Halvings not yet undone by regrowth.
+        let mut depth = 0u32;
+        let mut streak = 0;
+        let (mut accepted, mut failed) = (0, 0);
+        let mut smallest = sub;
+        let mut last_failure = String::new();
+        while accepted + failed < MAX_ATTEMPTS {
             let remaining = target - self.time;
             if remaining <= 0.0 {
                 return Ok(());
             }
             let last = size >= remaining * (1.0 - 1e-12);
             let d = if last { remaining } else { size };
+            smallest = smallest.min(d);
             match self.substep(d) {
                 Ok(iterations) => {
+                    accepted += 1;
                     report.substeps += 1;
                     report.newton_iterations += iterations;
                     self.time = if last { target } else { self.time + d };
+                    streak += 1;
+                    if depth > 0 && streak >= REGROW_AFTER {
+                        depth -= 1;
+                        size = (2.0 * size).min(sub);
+                        streak = 0;
+                    }
                 }
                 Err(reason) => {
+                    failed += 1;
                     report.halvings += 1;
-                    halvings += 1;
-                    size = d * 0.5;
-                    if halvings > MAX_HALVINGS {
+                    depth += 1;
+                    streak = 0;
+                    if depth > MAX_HALVINGS {
                         return Err(StepError::NotConverged {
                             reached: self.time,
                             substep: d,
                             reason,
                         });
                     }
+                    size = d * 0.5;
+                    last_failure = reason;
                 }
             }
         }
-        Err(StepError::NotConverged {
+        Err(StepError::SubstepCap {
             reached: self.time,
-            substep: size,
-            reason: "sub-step cap reached".into(),
+            target,
+            nominal: sub,
+            accepted,
+            failed,
+            cap: MAX_ATTEMPTS,
+            smallest,
+            reason: last_failure,
         })
     }
 

@@ -1,7 +1,7 @@
 //! The coupled casting model (issue 4): energy (2.3), solutes (2.4) and the
 //! mushy-zone flow (2.1)–(2.2) together in `CastingSimulation`.
 use castfmu_core::verification::plate_config;
-use castfmu_core::{CastingConfig, CastingSimulation, Preset, WallKind};
+use castfmu_core::{CastingConfig, CastingSimulation, Preset, StepError, WallKind};
 
 /// The A356 plate at the fast preset (5 × 60) with flow and all three solutes.
 fn plate_with_melt_physics() -> CastingConfig {
@@ -248,4 +248,36 @@ fn arm_spacing_follows_the_local_cooling_rate_when_asked() {
         .fold((f64::INFINITY, 0.0f64), |(a, b), &v| (a.min(v), b.max(v)));
     // Cooling rates of ~0.1–10 K/s give λ2 of ~14–65 µm in the mush.
     assert!(lo < 30e-6 && hi > 30e-6, "lambda2 range [{lo:e}, {hi:e}]");
+}
+
+/// A coupling that cannot converge (one iteration, a tolerance no iterate of a
+/// solidifying casting meets) stops the step with the time reached and says that
+/// the coupling failed even with the sub-step halved, not that Newton did; the
+/// state is consistent at the time reached (energy balance to round-off, 1e-9 as
+/// in the other conservation checks).
+#[test]
+fn a_coupling_that_cannot_converge_is_named_in_the_error() {
+    let mut cfg = plate_with_melt_physics();
+    cfg.solver.coupling_iterations = 1;
+    cfg.solver.coupling_tolerance = 1e-14;
+    let mut sim = CastingSimulation::new(&cfg).expect("plate");
+    let mut failure = None;
+    for _ in 0..100 {
+        if let Err(e) = sim.advance(10.0) {
+            failure = Some(e);
+            break;
+        }
+    }
+    let e = failure.expect("the mushy zone forms within 1000 s");
+    assert!(matches!(e, StepError::NotConverged { .. }), "{e}");
+    let m = e.message();
+    assert!(
+        m.contains("even with the sub-step halved to")
+            && m.contains("coupling not converged in 1 iterations")
+            && !m.contains("Newton did not converge"),
+        "{m}"
+    );
+    assert_eq!(sim.time(), e.reached_time());
+    let t = sim.totals();
+    assert!(t.energy_balance_error.abs() < 1e-9, "{t:?}");
 }
