@@ -94,6 +94,9 @@ const REGROW_AFTER: usize = 2;
 /// Δt/1024 of a gap of at most Δt, and at most MAX_HALVINGS failures more than
 /// regrowths); the cap only guards against a bug turning into a hang.
 const MAX_ATTEMPTS: usize = 4 << MAX_HALVINGS;
+/// Fraction of the diagonal-dominance bound up to which a negative dT/dH enters
+/// the energy Jacobian (`solve_energy`).
+const NEGATIVE_SLOPE_MARGIN: f64 = 0.9;
 /// Backtracking steps of the line search.
 const LINE_SEARCH_STEPS: usize = 6;
 /// Smallest cooling rate used in the Niyama criterion (K/s), avoids 1/0.
@@ -1362,6 +1365,10 @@ impl CastingSimulation {
         let mut res = vec![0.0; n];
         let mut trial = vec![0.0; n];
         let mut delta = vec![0.0; n];
+        // The previous Newton iterate: secant slopes where T(H) decreases (below).
+        let transported = self.melt.as_deref().and_then(Melt::solutes).is_some();
+        let mut h_prev = vec![0.0; n];
+        let mut t_prev = vec![0.0; n];
         let (mut max_r, mut sq) =
             self.residual(&c, dt, &h, &mut t, &mut dtdh, &mut flow, &mut res)?;
         let mut iterations = 0;
@@ -1384,8 +1391,20 @@ impl CastingSimulation {
             for j in 0..ny {
                 for i in 0..nx {
                     let k = self.mesh.index(i, j);
-                    let d = dtdh[k];
                     let inflow = a_in.map_or(0.0, |a| a[k]);
+                    // A negative slope (below) only as far as column k stays
+                    // diagonally dominant, which the band LU needs: the diagonal
+                    // V/Δt − (sum + inflow)|d| must exceed the off-diagonal
+                    // (sum − G_b + Σ_f F_out,f)|d|; with margin,
+                    // |d| (2 sum + inflow + Σ_f F_out,f) ≤ NEGATIVE_SLOPE_MARGIN V/Δt.
+                    let d = if dtdh[k] < 0.0 {
+                        let out: f64 = (0..4).map(|dir| out_to(k, dir)).sum();
+                        let bound = NEGATIVE_SLOPE_MARGIN * self.mesh.volume(i, j)
+                            / (dt * (2.0 * c.sum[k] + inflow + out));
+                        dtdh[k].max(-bound)
+                    } else {
+                        dtdh[k]
+                    };
                     lu.set(k, k, self.mesh.volume(i, j) / dt + (c.sum[k] + inflow) * d);
                     if i > 0 {
                         lu.set(
@@ -1413,6 +1432,8 @@ impl CastingSimulation {
             if delta.iter().any(|d| !d.is_finite()) {
                 return Err("non-finite Newton update".into());
             }
+            h_prev.copy_from_slice(&h);
+            t_prev.copy_from_slice(&t);
             // Backtracking line search on Σ r².
             let mut alpha = 1.0;
             let mut accepted = false;
@@ -1445,6 +1466,23 @@ impl CastingSimulation {
                 return Err("non-finite residual".into());
             }
             converged = max_r <= tol;
+            // The closure reports dT/dH clamped at 0 (an M-matrix Jacobian), but
+            // with transported solutes T(H) can decrease: a cell freezing the last
+            // of a hypereutectic liquid at fixed solute contents (the lumped
+            // eutectic-and-primary branch of crate::solute) dilutes its Mg as the
+            // denser solid forms, and its eutectic temperature rises. With the
+            // slope taken as 0 Newton contracts only linearly there (measured on
+            // the accurate plate: side-wall cells at g_l ≈ 0.01, factor 0.77 per
+            // iteration, 30 iterations leaving 2e-4 K of a 1e-5 K tolerance). Such
+            // cells use the secant slope of the last Newton step in the next
+            // Jacobian, limited for the band LU (above). Only the Jacobian
+            // changes: the converged solution is the same.
+            for k in 0..n {
+                let dh = h[k] - h_prev[k];
+                if transported && dtdh[k] == 0.0 && dh != 0.0 {
+                    dtdh[k] = ((t[k] - t_prev[k]) / dh).min(0.0);
+                }
+            }
         }
         // With transported solutes the closure's T(H) has kinks where a cell changes
         // branch (on/off the eutectic plateau), and Newton can stall just above the
