@@ -77,8 +77,20 @@ pub const BENCHMARKS: &[&str] = &[
     "porosity",
 ];
 
-/// Runs benchmark `name` at every preset.
+/// Options of `castfmu bench`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct BenchOptions {
+    /// plate-flow: add the (long) accurate preset as the reference row.
+    pub accurate: bool,
+}
+
+/// Runs benchmark `name` at every preset (default options).
 pub fn bench(name: &str) -> anyhow::Result<BenchTable> {
+    bench_with(name, BenchOptions::default())
+}
+
+/// Runs benchmark `name` at every preset.
+pub fn bench_with(name: &str, options: BenchOptions) -> anyhow::Result<BenchTable> {
     match name {
         "stefan" => stefan(),
         "plate" => plate(),
@@ -90,7 +102,7 @@ pub fn bench(name: &str) -> anyhow::Result<BenchTable> {
         "softdisk" => crate::bench_bifilm::softdisk(),
         "stability" => crate::bench_bifilm::stability(),
         "modes" => crate::bench_bifilm::modes(),
-        "plate-flow" => crate::bench_casting::plate_flow(),
+        "plate-flow" => crate::bench_casting::plate_flow(options.accurate),
         "porosity" => crate::bench_porosity::porosity(),
         _ => bail!(
             "unknown benchmark `{name}`; known: {}",

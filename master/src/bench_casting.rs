@@ -18,8 +18,22 @@ fn plate(preset: Preset, flow: bool, solutes: bool) -> anyhow::Result<CastingCon
     Ok(cfg)
 }
 
-/// Range of the Si macrosegregation C̄ − C0 (wt%) of a solidified plate.
-fn si_segregation(cfg: &CastingConfig) -> anyhow::Result<(f64, f64, PlateResult, (f64, f64))> {
+/// One plate run with flow and solutes: the Si macrosegregation range C̄ − C0
+/// (wt%), the run, the feeding, and what the sub-stepping did.
+struct MeltRun {
+    si_low: f64,
+    si_high: f64,
+    result: PlateResult,
+    fed: f64,
+    unfed: f64,
+    /// Sub-steps accepted at a relaxed criterion (coupling cycle or energy residual).
+    relaxed: u64,
+    /// Sub-step halvings.
+    halvings: usize,
+    substeps: usize,
+}
+
+fn melt_run(cfg: &CastingConfig) -> anyhow::Result<MeltRun> {
     let start = std::time::Instant::now();
     let mut sim = CastingSimulation::new(cfg)?;
     let report = sim.run_to_end(2.0, |_| {})?;
@@ -35,13 +49,25 @@ fn si_segregation(cfg: &CastingConfig) -> anyhow::Result<(f64, f64, PlateResult,
         newton_iterations: report.newton_iterations,
         cooling_rate_range: castfmu_core::verification::cooling_rate_range(&sim),
     };
-    Ok((100.0 * lo, 100.0 * hi, result, sim.feeding()))
+    let (fed, unfed) = sim.feeding();
+    Ok(MeltRun {
+        si_low: 100.0 * lo,
+        si_high: 100.0 * hi,
+        result,
+        fed,
+        unfed,
+        relaxed: sim.coupling_cycles(),
+        halvings: report.halvings,
+        substeps: report.substeps,
+    })
 }
 
 /// The table: conduction only (median of 3), flow only, flow with Si, Mg and H at
-/// the fast and balanced presets; notes with the cost ratio, the segregation range,
-/// the feeding balance and the cooling-rate range.
-pub fn plate_flow() -> anyhow::Result<BenchTable> {
+/// the fast and balanced presets (and with `accurate` the accurate preset, tens of
+/// minutes, as the reference of the other two); notes with the cost ratio, the
+/// segregation range, the feeding balance, the cooling-rate range and the
+/// sub-stepping.
+pub fn plate_flow(accurate: bool) -> anyhow::Result<BenchTable> {
     let mut rows = Vec::new();
     let mut notes = Vec::new();
     let thermal_cfg = plate(Preset::Balanced, false, false)?;
@@ -69,34 +95,67 @@ pub fn plate_flow() -> anyhow::Result<BenchTable> {
     };
     let volume = thermal_cfg.domain.width * thermal_cfg.domain.height;
     let mut balanced_wall = f64::NAN;
-    for preset in [Preset::Fast, Preset::Balanced] {
+    let presets: &[Preset] = if accurate {
+        &[Preset::Fast, Preset::Balanced, Preset::Accurate]
+    } else {
+        &[Preset::Fast, Preset::Balanced]
+    };
+    let mut runs = Vec::new();
+    for &preset in presets {
         let cfg = plate(preset, true, true)?;
         // A run that stops is a result of the benchmark, not a failure of it.
-        let (lo, hi, r, (fed, unfed)) = match si_segregation(&cfg) {
+        let run = match melt_run(&cfg) {
             Ok(v) => v,
             Err(e) => {
                 notes.push(format!("{:<9} flow+Si+Mg+H: {e}", preset.name()));
                 continue;
             }
         };
+        let r = &run.result;
         if preset == Preset::Balanced {
             balanced_wall = r.wall_time;
         }
-        rows.push(row(&format!("{}+sol", preset.name()), &r, r.wall_time));
+        rows.push(row(&format!("{}+sol", preset.name()), r, r.wall_time));
         let shrink = beta * volume * r.totals.solid_fraction;
         notes.push(format!(
-            "{:<9} flow+Si+Mg+H: solid at {:.1} s, Si segregation {lo:+.3} .. {hi:+.3} wt%, \
+            "{:<9} flow+Si+Mg+H: solid at {:.1} s, Si segregation {:+.3} .. {:+.3} wt%, \
              fed through the top {:.4} and cut off {:.4} of beta x V_s ((fed + cut off)/(beta V_s) - 1 = {:.1e}), \
-             energy balance {:.1e}, centre-line cooling rates {:.3}–{:.2} K/s",
+             energy balance {:.1e}, centre-line cooling rates {:.3}–{:.2} K/s, \
+             {} sub-steps ({} halvings, {} relaxed)",
             preset.name(),
             r.totals.solidification_end_time,
-            fed / shrink,
-            unfed / shrink,
-            (fed + unfed) / shrink - 1.0,
+            run.si_low,
+            run.si_high,
+            run.fed / shrink,
+            run.unfed / shrink,
+            (run.fed + run.unfed) / shrink - 1.0,
             r.totals.energy_balance_error,
             r.cooling_rate_range.0,
             r.cooling_rate_range.1,
+            run.substeps,
+            run.halvings,
+            run.relaxed,
         ));
+        runs.push((preset, run));
+    }
+    if let Some((_, reference)) = runs.iter().find(|(p, _)| *p == Preset::Accurate) {
+        let a = &reference.result;
+        for (preset, run) in runs.iter().filter(|(p, _)| *p != Preset::Accurate) {
+            let r = &run.result;
+            let end = r.totals.solidification_end_time;
+            let end_a = a.totals.solidification_end_time;
+            notes.push(format!(
+                "{:<9} against accurate: solid at {:+.1} s ({:+.2} %), centre-line cooling rates \
+                 {:+.1} % / {:+.1} % (slowest / fastest), Si segregation extremes {:+.3} / {:+.3} wt%",
+                preset.name(),
+                end - end_a,
+                100.0 * (end - end_a) / end_a,
+                100.0 * (r.cooling_rate_range.0 / a.cooling_rate_range.0 - 1.0),
+                100.0 * (r.cooling_rate_range.1 / a.cooling_rate_range.1 - 1.0),
+                run.si_low - reference.si_low,
+                run.si_high - reference.si_high,
+            ));
+        }
     }
     notes.push(format!(
         "cost of the melt physics at the balanced preset: flow only {:.1}× the conduction run, \

@@ -97,6 +97,10 @@ pub enum Command {
         /// Benchmark name, e.g. `stefan`.
         #[arg(value_name = "NAME")]
         name: String,
+        /// plate-flow: also run the accurate preset (26 × 300 cells, Δt 0.15 s; tens
+        /// of minutes) and compare the fast and balanced runs with it.
+        #[arg(long)]
+        accurate: bool,
     },
 }
 

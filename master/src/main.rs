@@ -100,8 +100,8 @@ fn execute(cli: Cli) -> anyhow::Result<()> {
                 }
             }
         }
-        Command::Bench { name } => {
-            let table = bench::bench(&name)?;
+        Command::Bench { name, accurate } => {
+            let table = bench::bench_with(&name, bench::BenchOptions { accurate })?;
             println!("{table}");
         }
     }
