@@ -202,9 +202,18 @@ const SERIES: [&str; 14] = [
     "casting.advected_heat_in",
 ];
 
-/// The pore columns, written when the scene has `physics.porosity`: the pore volume
-/// fraction (–) and mean pore diameter (m) at the probe, and the casting's f_P (2.11).
-const PORE_SERIES: [&str; 3] = ["probe.porosity", "probe.pore_diameter", "casting.porosity"];
+/// The pore columns, written when the scene has `physics.porosity`, named and
+/// computed as Casting.fmu's outputs: the pore volume fraction (–), mean pore
+/// diameter (m) and dissolved hydrogen (cc/100 g) at the probe; the casting's f_P
+/// (2.11), its largest cell porosity (–) and the hydrogen in the pores (kg/m).
+const PORE_SERIES: [&str; 6] = [
+    "probe.porosity",
+    "probe.pore_diameter",
+    "probe.hydrogen",
+    "casting.porosity",
+    "casting.max_porosity",
+    "casting.pore_hydrogen",
+];
 
 /// The columns of a run of `sim`.
 fn series_names(sim: &CastingSimulation) -> Vec<&'static str> {
@@ -237,10 +246,16 @@ fn series_values(sim: &CastingSimulation) -> Vec<f64> {
     ];
     if sim.has_porosity() {
         let probe = &sim.config().probe;
+        let max_porosity = sim
+            .porosity()
+            .map_or(0.0, |f| f.into_iter().fold(0.0, f64::max));
         row.extend([
             sim.porosity_at(probe.x, probe.y),
             sim.pore_diameter_at(probe.x, probe.y),
+            casting::outputs::probe_hydrogen(sim, probe.x, probe.y),
             sim.mean_porosity(),
+            max_porosity,
+            sim.pore_hydrogen_mass(),
         ]);
     }
     row
@@ -811,8 +826,12 @@ mod tests {
             .expect("casting.porosity column");
         // The last row is the summary's f_P (same function, same state).
         assert_eq!(*cast.last().unwrap(), f_p);
-        assert!(
-            csv.column("probe.porosity").is_some() && csv.column("probe.pore_diameter").is_some()
+        for name in PORE_SERIES {
+            assert!(csv.column(name).is_some(), "{name} column missing");
+        }
+        assert_eq!(
+            *csv.column("casting.max_porosity").unwrap().last().unwrap(),
+            metric("porosity_max")
         );
         let frames: Vec<_> = std::fs::read_dir(out.join("fields"))
             .unwrap()
