@@ -40,10 +40,11 @@ pub enum Command {
     /// and alpha and tabulate the pores.
     ///
     /// Runs the full-factorial grid of the lists (a list left out keeps the scene's
-    /// value), each to complete solidification, and prints a markdown table per run:
-    /// casting porosity f_P, max porosity, mean pore diameter, mean liquid fraction
-    /// at pore origin, the slopes of porosity and pore diameter against the local
-    /// cooling rate (log-log least squares), the hydrogen balance and the wall time.
+    /// value), each to complete solidification, and prints a markdown table with a
+    /// row per run: casting porosity f_P, max porosity, mean pore diameter, mean
+    /// liquid fraction at pore origin, the slopes of porosity and pore diameter
+    /// against the local cooling rate (log-log least squares), the hydrogen balance
+    /// and the wall time.
     /// Writes the same table at full precision to <out>/sweep.csv.
     Sweep {
         /// Porosity scene file (TOML with physics.porosity = true).
