@@ -7,7 +7,7 @@
 //! Enumerations (preset, microsegregation, wall kind) are integers with their
 //! meanings listed; optional numbers use 0 = "from preset".
 
-use crate::porosity::{GasPressure, PoreFlux};
+use crate::porosity::{GasPressure, PoreFlux, PorePressure};
 use crate::preset::Preset;
 use crate::scene::{CastingConfig, ConfigError, WallKind};
 use crate::solidification::Microsegregation;
@@ -366,6 +366,7 @@ const PORE_FLUX: &[(i32, &str)] = &[
     (2, "similarity"),
 ];
 const GAS_PRESSURE: &[(i32, &str)] = &[(0, "sievert"), (1, "mechanical")];
+const PORE_PRESSURE: &[(i32, &str)] = &[(0, "metallostatic"), (1, "flow")];
 const WALLS: &[(i32, &str)] = &[(0, "insulated"), (1, "fixed"), (2, "convective")];
 const MESH_COUNT: ParamKind = ParamKind::Integer {
     min: 0,
@@ -940,6 +941,27 @@ fn build_params() -> Vec<ParamSpec> {
             set: |c, v| match v.as_integer() {
                 Some(0) => c.porosity.gas_pressure = GasPressure::Sievert,
                 Some(1) => c.porosity.gas_pressure = GasPressure::Mechanical,
+                _ => {}
+            },
+        },
+        Spec {
+            key: "porosity.pressure",
+            unit: "",
+            description: "Liquid pressure seen by the pores",
+            kind: ParamKind::Integer {
+                min: 0,
+                max: 1,
+                meanings: PORE_PRESSURE,
+            },
+            get: |c| {
+                ParamValue::Integer(match c.porosity.pressure {
+                    PorePressure::Metallostatic => 0,
+                    PorePressure::Flow => 1,
+                })
+            },
+            set: |c, v| match v.as_integer() {
+                Some(0) => c.porosity.pressure = PorePressure::Metallostatic,
+                Some(1) => c.porosity.pressure = PorePressure::Flow,
                 _ => {}
             },
         },

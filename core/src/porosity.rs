@@ -42,15 +42,18 @@
 //! (`∫ dτ/√τ`), so a single pore in a fixed liquid follows the closure's ODE to
 //! O(piece²).
 //!
-//! # Pressure
-//! The pores see the cell's liquid pressure p (the flow's, including the Darcy
-//! feeding pressure; metallostatic without flow), floored at 0: a liquid under
-//! tension does not pull the gas below its Laplace pressure 2σ/r. In liquid pockets
-//! cut off from every feeding path the flow's pressure falls without bound
-//! (measured −2.7e10 Pa on the fast plate); pores there grow against 2σ/r alone,
-//! which is shrinkage porosity in all but name — outside this hydrogen model (its
-//! gas phase does not feed the shrinkage). [`PoreField::porosity`] reports what the
-//! model gives; the casting-wide figures stay below 1 % at the thesis's n0.
+//! # Pressure ([`PorePressure`])
+//! The pores see either the metallostatic pressure (ambient + ρl g depth) or the
+//! flow solution's pressure with the Darcy feeding drop of the mushy zone, floored
+//! at 0 (a liquid under tension does not pull the gas below its Laplace pressure
+//! 2σ/r). In liquid pockets cut off from every feeding path the flow's pressure
+//! falls without bound (measured −2.7e10 Pa on the fast plate): there the pores grow
+//! against 2σ/r alone, i.e. they take the place of the unfed shrinkage — which this
+//! hydrogen model does not couple back (its gas phase is neglected in (2.1)), so the
+//! casting then holds more gas than the 1-atm hydrogen bound of PHYSICS.md (fast
+//! plate, 0.25 cc/100 g: f_P 2.2 % with the flow's pressure, 0.89 % metallostatic).
+//! The scenes use the metallostatic pressure; the flow's is the option to study the
+//! feeding drop.
 //!
 //! # Results
 //! Porosity `f = N V_P` (pore volume fraction), mean pore diameter `2 r_P`, the
@@ -144,6 +147,20 @@ pub enum GasPressure {
     Sievert,
     /// Mechanical equilibrium of the pore: p_g = p + 2σ/r.
     Mechanical,
+}
+
+/// The liquid pressure the pores see, p in (2.5b), the solubility and the gas.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum PorePressure {
+    /// Ambient + metallostatic ρl g (y_top − y): the pressure of a fed casting
+    /// (the model's gas phase does not feed the shrinkage, so the pores do not
+    /// take the place of the unfed liquid).
+    Metallostatic,
+    /// The flow solution's pressure, with the Darcy feeding pressure drop of the
+    /// mushy zone (floored at 0; module doc "Pressure"). Without flow it is the
+    /// metallostatic pressure.
+    Flow,
 }
 
 /// Bad porosity input, naming the parameter and its allowed range.
@@ -559,6 +576,9 @@ pub struct CellConditions {
     pub capacity: f64,
     /// Free inclusions in the cell (1/m³).
     pub inclusions: f64,
+    /// Liquid fraction at the start of the step (–): a cell that finishes
+    /// solidifying within the step still had liquid during it.
+    pub liquid_fraction_start: f64,
 }
 
 /// What the pore update did to one cell.
@@ -654,12 +674,16 @@ impl PoreField {
         }
         out.clear();
         for (k, cc) in cells.iter().enumerate() {
-            let s = cc.surroundings;
+            let end = cc.surroundings;
             for (quantity, v) in [
-                ("temperature", s.temperature),
-                ("pressure", s.pressure),
-                ("liquid fraction", s.liquid_fraction),
-                ("liquid hydrogen", s.liquid_hydrogen),
+                (
+                    "liquid fraction at the step start",
+                    cc.liquid_fraction_start,
+                ),
+                ("temperature", end.temperature),
+                ("pressure", end.pressure),
+                ("liquid fraction", end.liquid_fraction),
+                ("liquid hydrogen", end.liquid_hydrogen),
                 ("hydrogen capacity", cc.capacity),
                 ("inclusions", cc.inclusions),
             ] {
@@ -676,12 +700,21 @@ impl PoreField {
                 out.push(exchange);
                 continue;
             }
-            if s.liquid_fraction <= 0.0 {
+            // The step's mean liquid fraction: a cell that finishes its eutectic
+            // within one step (g 0.4 → 0 on the plateau) had liquid during it, and
+            // its last liquid, the richest in hydrogen (C_l at g → 0 is the
+            // committed value), may still originate and grow pores.
+            let g_step = 0.5 * (cc.liquid_fraction_start.max(0.0) + end.liquid_fraction.max(0.0));
+            if g_step <= 0.0 {
                 // (2.6) only while liquid surrounds the pores: sizes lock.
                 self.locked[k] = self.count[k] > 0.0;
                 out.push(exchange);
                 continue;
             }
+            let s = Surroundings {
+                liquid_fraction: g_step,
+                ..end
+            };
             let mut c = s.liquid_hydrogen;
             // (2.5): free inclusions and externally added origins become pores.
             let candidates = cc.inclusions.max(0.0) + self.pending[k];
@@ -729,6 +762,9 @@ impl PoreField {
                     dt,
                 );
                 exchange.hydrogen += self.count[k] * dm;
+            }
+            if end.liquid_fraction <= 0.0 {
+                self.locked[k] = self.count[k] > 0.0;
             }
             out.push(exchange);
         }

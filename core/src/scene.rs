@@ -490,6 +490,9 @@ pub struct PorosityConfig {
     pub flux: crate::porosity::PoreFlux,
     /// Gas pressure of (2.7): the Sievert pressure (thesis) or p + 2σ/r.
     pub gas_pressure: crate::porosity::GasPressure,
+    /// The liquid pressure the pores see: metallostatic, or the flow's (with the
+    /// Darcy feeding drop).
+    pub pressure: crate::porosity::PorePressure,
     /// Partition coefficient of the inclusions between solid and liquid (–);
     /// 1 = engulfed by the solid as it forms (no segregation of inclusions).
     pub inclusion_partition: f64,
@@ -516,6 +519,7 @@ impl Default for PorosityConfig {
             solubility_factor: 1.0,
             flux: crate::porosity::PoreFlux::BoundaryLayer,
             gas_pressure: crate::porosity::GasPressure::Sievert,
+            pressure: crate::porosity::PorePressure::Metallostatic,
             inclusion_partition: 1.0,
             inclusion_x_min: 0.0,
             inclusion_x_max: 1e3,

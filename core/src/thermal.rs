@@ -440,7 +440,7 @@ fn cell_velocity(mesh: &Mesh, f: &FaceFluxes) -> Vec<[f64; 2]> {
 }
 
 /// Metallostatic pressure `p_top + ρl g (y_top − y)` at the cell centres (Pa).
-fn metallostatic_pressure(mesh: &Mesh, config: &CastingConfig) -> Vec<f64> {
+pub(crate) fn metallostatic_pressure(mesh: &Mesh, config: &CastingConfig) -> Vec<f64> {
     let (rho, g, p0) = (
         config.alloy.rho_l,
         config.flow.gravity,

@@ -71,6 +71,21 @@ fn hydrogen_in_liquid_solid_and_pores_is_conserved_and_porosity_follows_cooling_
 }
 
 #[test]
+fn the_flow_pressure_option_conserves_hydrogen_and_adds_the_feeding_drop() {
+    // porosity.pressure = "flow": the pores see the Darcy feeding drop (floored at 0);
+    // the sink stays exact, and lower pressure means more gas volume than with the
+    // metallostatic pressure of the scenes (porosity.rs, "Pressure").
+    let meta = run(&porous_plate(0.25));
+    let mut cfg = porous_plate(0.25);
+    cfg.porosity.pressure = castfmu_core::porosity::PorePressure::Flow;
+    let (sim, balance) = run(&cfg);
+    assert!(balance.abs() < 1e-8, "balance {balance:e}");
+    let (f_flow, f_meta) = (sim.mean_porosity(), meta.0.mean_porosity());
+    eprintln!("f_P flow pressure {f_flow:.3e}, metallostatic {f_meta:.3e}");
+    assert!(f_flow > f_meta, "{f_flow} vs {f_meta}");
+}
+
+#[test]
 fn no_pore_forms_where_there_are_no_inclusions() {
     // Flow off: the inclusions stay where they start, in the lower half only.
     let mut cfg = porous_plate(0.31);

@@ -40,7 +40,9 @@ use crate::mesh::{FaceFluxes, Mesh};
 use crate::mushy_flow::{
     FlowWall, FlowWalls, MushyFlow, MushyInputs, MushyNumerics, MushyProperties,
 };
-use crate::porosity::{CellConditions, CellExchange, PoreField, PoreParams, Surroundings};
+use crate::porosity::{
+    CellConditions, CellExchange, PoreField, PoreParams, PorePressure, Surroundings,
+};
 use crate::scene::{CastingConfig, ConfigError};
 use crate::solidification::EnthalpyTable;
 use crate::solute::{
@@ -103,6 +105,9 @@ pub(crate) struct Pores {
     inclusions: Option<usize>,
     /// Inclusions per m³ per kg/m³ of pseudo-content, n0/(ρl INCLUSION_NOMINAL).
     inclusion_scale: f64,
+    /// The metallostatic pressure per cell (Pa) when the pores see it; `None`: the
+    /// flow's pressure.
+    metallostatic: Option<Vec<f64>>,
     #[serde(skip)]
     conditions: Vec<CellConditions>,
     #[serde(skip)]
@@ -253,7 +258,10 @@ fn build_pores(
             }
         }
     }
+    let metallostatic = (config.porosity.pressure == PorePressure::Metallostatic)
+        .then(|| super::metallostatic_pressure(mesh, config));
     Ok(Pores {
+        metallostatic,
         inclusion_scale: config.porosity.n0 / (config.alloy.rho_l * INCLUSION_NOMINAL),
         params,
         field: PoreField::new(mesh.len()),
@@ -603,7 +611,7 @@ impl CastingSimulation {
         for (k, r) in melt.liquid_rate.iter_mut().enumerate() {
             *r = (self.liquid_fraction[k] - g_old[k]) / dt;
         }
-        self.grow_pores(dt)
+        self.grow_pores(dt, g_old)
     }
 
     /// The pores over the accepted sub-step (2.5)–(2.10), at its end state (T, g_l,
@@ -611,7 +619,7 @@ impl CastingSimulation {
     /// leaves the cells' dissolved hydrogen, the inclusions of new pores leave the
     /// pseudo-solute (operator split after the coupled step; the pore growth is
     /// implicit in C_l, [`crate::porosity`]).
-    fn grow_pores(&mut self, dt: f64) -> Result<(), String> {
+    fn grow_pores(&mut self, dt: f64, g_old: &[f64]) -> Result<(), String> {
         let Some(melt) = self.melt.as_deref_mut() else {
             return Ok(());
         };
@@ -629,12 +637,16 @@ impl CastingSimulation {
             conditions.push(CellConditions {
                 surroundings: Surroundings {
                     temperature: self.temperature[k],
-                    pressure: self.pressure[k],
+                    pressure: pores
+                        .metallostatic
+                        .as_ref()
+                        .map_or(self.pressure[k], |p| p[k]),
                     liquid_fraction: g,
                     liquid_hydrogen: sol.field.liquid_concentration(h)[k],
                 },
                 capacity: rl * g + rs * k_h * (1.0 - g),
                 inclusions: pores.inclusions_in(sol, k),
+                liquid_fraction_start: g_old[k],
             });
         }
         let mut exchange = std::mem::take(&mut pores.exchange);
