@@ -693,13 +693,24 @@ fn log_points(x: &[f64], y: &[f64]) -> Vec<(f64, f64)> {
 }
 
 /// A log-axis range around positive `(lo, hi)`: 10 % of a decade either side, a
-/// decade around a single value.
+/// decade around a single value; a range holding fewer than two powers of ten is
+/// widened to the enclosing decades (plotters puts key points only at powers of
+/// ten on such a narrow log range: the axis would show one label or none).
 fn log_widen((lo, hi): (f64, f64)) -> (f64, f64) {
-    if hi > lo {
+    let (lo, hi) = if hi > lo {
         let pad = (hi / lo).powf(0.05).max(1.05);
         (lo / pad, hi * pad)
     } else {
         (lo / 10f64.sqrt(), hi * 10f64.sqrt())
+    };
+    let (d0, d1) = (lo.log10().ceil(), hi.log10().floor());
+    if d1 - d0 < 1.0 {
+        (
+            10f64.powf(lo.log10().floor()),
+            10f64.powf(hi.log10().ceil()),
+        )
+    } else {
+        (lo, hi)
     }
 }
 
