@@ -26,7 +26,7 @@ fn run(cfg: &CastingConfig) -> (CastingSimulation, f64) {
 }
 
 #[test]
-fn hydrogen_in_liquid_solid_and_pores_is_conserved_and_porosity_follows_cooling_and_hydrogen() {
+fn hydrogen_is_conserved_and_the_porosity_is_hydrogen_limited_rising_with_hydrogen() {
     let mut mean = Vec::new();
     for h0 in [0.11, 0.25, 0.31] {
         let cfg = porous_plate(h0);
@@ -41,14 +41,21 @@ fn hydrogen_in_liquid_solid_and_pores_is_conserved_and_porosity_follows_cooling_
             pore_h > 1e-3 * dissolved,
             "H0 {h0}: pores hold too little to test"
         );
-        // Porosity and pore diameter fall as the cooling rate rises (fig. 2.1 of
-        // the thesis): negative least-squares slopes in log–log.
+        // The cooling-rate trend (fig. 2.1 of the thesis). With the scenes' verified
+        // gradient (similarity, within 0.13 % of the independent bubble solution)
+        // the pores drain their cell in ~1/(4π N r D) ≈ 0.3 s, far inside every
+        // local solidification time (8–800 s): the porosity is hydrogen-limited and
+        // nearly independent of the cooling rate — measured log–log slopes within
+        // ±0.02 here (fast) and at the balanced preset. Asserted: |slope| < 0.05.
         let rate = mushy_cooling_rate(&sim);
         let f = sim.porosity().expect("porosity");
         let d = sim.pore_diameter().expect("diameter");
         let slope = |y: &[f64]| power_fit(&rate, y).expect("pores at many rates").slope;
         let (sf, sd) = (slope(&f), slope(&d));
-        assert!(sf < 0.0 && sd < 0.0, "H0 {h0}: slopes {sf}, {sd}");
+        assert!(
+            sf.abs() < 0.05 && sd.abs() < 0.05,
+            "H0 {h0}: slopes {sf}, {sd}"
+        );
         // The hydrogen mass-balance bound (PHYSICS.md): pores cannot hold more gas
         // than the casting's hydrogen at the lowest gas pressure (ambient) and the
         // highest temperature (the liquidus): f_P ≤ m_H R_H T_liq / (p V).
@@ -68,6 +75,32 @@ fn hydrogen_in_liquid_solid_and_pores_is_conserved_and_porosity_follows_cooling_
     }
     // Porosity grows with the initial hydrogen.
     assert!(mean[0] < mean[1] && mean[1] < mean[2], "{mean:?}");
+}
+
+#[test]
+fn the_thesis_closures_give_the_falling_trend_with_micrometre_pores() {
+    // The thesis's own forms, boundary layer δ = √(4 D t) and p_g = p_S: growth is
+    // kinetically limited (the flux to a micrometre pore is r/δ ~ 1e-2 of the
+    // diffusive one), so less time to grow — a higher cooling rate — means smaller
+    // pores: negative slopes for every casting (measured −0.035 / −0.076 / −0.090
+    // for porosity, fast preset), as the thesis reports. But the pores stay at
+    // 4–7 µm and f_P ~ 1e-5, far below the measured porosity the thesis compares
+    // with (its fig. 2.1 lies at 0.1–1 %): documented in the closing note.
+    for h0 in [0.11, 0.25, 0.31] {
+        let mut cfg = porous_plate(h0);
+        cfg.porosity.flux = PoreFlux::BoundaryLayer;
+        cfg.porosity.gas_pressure = castfmu_core::porosity::GasPressure::Sievert;
+        let (sim, balance) = run(&cfg);
+        assert!(balance.abs() < 1e-8, "H0 {h0}: balance {balance:e}");
+        let rate = mushy_cooling_rate(&sim);
+        let slope = |y: &[f64]| power_fit(&rate, y).expect("pores").slope;
+        let sf = slope(&sim.porosity().expect("porosity"));
+        let sd = slope(&sim.pore_diameter().expect("diameter"));
+        let f_p = sim.mean_porosity();
+        eprintln!("thesis closures, H0 {h0}: f_P {f_p:.3e}, slopes {sf:.3} / {sd:.3}");
+        assert!(sf < 0.0 && sd < 0.0, "H0 {h0}: slopes {sf}, {sd}");
+        assert!(f_p > 0.0 && f_p < 1e-4, "H0 {h0}: f_P {f_p:e}");
+    }
 }
 
 #[test]
