@@ -1,8 +1,8 @@
 //! `castfmu bench porosity`: what the pores cost and what they come to (issue 5).
 //!
 //! (a) The balanced plate of scenes/a356-plate.toml (flow, Si, Mg, H) with porosity
-//!     off and on (0.25 cc/100 g, the thesis's d0 3 µm, n0 2e11 m⁻³, α 1, the
-//!     Epstein–Plesset gradient), alternated, the median wall time of
+//!     off and on (scenes/a356-porosity-025.toml: the same plate with the pores at
+//!     0.25 cc/100 g, d0 3 µm, n0 2e11 m⁻³, α 1), alternated, the median wall time of
 //!     [`COST_REPEATS`] runs each, and their ratio (goal: ≤ 1.30, "porosity on adds
 //!     at most 30 % to the plate's run time").
 //! (b) The three castings of the thesis (0.11, 0.25, 0.31 cc/100 g; α 4, 1, 1) at the
@@ -13,7 +13,6 @@
 
 use std::path::Path;
 
-use castfmu_core::porosity::PoreFlux;
 use castfmu_core::verification::porosity_config;
 use castfmu_core::{CastingConfig, Preset};
 
@@ -36,18 +35,6 @@ pub const RATES: [f64; 3] = [0.1, 1.0, 10.0];
 pub fn plate() -> anyhow::Result<CastingConfig> {
     let mut cfg = CastingConfig::from_toml_str(include_str!("../../scenes/a356-plate.toml"))?;
     cfg.preset = Preset::Balanced;
-    Ok(cfg)
-}
-
-/// The plate with the thesis's pores at `h0` cc/100 g and shape factor `alpha`
-/// (Epstein–Plesset gradient, d0 and n0 the defaults: 3 µm, 2e11 m⁻³).
-pub fn porous_plate(h0: f64, alpha: f64) -> anyhow::Result<CastingConfig> {
-    let mut cfg = plate()?;
-    cfg.physics.porosity = true;
-    cfg.alloy.h.c0 = h0;
-    cfg.porosity.alpha = alpha;
-    cfg.porosity.flux = PoreFlux::EpsteinPlesset;
-    cfg.validate()?;
     Ok(cfg)
 }
 
@@ -110,7 +97,7 @@ pub fn castings_table(runs: &[(f64, f64, f64, &CastingRun)]) -> Table {
 /// The benchmark: the cost rows (porosity off, on), the castings table in the notes.
 pub fn porosity() -> anyhow::Result<BenchTable> {
     let off_cfg = plate()?;
-    let on_cfg = porous_plate(0.25, 1.0)?;
+    let on_cfg = casting(0.25)?;
     let (mut off_runs, mut on_runs) = (Vec::new(), Vec::new());
     // Alternate off and on so that a slow spell of the shared machine hits both.
     for _ in 0..COST_REPEATS {
@@ -152,9 +139,9 @@ pub fn porosity() -> anyhow::Result<BenchTable> {
     let mut notes = vec![
         format!(
             "balanced plate (scenes/a356-plate.toml: flow, Si, Mg, H) to complete \
-             solidification (off {:.0} s, on {:.0} s simulated); on: 0.25 cc/100g, d0 3 µm, \
-             n0 2e11 1/m³, alpha 1, Epstein-Plesset gradient; {COST_REPEATS} alternated runs \
-             each, medians",
+             solidification (off {:.0} s, on {:.0} s simulated); on: scenes/a356-porosity-025.toml \
+             (the same plate with pores: 0.25 cc/100g, d0 3 µm, n0 2e11 1/m³, alpha 1); \
+             {COST_REPEATS} alternated runs each, medians",
             off.end_time, on.end_time
         ),
         format!(
@@ -279,9 +266,14 @@ mod tests {
 
     #[test]
     fn the_castings_are_valid_porosity_scenes() {
-        let cfg = porous_plate(0.25, 1.0).unwrap();
-        assert!(cfg.physics.porosity && cfg.physics.flow && cfg.physics.solutes.h);
-        assert_eq!(cfg.porosity.flux, PoreFlux::EpsteinPlesset);
+        // The cost run's "on" is the 0.25 casting: the "off" plate plus the pores.
+        let (on, off) = (casting(0.25).unwrap(), plate().unwrap());
+        assert!(on.physics.porosity && on.physics.flow && on.physics.solutes.h);
+        let mut on_off = on.clone();
+        on_off.physics.porosity = false;
+        on_off.porosity = off.porosity.clone();
+        on_off.alloy.h = off.alloy.h.clone();
+        assert_eq!(on_off, off);
         for (h0, _) in CASTINGS {
             let cfg = casting(h0).unwrap();
             assert!(cfg.physics.porosity && cfg.preset == Preset::Balanced);
