@@ -103,14 +103,14 @@ pub enum PoreFlux {
 /// The factor χ(ε) of [`PoreFlux::Similarity`]: with the Epstein–Plesset gradient
 /// times χ, growth from R → 0 gives `R = 2β√(Dt)` with `β² − χε β/√π − χε/2 = 0`;
 /// χ makes that β Scriven's exact β_S(ε) (liquid displaced by the growth, κ = 1):
-/// `χ = β_S² / ((β_S/√π + 1/2) ε)`. Tabulated once over ε ∈ [1e-8, 10] (20 points
-/// per decade, linear in log ε: interpolation error in β < 1e-4, tested) from
+/// `χ = β_S² / ((β_S/√π + 1/2) ε)`. Tabulated once over ε ∈ [1e-8, 10] (10 points
+/// per decade, quadratic in log ε: interpolation error in β < 1e-4, tested) from
 /// [`crate::verification::bubble::scriven_beta`]; 1 below, the last value above.
 pub fn similarity_factor(eps: f64) -> f64 {
     use std::sync::OnceLock;
     const LO: f64 = -8.0;
     const HI: f64 = 1.0;
-    const PER_DECADE: f64 = 20.0;
+    const PER_DECADE: f64 = 10.0;
     static TABLE: OnceLock<Vec<f64>> = OnceLock::new();
     let table = TABLE.get_or_init(|| {
         let n = ((HI - LO) * PER_DECADE) as usize + 1;
@@ -131,12 +131,15 @@ pub fn similarity_factor(eps: f64) -> f64 {
     if x <= 0.0 {
         return table[0];
     }
-    let i = x.floor() as usize;
-    if i + 1 >= table.len() {
-        return table[table.len() - 1];
+    let last = table.len() - 1;
+    if x >= last as f64 {
+        return table[last];
     }
-    let w = x - i as f64;
-    table[i] * (1.0 - w) + table[i + 1] * w
+    // Quadratic (three-point Lagrange) interpolation in log ε: O(h³).
+    let i = (x.round() as usize).clamp(1, last - 1);
+    let t = x - i as f64;
+    let (a, b, c) = (table[i - 1], table[i], table[i + 1]);
+    b + 0.5 * t * (c - a) + 0.5 * t * t * (c - 2.0 * b + a)
 }
 
 /// Gas pressure of the ideal-gas volume rate (2.7).
@@ -880,7 +883,7 @@ mod tests {
     fn the_similarity_factor_reproduces_scriven_growth() {
         // χ(ε) turns the Epstein–Plesset root β_EP(χ ε) into Scriven's β_S(ε):
         // checked at table nodes and between them (interpolation < 1e-4).
-        for eps in [1e-6, 1e-3, 0.0123, 0.1, 1.0, 7.0] {
+        for eps in [1e-6, 3.3e-5, 1e-3, 0.0123, 0.047, 0.1, 0.53, 1.0, 3.1, 7.0] {
             let chi = similarity_factor(eps);
             let e = chi * eps;
             let beta_ep = 0.5 * (e / PI.sqrt() + (e * e / PI + 2.0 * e).sqrt());
