@@ -294,6 +294,20 @@ fn the_melt_physics_switched_on_by_parameters_steps_like_the_native_model() {
     assert!(model.get_real(vr_of("probe.pressure")).unwrap() > 0.99 * head);
 }
 
+/// fmi2SerializeFMUstate then fmi2DeSerializeFMUstate into a fresh model: the
+/// restored model, checked to re-serialize to the very same bytes (the round trip is
+/// exact).
+fn round_trip(m: &CastingModel, id: Identity<'_>) -> CastingModel {
+    let snapshot = |m: &CastingModel| Snapshot {
+        layer: LayerState::instantiated(),
+        model: m.clone(),
+    };
+    let blob = fmu_state::serialize(&snapshot(m), id).unwrap();
+    let restored: Snapshot<CastingModel> = fmu_state::deserialize(&blob, id).unwrap();
+    assert!(fmu_state::serialize(&snapshot(&restored.model), id).unwrap() == blob);
+    restored.model
+}
+
 /// Every output of the model as bits (Booleans as 0/1).
 fn all_output_bits(m: &CastingModel) -> Vec<u64> {
     Output::all()
@@ -359,17 +373,10 @@ fn a_serialized_state_with_the_melt_physics_continues_bit_for_bit() {
         "solid fraction {solid} at the split"
     );
     assert!(serialized.get_real(vr_of("casting.max_speed")).unwrap() > 0.0);
-    let snapshot = |m: &CastingModel| Snapshot {
-        layer: LayerState::instantiated(),
-        model: m.clone(),
-    };
-    let blob = fmu_state::serialize(&snapshot(&serialized), id).unwrap();
-    let restored: Snapshot<CastingModel> = fmu_state::deserialize(&blob, id).unwrap();
-    let mut restored = restored.model;
-    // The round trip is exact: the restored instance serializes to the same bytes.
-    // (After continuing, the states differ only in the flow's solver-rebuild
-    // counter, which counts "since construction or restore" by design.)
-    assert!(fmu_state::serialize(&snapshot(&restored), id).unwrap() == blob);
+    // The round trip is exact (round_trip checks the bytes). After continuing, the
+    // states differ only in the flow's solver-rebuild counter, which counts "since
+    // construction or restore" by design.
+    let mut restored = round_trip(&serialized, id);
     assert_eq!(all_output_bits(&restored), all_output_bits(&uninterrupted));
     for k in split..end {
         let t = k as f64 * h;
@@ -673,14 +680,7 @@ fn a_serialized_state_with_pores_continues_bit_for_bit() {
     }
     // Pores exist at the split (so their state is in the blob).
     assert!(serialized.get_real(vr_of("casting.porosity")).unwrap() > 0.0);
-    let snapshot = |m: &CastingModel| Snapshot {
-        layer: LayerState::instantiated(),
-        model: m.clone(),
-    };
-    let blob = fmu_state::serialize(&snapshot(&serialized), id).unwrap();
-    let restored: Snapshot<CastingModel> = fmu_state::deserialize(&blob, id).unwrap();
-    let mut restored = restored.model;
-    assert!(fmu_state::serialize(&snapshot(&restored), id).unwrap() == blob);
+    let mut restored = round_trip(&serialized, id);
     assert_eq!(all_output_bits(&restored), all_output_bits(&uninterrupted));
     assert!(restored
         .set_real(vr_of("origin.density"), 1e10, SetPhase::StepMode)
