@@ -7,8 +7,11 @@ use castfmu_tests::ensure_fmu;
 use casting::start_config;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, Instance};
-use fmi::traits::{FmiImport, FmiStatus};
+use fmi::traits::FmiStatus;
 use fmi::CS;
+
+mod common;
+use common::vr;
 
 /// The coarse plate every test runs: 6 × 40 cells, the defaults otherwise.
 const NX: i32 = 6;
@@ -18,17 +21,6 @@ const STEPS: usize = 6;
 
 fn import() -> Fmi2Import {
     fmi::import::from_path(ensure_fmu("Casting")).expect("Casting.fmu imports")
-}
-
-fn vr(import: &Fmi2Import, name: &str) -> u32 {
-    import
-        .model_description()
-        .model_variables
-        .variables
-        .iter()
-        .find(|v| v.name == name)
-        .unwrap_or_else(|| panic!("Casting.fmu declares no variable {name}"))
-        .value_reference
 }
 
 /// Instantiates, sets the coarse mesh and initialises at t = 0.

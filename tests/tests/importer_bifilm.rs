@@ -8,24 +8,16 @@ use castfmu_core::Preset;
 use castfmu_tests::ensure_fmu;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, Instance};
-use fmi::traits::{FmiImport, FmiStatus};
+use fmi::traits::FmiStatus;
 use fmi::CS;
+
+mod common;
+use common::vr;
 
 const STEP: f64 = 2e-3;
 
 fn import() -> Fmi2Import {
     fmi::import::from_path(ensure_fmu("Bifilm")).expect("Bifilm.fmu imports")
-}
-
-fn vr(import: &Fmi2Import, name: &str) -> u32 {
-    import
-        .model_description()
-        .model_variables
-        .variables
-        .iter()
-        .find(|v| v.name == name)
-        .unwrap_or_else(|| panic!("Bifilm.fmu declares no variable {name}"))
-        .value_reference
 }
 
 /// The quick case: fast preset, 11 × 21 elements, a 37-particle disk.

@@ -9,23 +9,15 @@ use castfmu_tests::ensure_fmu;
 use casting::start_config;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, Instance};
-use fmi::traits::{FmiImport, FmiStatus};
+use fmi::traits::FmiStatus;
 use fmi::CS;
+
+mod common;
+use common::vr;
 
 const STEP: f64 = 4.0;
 /// A cell of the coarse plate where pores originate (fmus/casting/tests/model.rs).
 const POINT: (f64, f64) = (0.011, 0.056);
-
-fn vr(import: &Fmi2Import, name: &str) -> u32 {
-    import
-        .model_description()
-        .model_variables
-        .variables
-        .iter()
-        .find(|v| v.name == name)
-        .unwrap_or_else(|| panic!("Casting.fmu declares no variable {name}"))
-        .value_reference
-}
 
 /// The coarse porous plate without inclusions (n0 = 0), initialised at t = 0.
 fn porous(import: &Fmi2Import) -> Instance<CS> {
