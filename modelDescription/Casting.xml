@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Casting"
-  guid="{eff0c2e8-2398-5ca4-b1cd-76a3f4e9510a}"
+  guid="{2a32878c-efcf-5cfd-a64f-0af12c8e0c6f}"
   description="Casting-scale solidification of an A356 plate: energy with latent heat, multicomponent mushy zone (lever rule or Scheil), eutectic plateau; cooling rate, thermal gradient, solidification time, Niyama criterion, optional mushy-zone flow, macrosegregation and hydrogen microporosity (physics.porosity: pore volume fraction and diameter at the probe, the casting porosity f_P), and a sampling window of the temperature and velocity fields (PHYSICS.md part A). Inputs origin.x, origin.y, origin.density: the bifilm feedback, pore origins an external model adds in the window; origin.density is cumulative (1/m3 requested so far), each fmi2DoStep adds its increase since the previous step at (origin.x, origin.y) before advancing; a decrease, a non-finite value, an increase with physics.porosity off or with the point outside the window is an fmi2Error that leaves the state untouched"
   version="0.1.0"
   generationTool="castfmu-fmi2 0.1.0"
@@ -594,7 +594,7 @@
       <Real unit="1"/>
     </ScalarVariable>
     <!-- 120 -->
-    <ScalarVariable name="probe.pore_diameter" valueReference="13" description="Mean pore diameter at the probe, bilinear among cell centres, so below d0 next to a cell without pores (zero when physics.porosity is off or before any pore originated)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="probe.pore_diameter" valueReference="13" description="Mean pore diameter in the cell containing the probe (zero when physics.porosity is off or before a pore originated there)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 121 -->

@@ -958,10 +958,13 @@ impl CastingSimulation {
         self.interpolate(self.porosity().as_deref(), x, y)
     }
 
-    /// Mean pore diameter at a point (m; the value of the nearest cell centre with
-    /// weight, bilinear); 0 without porosity.
+    /// Mean pore diameter at a point (m): that of the cell containing it — a mean
+    /// size does not interpolate between a cell with pores and one without (the
+    /// bilinear value would read below d0); 0 where no pore originated or without
+    /// porosity.
     pub fn pore_diameter_at(&self, x: f64, y: f64) -> f64 {
-        self.interpolate(self.pore_diameter().as_deref(), x, y)
+        self.pore_diameter()
+            .map_or(0.0, |d| d[self.mesh.cell_at(x, y)])
     }
 
     fn interpolate(&self, field: Option<&[f64]>, x: f64, y: f64) -> f64 {

@@ -133,7 +133,7 @@ const SCALARS: [(Output, ValueReference, &str, &str, &str); 30] = [
     (Output::FedVolume, 31, "casting.fed_volume", "m2", "Melt volume fed through open walls since the start, per metre of depth"),
     (Output::UnfedVolume, 32, "casting.unfed_shrinkage", "m2", "Shrinkage of liquid pockets cut off from every opening since the start, per metre of depth (where shrinkage porosity forms)"),
     (Output::ProbePorosity, 12, "probe.porosity", "1", "Hydrogen pore volume fraction N V_P at the probe (PHYSICS.md (2.11) integrand; zero when physics.porosity is off)"),
-    (Output::ProbePoreDiameter, 13, "probe.pore_diameter", "m", "Mean pore diameter at the probe, bilinear among cell centres, so below d0 next to a cell without pores (zero when physics.porosity is off or before any pore originated)"),
+    (Output::ProbePoreDiameter, 13, "probe.pore_diameter", "m", "Mean pore diameter in the cell containing the probe (zero when physics.porosity is off or before a pore originated there)"),
     (Output::ProbeHydrogen, 14, "probe.hydrogen", "cc/100g", "Hydrogen dissolved in the liquid at the probe, C_l,H, cc(STP) per 100 g (zero unless physics.solutes.h)"),
     (Output::MeanPorosity, 33, "casting.porosity", "1", "Porosity of the whole casting f_P = (1/V) integral of N V_P (PHYSICS.md (2.11); zero when physics.porosity is off)"),
     (Output::MaxPorosity, 34, "casting.max_porosity", "1", "Largest pore volume fraction of any cell (zero when physics.porosity is off)"),
