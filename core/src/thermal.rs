@@ -891,13 +891,7 @@ impl CastingSimulation {
     /// Segregation of solute `name` at a point (mass fraction; bilinear among cell
     /// centres), 0 when the solute is not transported (no macrosegregation).
     pub fn segregation_at(&self, name: &str, x: f64, y: f64) -> f64 {
-        self.segregation(name).map_or(0.0, |f| {
-            self.mesh
-                .bilinear(x, y)
-                .iter()
-                .map(|&(c, a)| a * f[c])
-                .sum()
-        })
+        self.interpolate(self.segregation(name).as_deref(), x, y)
     }
 
     /// True when the scene models the hydrogen pores (`physics.porosity`).
@@ -940,7 +934,7 @@ impl CastingSimulation {
     /// The casting's porosity (2.11), f_P = (1/V) ∫ N V_P dx (–); 0 without porosity.
     pub fn mean_porosity(&self) -> f64 {
         self.porosity().map_or(0.0, |f| {
-            self.mesh.integrate(&f) / self.mesh.integrate(&vec![1.0; self.mesh.len()])
+            self.mesh.integrate(&f) / (self.mesh.width() * self.mesh.height())
         })
     }
 
@@ -967,6 +961,7 @@ impl CastingSimulation {
             .map_or(0.0, |d| d[self.mesh.cell_at(x, y)])
     }
 
+    /// A cell field at a point, bilinear among cell centres; 0 for `None`.
     fn interpolate(&self, field: Option<&[f64]>, x: f64, y: f64) -> f64 {
         field.map_or(0.0, |f| {
             self.mesh

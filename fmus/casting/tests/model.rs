@@ -245,8 +245,8 @@ fn a_step_that_cannot_converge_is_discarded_with_the_time_reached() {
     }
 }
 
-#[test]
-fn the_melt_physics_switched_on_by_parameters_steps_like_the_native_model() {
+/// The coarse plate with flow and Si, Mg, H switched on by parameters.
+fn melt_model() -> CastingModel {
     let mut model = CastingModel::instantiate();
     coarse(&mut model);
     for name in [
@@ -259,6 +259,12 @@ fn the_melt_physics_switched_on_by_parameters_steps_like_the_native_model() {
             .set_boolean(vr_of(name), true, SetPhase::Instantiated)
             .unwrap();
     }
+    model
+}
+
+#[test]
+fn the_melt_physics_switched_on_by_parameters_steps_like_the_native_model() {
+    let mut model = melt_model();
     let mut log = Collect::default();
     model.exit_initialization(0.0, &mut log).unwrap();
     let mut config = start_config();
@@ -331,21 +337,6 @@ fn all_output_bits(m: &CastingModel) -> Vec<u64> {
 /// (a skipped field that matters) shows as a difference.
 #[test]
 fn a_serialized_state_with_the_melt_physics_continues_bit_for_bit() {
-    let melt_model = || {
-        let mut model = CastingModel::instantiate();
-        coarse(&mut model);
-        for name in [
-            "physics.flow",
-            "physics.solutes.si",
-            "physics.solutes.mg",
-            "physics.solutes.h",
-        ] {
-            model
-                .set_boolean(vr_of(name), true, SetPhase::Instantiated)
-                .unwrap();
-        }
-        model
-    };
     let id = Identity {
         model_identifier: "Casting",
         guid: "test",
