@@ -1,7 +1,7 @@
 //! Developer check: Stefan at the presets and the plate at a preset.
 //! `cargo run --release -p castfmu-core --example quick -- [stefan|plate] [preset]`
+use castfmu_core::config::Preset;
 use castfmu_core::verification::*;
-use castfmu_core::Preset;
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
@@ -61,7 +61,7 @@ fn main() {
         "column" => {
             let mut cfg = plate_config().expect("cfg");
             cfg.preset = preset;
-            let mut sim = castfmu_core::CastingSimulation::new(&cfg).expect("sim");
+            let mut sim = castfmu_core::casting::CastingSimulation::new(&cfg).expect("sim");
             sim.run_to_end(2.0, |_| {}).expect("run");
             let m = sim.mesh();
             let f = sim.fields();
@@ -93,7 +93,7 @@ fn main() {
             cfg.mesh.ny = Some(args[3].parse().expect("ny"));
             cfg.time.dt = Some(args[4].parse().expect("dt"));
             let t = std::time::Instant::now();
-            let mut sim = castfmu_core::CastingSimulation::new(&cfg).expect("new");
+            let mut sim = castfmu_core::casting::CastingSimulation::new(&cfg).expect("new");
             println!("setup {:.2}s", t.elapsed().as_secs_f64());
             for _ in 0..3 {
                 let r = sim.advance(cfg.time.dt.unwrap_or(1.0));

@@ -2,11 +2,13 @@
 //! presets, scene routing and the far-field grid.
 
 use castfmu_core::bifilm::{
-    bifilm_params, find_bifilm_param, scene_model, BifilmConfig, FarField, ModeKind, SceneModel,
-    SchemeKind, FARFIELD_NX, FARFIELD_NY,
+    bifilm_params, find_bifilm_param, BifilmConfig, FarField, ModeKind, SchemeKind,
 };
-use castfmu_core::fluid::{Grading, NodeMesh, Wall, WallBc};
-use castfmu_core::{ConfigError, ParamKind, ParamValue, Preset};
+use castfmu_core::config::{scene_model, SceneModel};
+use castfmu_core::config::{ConfigError, ParamKind, ParamValue, Preset};
+use castfmu_core::exchange::{GRID_NX, GRID_NY};
+use castfmu_core::flow::{Wall, WallBc};
+use castfmu_core::numerics::node_mesh::{Grading, NodeMesh};
 
 fn scene(name: &str) -> String {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -309,8 +311,8 @@ fn farfield_walls_reproduce_a_linear_field_exactly() {
     let (w, h) = (0.010, 0.020);
     let f = |x: f64, y: f64| [0.3 + 20.0 * x - 7.0 * y, -0.1 + 5.0 * x + 11.0 * y];
     let grid = FarField::sampled(w, h, f);
-    assert_eq!(grid.u.len(), FARFIELD_NX * FARFIELD_NY);
-    assert_eq!(grid.point(FARFIELD_NX - 1, FARFIELD_NY - 1), [w, h]);
+    assert_eq!(grid.u.len(), GRID_NX * GRID_NY);
+    assert_eq!(grid.point(GRID_NX - 1, GRID_NY - 1), [w, h]);
     let mesh = NodeMesh::graded(
         w,
         h,

@@ -1,7 +1,8 @@
 //! The coupled casting model (issue 4): energy (2.3), solutes (2.4) and the
 //! mushy-zone flow (2.1)–(2.2) together in `CastingSimulation`.
+use castfmu_core::casting::{CastingConfig, CastingSimulation, StepError, WallKind};
+use castfmu_core::config::Preset;
 use castfmu_core::verification::plate_config;
-use castfmu_core::{CastingConfig, CastingSimulation, Preset, StepError, WallKind};
 
 /// The A356 plate at the fast preset (5 × 60) with flow and all three solutes.
 fn plate_with_melt_physics() -> CastingConfig {

@@ -1,6 +1,7 @@
 //! Configuration: TOML parsing, validation messages, parameter registry.
+use castfmu_core::casting::{casting_params, find_param, CastingConfig};
+use castfmu_core::config::{ConfigError, ParamKind, ParamValue};
 use castfmu_core::verification::{PLATE_SCENE, STEFAN_SCENE};
-use castfmu_core::{casting_params, find_param, CastingConfig, ConfigError, ParamKind, ParamValue};
 
 #[test]
 fn scenes_parse_and_validate() {

@@ -5,17 +5,16 @@
 //! profile with SUPG, the discrete energy balance of a transient step, the
 //! de Vahl Davis (1983) differentially heated cavity, and the typed errors.
 
-use castfmu_core::fluid::convection::cavity::{
-    build_cavity, measure, reference_for, solve_cavity, CavityResult, CavitySetup,
-};
-use castfmu_core::fluid::convection::{
+use castfmu_core::flow::convection::{
     Buoyancy, ConvectionError, CouplingNumerics, NaturalConvection,
 };
-use castfmu_core::fluid::heat::{
+use castfmu_core::flow::heat::{
     HeatError, HeatNumerics, HeatSolver, ThermalBc, ThermalProperties, ThermalWalls,
 };
-use castfmu_core::fluid::{
-    FluidNumerics, FluidProperties, FluidSolver, Grading, NodeMesh, Wall, WallConditions,
+use castfmu_core::flow::{FluidNumerics, FluidProperties, FluidSolver, Wall, WallConditions};
+use castfmu_core::numerics::node_mesh::{Grading, NodeMesh};
+use castfmu_core::verification::cavity::{
+    build_cavity, measure, reference_for, solve_cavity, CavityResult, CavitySetup,
 };
 
 /// Liquid-metal-like properties (PHYSICS.md part B thermal defaults, κ = 20

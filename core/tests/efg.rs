@@ -1,6 +1,6 @@
 //! EFG solid (efg.rs): patch test, rigid modes, mass. Numbers asserted with
 //! their tolerance's reason; run with --nocapture for the measured values.
-use castfmu_core::efg::{
+use castfmu_core::bifilm::efg::{
     BoundaryPoint, Disk, EfgOptions, EfgScratch, EfgSolid, Hooke, Integration, SolidShape, Square,
 };
 use nalgebra::DVector;

@@ -1,6 +1,7 @@
 //! Energy balance: enthalpy change = boundary heat flow over the plate run.
+use castfmu_core::casting::CastingSimulation;
+use castfmu_core::config::Preset;
 use castfmu_core::verification::plate_config;
-use castfmu_core::{CastingSimulation, Preset};
 
 #[test]
 fn plate_energy_balance_over_the_run() {

@@ -2,10 +2,11 @@
 //! Poiseuille flow, the Ghia, Ghia & Shin (1982) lid-driven cavity, the 1/λ
 //! scaling of the penalty divergence, and the typed errors.
 
-use castfmu_core::fluid::{
-    FluidError, FluidNumerics, FluidProperties, FluidSolver, Grading, NodeMesh, Nonlinear, Wall,
-    WallBc, WallConditions,
+use castfmu_core::flow::{
+    FluidError, FluidNumerics, FluidProperties, FluidSolver, Nonlinear, Wall, WallBc,
+    WallConditions,
 };
+use castfmu_core::numerics::node_mesh::{Grading, NodeMesh};
 use std::time::Instant;
 
 /// Pb–Sn-like liquid of PHYSICS.md part B.
@@ -376,7 +377,7 @@ fn errors_are_typed_and_located() {
     ));
     // Mesh lines not increasing.
     assert!(matches!(
-        NodeMesh::from_lines(vec![0.0, 1.0, 1.0], vec![0.0, 1.0]),
+        NodeMesh::from_lines(vec![0.0, 1.0, 1.0], vec![0.0, 1.0]).map_err(FluidError::from),
         Err(FluidError::Mesh(_))
     ));
     // Nodal wall data of the wrong length.

@@ -2,8 +2,8 @@
 //! face fluxes: the upwind term against the 1D steady advection–diffusion solution,
 //! its first-order convergence, the energy balance with advected heat, and the
 //! maximum principle in a closed rotating flow.
-use castfmu_core::mesh::{FaceFluxes, Mesh};
-use castfmu_core::{CastingConfig, CastingSimulation, WallKind};
+use castfmu_core::casting::{CastingConfig, CastingSimulation, WallKind};
+use castfmu_core::numerics::mesh::{FaceFluxes, Mesh};
 
 /// A pure-liquid channel (all temperatures above the A356 liquidus, 885 K) of
 /// `nx` cells, melt entering at the left wall at `t_in`, leaving at the right.

@@ -2,12 +2,13 @@
 //! and elastic free bodies in rigid flow, tracers in Poiseuille flow, implicit
 //! against explicit, divergence errors.
 
-use castfmu_core::efg::{Disk, EfgOptions};
-use castfmu_core::fluid::{
-    FluidNumerics, FluidProperties, NodeMesh, Nonlinear, Wall, WallBc, WallConditions,
+use castfmu_core::bifilm::efg::{Disk, EfgOptions};
+use castfmu_core::bifilm::iefgm::{
+    CouplingMode, CouplingScheme, IefgmError, IefgmSetup, IefgmSimulation,
 };
-use castfmu_core::iefgm::{CouplingMode, CouplingScheme, IefgmError, IefgmSetup, IefgmSimulation};
-use castfmu_core::solid::{ElasticSolid, Material, MaterialModel};
+use castfmu_core::bifilm::solid::{ElasticSolid, Material, MaterialModel};
+use castfmu_core::flow::{FluidNumerics, FluidProperties, Nonlinear, Wall, WallBc, WallConditions};
+use castfmu_core::numerics::node_mesh::NodeMesh;
 
 /// Pb–Sn-like liquid of Table 3.1.
 const LIQUID: FluidProperties = FluidProperties {
@@ -98,8 +99,8 @@ fn action_reaction_every_step_all_modes_and_schemes() {
 /// constant along the path, so |x − x_exact| ≤ t |c| max_path |m2| with
 /// m2 = Σ_k φ_k (y_k − y)² measured along the path. Returns the worst error / (u_max t).
 fn poiseuille_tracers(ny: usize) -> f64 {
-    use castfmu_core::efg::Square;
-    use castfmu_core::mls::{shape_functions, MlsScratch, MlsSupport};
+    use castfmu_core::bifilm::efg::Square;
+    use castfmu_core::numerics::mls::{shape_functions, MlsScratch, MlsSupport};
     let (l, h, u_max) = (4e-3, 1e-3, 0.01);
     let g = 8.0 * LIQUID.viscosity * u_max / (h * h);
     let c = -g / (2.0 * LIQUID.viscosity);
@@ -247,7 +248,7 @@ fn explicit_heavy_body_stops_with_energy_growth() {
 /// particle and the time; the state is the last one inside.
 #[test]
 fn particle_leaving_the_domain_is_reported() {
-    use castfmu_core::efg::Square;
+    use castfmu_core::bifilm::efg::Square;
     let solid = ElasticSolid::new(
         &Square {
             centre: [3.6e-3, 0.5e-3],
@@ -641,7 +642,7 @@ fn state_restore_and_clone_reproduce_the_run() {
         };
         let mut sim = IefgmSimulation::new(setup()).unwrap();
         sim.advance(3e-3).unwrap();
-        let state: castfmu_core::iefgm::IefgmState =
+        let state: castfmu_core::bifilm::iefgm::IefgmState =
             serde_json::from_str(&serde_json::to_string(&sim.state()).unwrap()).unwrap();
         let copy = sim.clone();
         sim.advance(3e-3).unwrap();

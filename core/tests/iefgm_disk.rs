@@ -1,7 +1,7 @@
 //! Rigid-disk references and the creeping-flow check (PHYSICS.md part B
 //! "Verification references"); the long studies are `castfmu bench disk`.
 
-use castfmu_core::iefgm::disk::{
+use castfmu_core::verification::disk::{
     drag_ode, faxen_settling_velocity, fit_tanh, run_disk, DiskCase, DragLaw, Settling,
 };
 

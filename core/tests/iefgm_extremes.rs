@@ -4,9 +4,9 @@
 //! never a NaN output; the full table with the largest stable steps is
 //! `castfmu bench stability`.
 
+use castfmu_core::bifilm::iefgm::{Diagnostics, IefgmError, IefgmSimulation};
 use castfmu_core::bifilm::{BifilmConfig, ModeKind, SchemeKind};
-use castfmu_core::iefgm::{Diagnostics, IefgmError, IefgmSimulation};
-use castfmu_core::Preset;
+use castfmu_core::config::Preset;
 
 const SOFT_DISK: &str = include_str!("../../scenes/bifilm-soft-disk.toml");
 

@@ -3,8 +3,8 @@
 //! both schemes, to t = 0.125 s, the width at 0.075 s beside the thesis's
 //! 4.46 mm, the soft square) is `castfmu bench softdisk`.
 
+use castfmu_core::bifilm::iefgm::IefgmSimulation;
 use castfmu_core::bifilm::{BifilmConfig, MaterialKind, SchemeKind};
-use castfmu_core::iefgm::IefgmSimulation;
 
 const SOFT_DISK: &str = include_str!("../../scenes/bifilm-soft-disk.toml");
 

@@ -1,7 +1,9 @@
 //! MLS shape functions (3.12)–(3.16): partition of unity and linear
 //! reproduction (the consistency that the EFG patch test rests on).
-use castfmu_core::mls::{cubic_spline, shape_functions, MlsError, MlsScratch, MlsSupport};
-use castfmu_core::neighbours::CellList;
+use castfmu_core::numerics::mls::{
+    cubic_spline, shape_functions, MlsError, MlsScratch, MlsSupport,
+};
+use castfmu_core::numerics::neighbours::CellList;
 
 /// Deterministic xorshift64* in [0, 1): no rand dependency.
 struct Rng(u64);

@@ -1,12 +1,12 @@
 //! Mushy-zone flow (PHYSICS.md (2.1)–(2.2)): Darcy's law, the Brinkman boundary layer,
 //! exact shrinkage feeding through an open top, the solid box and bad input.
 
-use castfmu_core::fluid::Grading;
-use castfmu_core::mesh::Mesh;
-use castfmu_core::mushy_flow::{
+use castfmu_core::casting::mushy_flow::{
     permeability, FlowWall, FlowWalls, MushyFlow, MushyFlowError, MushyInputs, MushyNumerics,
     MushyProperties,
 };
+use castfmu_core::numerics::mesh::Mesh;
+use castfmu_core::numerics::node_mesh::Grading;
 
 /// A casting mesh with the given face lines (m).
 fn mesh_from_faces(x_faces: Vec<f64>, y_faces: Vec<f64>) -> Mesh {

@@ -1,5 +1,5 @@
 //! Cell-list neighbour search against brute force.
-use castfmu_core::neighbours::{CellList, NeighbourError};
+use castfmu_core::numerics::neighbours::{CellList, NeighbourError};
 
 struct Rng(u64);
 impl Rng {

@@ -2,7 +2,9 @@
 //! against the independent moving-boundary bubble solution
 //! (castfmu_core::verification::bubble) at A356 conditions: the issue-5 line "the
 //! single-pore growth model against an independent solution … within 1 %".
-use castfmu_core::porosity::{self, GasPressure, Pore, PoreFlux, PoreParams, Surroundings};
+use castfmu_core::casting::porosity::{
+    self, GasPressure, Pore, PoreFlux, PoreParams, Surroundings,
+};
 use castfmu_core::verification::bubble::{grow_bubble, BubbleGrid, BubbleProblem};
 
 const T: f64 = 870.0;

@@ -181,13 +181,15 @@ fn epstein_plesset_with_finite_radius_and_surface_tension() {
     }
 }
 
-/// The lead's single-pore model (castfmu_core::porosity, PHYSICS.md (2.6)–(2.9)) against
+/// The lead's single-pore model (castfmu_core::casting::porosity, PHYSICS.md (2.6)–(2.9)) against
 /// the reference at A356 conditions: T = 870 K, p = 1 atm, g_l = 1, R₀ = d0/2 = 1.5 µm,
 /// C∞ = k S(870 K) (S = 0.414 cc/100 g), over 0.1–100 s. The reference takes the model's
 /// own solubility and diffusivity (same inputs; the physics is independent).
 mod pore_model {
     use super::*;
-    use castfmu_core::porosity::{self, GasPressure, Pore, PoreFlux, PoreParams, Surroundings};
+    use castfmu_core::casting::porosity::{
+        self, GasPressure, Pore, PoreFlux, PoreParams, Surroundings,
+    };
 
     const TIMES: [f64; 7] = [0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0];
 

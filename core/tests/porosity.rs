@@ -1,9 +1,10 @@
 //! Hydrogen microporosity in the casting (issue 5): pores originate on inclusions
 //! (2.5), grow by diffusion (2.6)–(2.10), and the sink (2.12) removes exactly what
 //! enters them — in `CastingSimulation` with the flow and the solutes.
-use castfmu_core::porosity::{PoreConfinement, PoreFlux, HYDROGEN_GAS_CONSTANT};
+use castfmu_core::casting::porosity::{PoreConfinement, PoreFlux, HYDROGEN_GAS_CONSTANT};
+use castfmu_core::casting::{CastingConfig, CastingSimulation};
+use castfmu_core::config::Preset;
 use castfmu_core::verification::{mushy_cooling_rate, plate_config, porosity_config, power_fit};
-use castfmu_core::{CastingConfig, CastingSimulation, Preset};
 
 /// The thesis's porous casting at `h0` cc/100 g (scenes/a356-porosity-*.toml: flow,
 /// Si, Mg, H, d0 3 µm, n0 2e11 m⁻³, α 4/1/1) at the fast preset (5 × 60).
@@ -132,7 +133,7 @@ fn the_thesis_closures_give_the_falling_trend_with_micrometre_pores() {
     for h0 in [0.11, 0.25, 0.31] {
         let mut cfg = porous_plate(h0);
         cfg.porosity.flux = PoreFlux::BoundaryLayer;
-        cfg.porosity.gas_pressure = castfmu_core::porosity::GasPressure::Sievert;
+        cfg.porosity.gas_pressure = castfmu_core::casting::porosity::GasPressure::Sievert;
         cfg.porosity.confinement = PoreConfinement::Free;
         let (sim, balance) = run(&cfg);
         assert!(balance.abs() < 1e-8, "H0 {h0}: balance {balance:e}");
@@ -151,7 +152,7 @@ fn the_flow_pressure_option_conserves_hydrogen_and_adds_the_feeding_drop() {
     // metallostatic pressure of the scenes (porosity.rs, "Pressure").
     let meta = run(&porous_plate(0.25));
     let mut cfg = porous_plate(0.25);
-    cfg.porosity.pressure = castfmu_core::porosity::PorePressure::Flow;
+    cfg.porosity.pressure = castfmu_core::casting::porosity::PorePressure::Flow;
     let (sim, balance) = run(&cfg);
     assert!(balance.abs() < 1e-8, "balance {balance:e}");
     let (f_flow, f_meta) = (sim.mean_porosity(), meta.0.mean_porosity());

@@ -1,7 +1,7 @@
 //! Microsegregation: Scheil and lever-rule eutectic fractions of Al–7Si.
-use castfmu_core::scene::WallKind;
-use castfmu_core::solidification::EnthalpyTable;
-use castfmu_core::{CastingConfig, CastingSimulation, Microsegregation};
+use castfmu_core::casting::config::WallKind;
+use castfmu_core::casting::solidification::EnthalpyTable;
+use castfmu_core::casting::{CastingConfig, CastingSimulation, Microsegregation};
 
 fn binary(model: Microsegregation) -> CastingConfig {
     let mut cfg = CastingConfig::default();

@@ -1,8 +1,8 @@
 //! Large-deformation EFG solid (solid.rs): consistent tangent, objectivity,
 //! finite-strain patch test, area. Numbers asserted with their tolerance's
 //! reason; run with --nocapture for the measured values.
-use castfmu_core::efg::{Disk, EfgOptions, SolidShape, Square};
-use castfmu_core::solid::{ElasticSolid, Material, MaterialModel, SolidError};
+use castfmu_core::bifilm::efg::{Disk, EfgOptions, SolidShape, Square};
+use castfmu_core::bifilm::solid::{ElasticSolid, Material, MaterialModel, SolidError};
 
 const E: f64 = 3000.0; // Pa, thesis soft solid (Table 3.1)
 const NU: f64 = 0.3;
@@ -396,7 +396,7 @@ fn max_abs_stress(solid: &ElasticSolid) -> f64 {
 #[test]
 fn updated_lagrangian_rigid_rotation_in_increments_is_stress_free() {
     for (name, shape) in shapes() {
-        for rebuild in [0.0, castfmu_core::solid::DEFAULT_REBUILD_STRAIN] {
+        for rebuild in [0.0, castfmu_core::bifilm::solid::DEFAULT_REBUILD_STRAIN] {
             let mut solid = ElasticSolid::new(
                 shape.as_ref(),
                 &EfgOptions::default(),
@@ -483,7 +483,7 @@ fn updated_lagrangian_stress_rotates_with_the_body() {
 /// nonlinearity is O(|∇u|) ≈ 1e-7 relative).
 #[test]
 fn small_strain_limit_is_linear_hooke() {
-    use castfmu_core::efg::{EfgSolid, Hooke};
+    use castfmu_core::bifilm::efg::{EfgSolid, Hooke};
     for (name, shape) in shapes() {
         for model in MODELS {
             let opts = EfgOptions::default();
@@ -660,7 +660,7 @@ fn updated_lagrangian_patch_test_on_the_current_configuration() {
 /// printed, not asserted.
 #[test]
 fn updated_lagrangian_tangent_and_energy_are_consistent_after_increments() {
-    use castfmu_core::efg::Integration;
+    use castfmu_core::bifilm::efg::Integration;
     for (name, shape) in shapes() {
         for (model, integration) in [
             (MaterialModel::NeoHooke, Integration::Gauss),
@@ -798,7 +798,7 @@ fn wave_speed() -> f64 {
 /// is checked in the energy test below.
 #[test]
 fn free_disk_fundamental_period_matches_the_eigenproblem() {
-    use castfmu_core::efg::{EfgSolid, Hooke, Integration};
+    use castfmu_core::bifilm::efg::{EfgSolid, Hooke, Integration};
     use nalgebra::{DMatrix, SymmetricEigen};
     let disk = Disk::thesis([5.0e-3, 15.0e-3]);
     let opts = EfgOptions {
@@ -995,7 +995,7 @@ fn free_disk_fundamental_period_matches_the_eigenproblem() {
 /// alone should be run with plain Gauss integration).
 #[test]
 fn free_disk_conserves_energy_with_verlet() {
-    use castfmu_core::efg::Integration;
+    use castfmu_core::bifilm::efg::Integration;
     let disk = Disk::thesis([5.0e-3, 15.0e-3]);
     let period = 0.0113; // s, ≈ the eigenperiod printed by the test above
     for integration in [Integration::Gauss, Integration::VariationallyConsistent] {
@@ -1132,7 +1132,7 @@ fn evaluations_are_deterministic_and_cost_is_reported() {
 /// solid unchanged.
 #[test]
 fn state_restore_is_bit_identical() {
-    use castfmu_core::solid::SolidState;
+    use castfmu_core::bifilm::solid::SolidState;
     let disk = Disk::thesis([5.0e-3, 15.0e-3]);
     let opts = EfgOptions::default();
     for model in MODELS {
@@ -1217,7 +1217,7 @@ fn state_restore_is_bit_identical() {
 /// d_max ≈ 2 or damp them.
 #[test]
 fn lumped_mass_spectrum_and_support_size() {
-    use castfmu_core::efg::{EfgSolid, Hooke, Integration};
+    use castfmu_core::bifilm::efg::{EfgSolid, Hooke, Integration};
     use nalgebra::{DMatrix, SymmetricEigen};
     let disk = Disk::thesis([5.0e-3, 15.0e-3]);
     let mut elliptic = Vec::new();

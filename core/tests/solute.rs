@@ -2,12 +2,12 @@
 //! the conservative upwind FV transport.
 // Per-solute index loops over parallel arrays read like the balances.
 #![allow(clippy::needless_range_loop)]
-use castfmu_core::mesh::{FaceFluxes, Mesh};
-use castfmu_core::solidification::{Alloy, EnthalpyTable, Microsegregation, Solute};
-use castfmu_core::solute::{
+use castfmu_core::casting::solidification::{Alloy, EnthalpyTable, Microsegregation, Solute};
+use castfmu_core::casting::solute::{
     CellState, Closure, Diffusivity, SoluteError, SoluteField, SoluteSpec, SoluteTransport,
     TransportStep,
 };
+use castfmu_core::numerics::mesh::{FaceFluxes, Mesh};
 
 fn alloy(model: Microsegregation, mg: f64, rho_s: f64) -> Alloy {
     Alloy {
@@ -727,10 +727,10 @@ fn untransported_solute_is_fed_locally_through_the_transport_call() {
 
 #[test]
 fn closure_from_the_scene_config() {
-    let mut cfg = castfmu_core::CastingConfig::default();
+    let mut cfg = castfmu_core::casting::CastingConfig::default();
     cfg.physics.solutes.si = true;
     cfg.physics.solutes.h = true;
-    let cl = Closure::from_config(&cfg).expect("closure");
+    let cl = cfg.solute_closure().expect("closure");
     let names: Vec<&str> = cl.solutes().iter().map(|s| s.name.as_str()).collect();
     assert_eq!(names, ["Si", "Mg", "H"]);
     let s = cl.solutes();

@@ -1,8 +1,8 @@
 //! Stability at the extremes: superheat 0 and 300 K, htc 1…1e5 W/(m²K), meshes
 //! 4×40…200×2000, Δt 1e-4…10 s. Each case either runs with energy conserved or
 //! stops with a clear error; never a NaN, never a hang (iteration caps).
+use castfmu_core::casting::{CastingConfig, CastingSimulation};
 use castfmu_core::verification::plate_config;
-use castfmu_core::{CastingConfig, CastingSimulation};
 
 /// Runs `steps` communication steps of `h`, checks finiteness and the balance.
 fn check(cfg: &CastingConfig, h: f64, steps: usize) {

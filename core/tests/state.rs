@@ -1,6 +1,7 @@
 //! Clone and serde: bit-identical continuation; sub-stepping arithmetic; errors.
+use castfmu_core::casting::{CastingConfig, CastingSimulation, StepError};
+use castfmu_core::config::Preset;
 use castfmu_core::verification::plate_config;
-use castfmu_core::{CastingConfig, CastingSimulation, Preset, StepError};
 
 fn coarse() -> CastingConfig {
     let mut cfg = plate_config().expect("scene");

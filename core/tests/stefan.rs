@@ -1,6 +1,6 @@
 //! Stefan/Neumann two-phase solidification with superheat (scenes/stefan.toml).
+use castfmu_core::config::Preset;
 use castfmu_core::verification::*;
-use castfmu_core::Preset;
 
 #[test]
 fn neumann_root_matches_the_one_phase_classic() {

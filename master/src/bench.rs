@@ -5,10 +5,10 @@
 use std::fmt;
 
 use anyhow::bail;
+use castfmu_core::config::Preset;
 use castfmu_core::verification::{
     observed_order, run_plate, run_stefan, run_stefan_preset, stefan_config, StefanResult,
 };
-use castfmu_core::Preset;
 
 /// One row of a benchmark table.
 #[derive(Debug, Clone, PartialEq)]
@@ -261,7 +261,8 @@ fn plate() -> anyhow::Result<BenchTable> {
 /// loop), the same parameters and the same 2 s communication grid, every Real output
 /// read after every step as a master recording all outputs would.
 fn fmu_overhead() -> anyhow::Result<BenchTable> {
-    use castfmu_core::{casting_params, ParamValue};
+    use castfmu_core::casting::casting_params;
+    use castfmu_core::config::ParamValue;
     use fmi::fmi2::instance::{CoSimulation, Common};
     use fmi::traits::FmiImport;
 

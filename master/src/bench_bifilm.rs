@@ -16,9 +16,9 @@
 use std::time::Instant;
 
 use anyhow::Context;
+use castfmu_core::bifilm::iefgm::{Diagnostics, IefgmSimulation};
 use castfmu_core::bifilm::{BifilmConfig, MaterialKind, ModeKind, SchemeKind};
-use castfmu_core::iefgm::{Diagnostics, IefgmSimulation};
-use castfmu_core::Preset;
+use castfmu_core::config::Preset;
 
 use crate::bench::{median_run, BenchRow, BenchTable};
 

@@ -2,8 +2,9 @@
 //! conduction-only plate — what modelling the melt costs (issue 4's "flow off at
 //! least 5× cheaper"), and what the presets give.
 
+use castfmu_core::casting::{CastingConfig, CastingSimulation};
+use castfmu_core::config::Preset;
 use castfmu_core::verification::{plate_config, run_plate_config, PlateResult};
-use castfmu_core::{CastingConfig, CastingSimulation, Preset};
 
 use crate::bench::{median_run, BenchRow, BenchTable};
 

@@ -3,8 +3,8 @@
 //! meshes per Rayleigh number, against the published benchmark values.
 
 use crate::bench::{median_run, BenchRow, BenchTable};
-use castfmu_core::fluid::convection::cavity::{reference_for, solve_cavity, CavitySetup};
-use castfmu_core::Preset;
+use castfmu_core::config::Preset;
+use castfmu_core::verification::cavity::{reference_for, solve_cavity, CavitySetup};
 
 /// Meshes of the cavity presets per Rayleigh number: (elements per side, tanh β).
 const CAVITY_PRESETS: [(f64, [(usize, f64); 3]); 4] = [

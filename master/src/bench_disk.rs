@@ -1,9 +1,9 @@
 //! `castfmu bench disk` and `castfmu bench creeping`: the rigid-disk IEFGM
 //! studies of issue 3 (PHYSICS.md part B "Verification references"), built on
-//! `castfmu_core::iefgm::disk` (the setup is built directly, not from a preset).
+//! `castfmu_core::verification::disk` (the setup is built directly, not from a preset).
 
 use crate::bench::{BenchRow, BenchTable};
-use castfmu_core::iefgm::disk::{
+use castfmu_core::verification::disk::{
     drag_ode, faxen_settling_velocity, fit_tanh, run_disk, DiskCase, DiskRun, DragLaw, Settling,
 };
 

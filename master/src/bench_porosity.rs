@@ -16,8 +16,9 @@
 
 use std::path::Path;
 
+use castfmu_core::casting::CastingConfig;
+use castfmu_core::config::Preset;
 use castfmu_core::verification::porosity_config;
-use castfmu_core::{CastingConfig, Preset};
 
 use crate::bench::{BenchRow, BenchTable};
 use crate::output::table::{sci, sig, Table};

@@ -9,8 +9,8 @@ use std::path::Path;
 use std::time::Instant;
 
 use anyhow::anyhow;
+use castfmu_core::casting::{CastingConfig, CastingSimulation};
 use castfmu_core::verification::{mushy_cooling_rate, power_fit, PowerFit};
-use castfmu_core::{CastingConfig, CastingSimulation};
 
 use crate::output::png::{write_log_scatter, PngError, PowerLaw, ScatterPanel};
 

@@ -16,8 +16,9 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use anyhow::{anyhow, bail, Context as _};
-use castfmu_core::bifilm::{scene_model, SceneModel};
-use castfmu_core::{CastingConfig, CastingSimulation, Preset};
+use castfmu_core::casting::{CastingConfig, CastingSimulation};
+use castfmu_core::config::Preset;
+use castfmu_core::config::{scene_model, SceneModel};
 
 use crate::output::csv::TimeSeriesWriter;
 use crate::output::field::StructuredField;

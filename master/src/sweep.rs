@@ -9,7 +9,7 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::{anyhow, bail, Context as _};
-use castfmu_core::CastingConfig;
+use castfmu_core::casting::CastingConfig;
 
 use crate::output::table::{sci, sig, Table};
 use crate::porosity::{run_casting, CastingRun};

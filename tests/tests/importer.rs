@@ -2,7 +2,7 @@
 //! FMI master written by someone else — and compared bit for bit with the native
 //! solver; FMU states through the C ABI; two instances on two threads.
 
-use castfmu_core::CastingSimulation;
+use castfmu_core::casting::CastingSimulation;
 use castfmu_tests::ensure_fmu;
 use casting::start_config;
 use fmi::fmi2::import::Fmi2Import;

@@ -3,8 +3,8 @@
 //! states through the C ABI.
 
 use bifilm::start_config;
-use castfmu_core::iefgm::IefgmSimulation;
-use castfmu_core::Preset;
+use castfmu_core::bifilm::iefgm::IefgmSimulation;
+use castfmu_core::config::Preset;
 use castfmu_tests::ensure_fmu;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, Instance};

@@ -4,7 +4,7 @@
 //! state that fmi2SetFMUstate brings back, after which the instance goes on as if
 //! nothing had been refused (fmus/casting/src/origins.rs documents the semantics).
 
-use castfmu_core::CastingSimulation;
+use castfmu_core::casting::CastingSimulation;
 use castfmu_tests::ensure_fmu;
 use casting::start_config;
 use fmi::fmi2::import::Fmi2Import;

@@ -10,15 +10,14 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::params::format_number;
-use crate::preset::Preset;
-use crate::scene::{key_at, line_column, ConfigError};
+use crate::config::error::{key_at, line_column};
+use crate::config::{format_number, ConfigError, Preset};
 
 use super::params::bifilm_params;
 use super::preset::rule;
 
 /// The `model` key a bifilm scene carries at its top level.
-pub const MODEL_NAME: &str = "bifilm";
+pub use crate::config::BIFILM_MODEL_NAME as MODEL_NAME;
 
 /// Fluid domain `[0, width] × [0, height]` (m); gravity usually along −y.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -668,46 +667,5 @@ impl BifilmConfig {
             .interval
             .unwrap_or(self.run.end / 50.0)
             .min(self.run.end)
-    }
-}
-
-/// Which model a scene file is for: the top-level `model` key (`"bifilm"`); a scene
-/// without one is a casting scene (the casting scenes predate the key).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum SceneModel {
-    /// [`crate::CastingConfig`] scene.
-    Casting,
-    /// [`BifilmConfig`] scene.
-    Bifilm,
-}
-
-/// Reads the top-level `model` key of a TOML scene. A text that does not parse is
-/// reported by the model's own parser (with line and key), so it counts as casting
-/// here unless it names a model.
-pub fn scene_model(text: &str) -> Result<SceneModel, ConfigError> {
-    let Ok(table) = text.parse::<toml::Table>() else {
-        // Best effort on a broken file: a `model = "bifilm"` line still routes it to
-        // the bifilm parser, which then names the error.
-        let bifilm = text.lines().any(|l| {
-            let l = l.trim();
-            l.starts_with("model") && l.contains(&format!("\"{MODEL_NAME}\""))
-        });
-        return Ok(if bifilm {
-            SceneModel::Bifilm
-        } else {
-            SceneModel::Casting
-        });
-    };
-    match table.get("model") {
-        None => Ok(SceneModel::Casting),
-        Some(toml::Value::String(s)) if s == MODEL_NAME => Ok(SceneModel::Bifilm),
-        Some(other) => Err(ConfigError::Inconsistent {
-            key: "model".into(),
-            value: other.to_string(),
-            reason: format!(
-                "the models are \"{MODEL_NAME}\" (model = \"{MODEL_NAME}\") and the casting \
-                 (no model key)"
-            ),
-        }),
     }
 }

@@ -1,18 +1,17 @@
 //! The parameter registry of the bifilm model: every scalar of [`BifilmConfig`] with
 //! its key (the TOML path and the Bifilm.fmu variable name), unit, meaning, range,
-//! getter and setter — like [`crate::params`] for the casting, with the same
+//! getter and setter — like [`crate::casting::params`] for the casting, with the same
 //! [`ParamKind`]/[`ParamValue`] and the same range check
-//! ([`crate::params::check_value`]).
+//! ([`crate::config::check_value`]).
 //!
 //! Enumerations are Integer codes with their meanings listed; optional numbers use
 //! 0 = "from preset".
 
-use crate::params::{
+use crate::config::registry::{
     integer, optional_real_param, positive, real, real_or_preset, real_param, ParamKind, ParamSpec,
     ParamValue, PRESETS,
 };
-use crate::preset::Preset;
-use crate::scene::ConfigError;
+use crate::config::{ConfigError, Preset};
 
 use super::config::{BifilmConfig, MaterialKind, ModeKind, NonlinearKind, SchemeKind, ShapeKind};
 

@@ -16,7 +16,7 @@
 //! safety 0.5, 4 × 4 Gauss points, d_max 2.5), which reaches t = 0.125 s within the
 //! 10 s wall of issue 3. Explicit keys always win.
 
-use crate::preset::Preset;
+use crate::config::Preset;
 
 use super::config::NonlinearKind;
 

@@ -2,14 +2,13 @@
 //! properties, numerics and walls, and the solid's particles at their initial
 //! positions; and the far-field grid applied to a running simulation.
 
-use crate::efg::{Disk, EfgOptions, Integration, SolidShape, Square};
-use crate::fluid::{
-    FluidError, FluidNumerics, FluidProperties, Grading, NodeMesh, Nonlinear, Wall, WallConditions,
-};
-use crate::iefgm::{CouplingMode, CouplingScheme, IefgmSetup, IefgmSimulation};
-use crate::params::format_number;
-use crate::scene::ConfigError;
-use crate::solid::{ElasticSolid, Material, MaterialModel};
+use crate::bifilm::efg::{Disk, EfgOptions, Integration, SolidShape, Square};
+use crate::bifilm::iefgm::{CouplingMode, CouplingScheme, IefgmSetup, IefgmSimulation};
+use crate::bifilm::solid::{ElasticSolid, Material, MaterialModel};
+use crate::config::format_number;
+use crate::config::ConfigError;
+use crate::flow::{FluidError, FluidNumerics, FluidProperties, Nonlinear, Wall, WallConditions};
+use crate::numerics::node_mesh::{Grading, NodeMesh};
 
 use super::config::{BifilmConfig, MaterialKind, ModeKind, NonlinearKind, SchemeKind, ShapeKind};
 use super::farfield::FarField;

@@ -27,9 +27,9 @@
 pub mod outputs;
 pub mod units;
 
+use castfmu_core::bifilm::iefgm::{IefgmSimulation, IefgmState};
 use castfmu_core::bifilm::{bifilm_params, BifilmConfig, BifilmParam, FarField};
-use castfmu_core::iefgm::{IefgmSimulation, IefgmState};
-use castfmu_core::ParamValue;
+use castfmu_core::config::ParamValue;
 use castfmu_fmi2::model::{
     Fmi2Model, Log, LogLevel, SetPhase, StepOutcome, ValueReference, VariableError,
 };

@@ -2,8 +2,9 @@
 //! its far-field inputs `farfield.u[i,j]`, `farfield.v[i,j]` (DESIGN.md "Exchanging
 //! fields").
 
-use castfmu_core::bifilm::{BifilmConfig, ShapeKind, FARFIELD_NX, FARFIELD_NY};
-use castfmu_core::iefgm::IefgmSimulation;
+use castfmu_core::bifilm::iefgm::IefgmSimulation;
+use castfmu_core::bifilm::{BifilmConfig, ShapeKind};
+use castfmu_core::exchange::{GRID_NX, GRID_NY};
 use castfmu_fmi2::model::ValueReference;
 use castfmu_fmi2::variables::{Causality, Initial, ScalarVariable, Variability, VariableKind};
 
@@ -146,7 +147,7 @@ pub const OUTPUTS: [(Output, ValueReference, &str, &str, &str); 16] = [
 ];
 
 /// Value reference of `farfield.u[1,1]`; `farfield.u[i,j]` is
-/// `FARFIELD_U_VR_BASE + (i-1) + (j-1)·FARFIELD_NX`.
+/// `FARFIELD_U_VR_BASE + (i-1) + (j-1)·GRID_NX`.
 pub const FARFIELD_U_VR_BASE: ValueReference = 20_000;
 /// Value reference of `farfield.v[1,1]`.
 pub const FARFIELD_V_VR_BASE: ValueReference = 30_000;
@@ -281,14 +282,14 @@ impl FarFieldInput {
     /// Every input, u then v, each in value-reference order.
     pub fn all() -> impl Iterator<Item = FarFieldInput> {
         (0..2).flat_map(|component| {
-            (0..FARFIELD_NY)
-                .flat_map(move |j| (0..FARFIELD_NX).map(move |i| FarFieldInput { component, i, j }))
+            (0..GRID_NY)
+                .flat_map(move |j| (0..GRID_NX).map(move |i| FarFieldInput { component, i, j }))
         })
     }
 
     /// Index `i + NX j` into the far field's arrays.
     pub fn index(self) -> usize {
-        self.i + FARFIELD_NX * self.j
+        self.i + GRID_NX * self.j
     }
 
     pub fn value_reference(self) -> ValueReference {
@@ -301,7 +302,7 @@ impl FarFieldInput {
     }
 
     pub fn from_vr(vr: ValueReference) -> Option<FarFieldInput> {
-        let n = (FARFIELD_NX * FARFIELD_NY) as ValueReference;
+        let n = (GRID_NX * GRID_NY) as ValueReference;
         let (component, k) = if (FARFIELD_U_VR_BASE..FARFIELD_U_VR_BASE + n).contains(&vr) {
             (0, vr - FARFIELD_U_VR_BASE)
         } else if (FARFIELD_V_VR_BASE..FARFIELD_V_VR_BASE + n).contains(&vr) {
@@ -312,8 +313,8 @@ impl FarFieldInput {
         let k = k as usize;
         Some(FarFieldInput {
             component,
-            i: k % FARFIELD_NX,
-            j: k / FARFIELD_NX,
+            i: k % GRID_NX,
+            j: k / GRID_NX,
         })
     }
 
@@ -330,7 +331,7 @@ impl FarFieldInput {
             value_reference: self.value_reference(),
             description: format!(
                 "Far-field fluid velocity, {c} component, at grid point ({}, {}) of \
-                 {FARFIELD_NX} × {FARFIELD_NY} spanning [0, domain.width] × [0, \
+                 {GRID_NX} × {GRID_NY} spanning [0, domain.width] × [0, \
                  domain.height]; the wall velocities when farfield.enabled",
                 self.i + 1,
                 self.j + 1
@@ -366,10 +367,10 @@ mod tests {
             assert!(seen.insert(vr), "{f:?} reuses vr {vr}");
             assert_eq!(FarFieldInput::from_vr(vr), Some(f));
         }
-        assert_eq!(seen.len(), OUTPUTS.len() + 2 * FARFIELD_NX * FARFIELD_NY);
+        assert_eq!(seen.len(), OUTPUTS.len() + 2 * GRID_NX * GRID_NY);
         assert_eq!(
             FarFieldInput::all().last().map(|f| f.name()),
-            Some(format!("farfield.v[{FARFIELD_NX},{FARFIELD_NY}]"))
+            Some(format!("farfield.v[{GRID_NX},{GRID_NY}]"))
         );
     }
 }

@@ -5,9 +5,10 @@
 
 use bifilm::outputs::{FarFieldInput, Output, OUTPUTS};
 use bifilm::{fmu_params, start_config, BifilmModel, PARAMETER_VR_BASE};
-use castfmu_core::bifilm::{BifilmConfig, FarField, FARFIELD_NX, FARFIELD_NY};
-use castfmu_core::iefgm::IefgmSimulation;
-use castfmu_core::Preset;
+use castfmu_core::bifilm::iefgm::IefgmSimulation;
+use castfmu_core::bifilm::{BifilmConfig, FarField};
+use castfmu_core::config::Preset;
+use castfmu_core::exchange::{GRID_NX, GRID_NY};
 use castfmu_fmi2::fmu_state::{self, Identity, LayerState, Snapshot};
 use castfmu_fmi2::model::{Fmi2Model, Log, LogLevel, SetPhase, StepOutcome, VariableError};
 use castfmu_fmi2::variables::{Causality, VariableKind};
@@ -83,7 +84,7 @@ fn the_variable_table_is_valid_fmi() {
         .expect("variable table breaks an FMI 2.0 rule");
     let count = |c: Causality| info.variables.iter().filter(|v| v.causality == c).count();
     assert_eq!(count(Causality::Output), OUTPUTS.len());
-    assert_eq!(count(Causality::Input), 2 * FARFIELD_NX * FARFIELD_NY);
+    assert_eq!(count(Causality::Input), 2 * GRID_NX * GRID_NY);
     assert_eq!(count(Causality::Parameter), fmu_params().len());
     assert_eq!(
         info.variables

@@ -2,7 +2,7 @@
 //! FMI 2.0 co-simulation layer.
 //!
 //! This crate is thin on purpose: the variable table is generated from the core's
-//! parameter registry ([`castfmu_core::casting_params`], variable name = scene key)
+//! parameter registry ([`castfmu_core::casting::casting_params`], variable name = scene key)
 //! plus the outputs declared in [`outputs`]; get/set map value references onto the
 //! one [`CastingConfig`] struct that scene files fill too, and `fmi2DoStep` calls
 //! [`CastingSimulation::advance`], the same function `castfmu run` calls, so that a
@@ -16,9 +16,8 @@ pub mod origins;
 pub mod outputs;
 pub mod units;
 
-use castfmu_core::{
-    casting_params, CastingConfig, CastingSimulation, ParamKind, ParamSpec, ParamValue,
-};
+use castfmu_core::casting::{casting_params, CastingConfig, CastingParam, CastingSimulation};
+use castfmu_core::config::{ParamKind, ParamValue};
 use castfmu_fmi2::model::{
     Fmi2Model, Log, LogLevel, SetPhase, StepOutcome, ValueReference, VariableError,
 };
@@ -39,8 +38,8 @@ pub const PARAMETER_VR_BASE: ValueReference = 1000;
 const STRUCTURAL_KEYS: [&str; 2] = ["window.nx", "window.ny"];
 
 /// The parameters the FMU exposes, in value-reference order.
-pub fn fmu_params() -> &'static [&'static ParamSpec] {
-    static PARAMS: std::sync::OnceLock<Vec<&'static ParamSpec>> = std::sync::OnceLock::new();
+pub fn fmu_params() -> &'static [&'static CastingParam] {
+    static PARAMS: std::sync::OnceLock<Vec<&'static CastingParam>> = std::sync::OnceLock::new();
     PARAMS.get_or_init(|| {
         casting_params()
             .iter()
@@ -75,7 +74,7 @@ pub struct CastingModel {
 }
 
 impl CastingModel {
-    fn param(vr: ValueReference) -> Option<&'static ParamSpec> {
+    fn param(vr: ValueReference) -> Option<&'static CastingParam> {
         let index = vr.checked_sub(PARAMETER_VR_BASE)? as usize;
         fmu_params().get(index).copied()
     }
@@ -107,7 +106,7 @@ impl CastingModel {
     }
 }
 
-fn param_variable(index: usize, spec: &ParamSpec) -> ScalarVariable {
+fn param_variable(index: usize, spec: &CastingParam) -> ScalarVariable {
     params::parameter_variable(
         spec,
         &start_config(),
@@ -117,7 +116,7 @@ fn param_variable(index: usize, spec: &ParamSpec) -> ScalarVariable {
 }
 
 /// The registry's description plus the meaning of enumeration codes.
-fn param_description(spec: &ParamSpec) -> String {
+fn param_description(spec: &CastingParam) -> String {
     if let Some(codes) = params::codes_text(spec) {
         return format!("{} ({codes})", spec.description);
     }

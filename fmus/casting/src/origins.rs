@@ -28,7 +28,7 @@
 //!   `physics.porosity` off or with the point outside the window, before anything
 //!   changes.
 
-use castfmu_core::CastingConfig;
+use castfmu_core::casting::CastingConfig;
 use castfmu_fmi2::model::{SetPhase, ValueReference};
 use castfmu_fmi2::variables::{Causality, ScalarVariable, Variability, VariableKind};
 use serde::{Deserialize, Serialize};

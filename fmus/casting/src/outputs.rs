@@ -2,9 +2,9 @@
 //! window `window.T[i,j]`, `window.u[i,j]`, `window.v[i,j]` (DESIGN.md "Exchanging
 //! fields": the temperature and superficial velocity the bifilm needs).
 
-use castfmu_core::porosity::MASS_FRACTION_PER_CC_100G;
-use castfmu_core::solidification::EnthalpyTable;
-use castfmu_core::{CastingConfig, CastingSimulation};
+use castfmu_core::casting::porosity::MASS_FRACTION_PER_CC_100G;
+use castfmu_core::casting::solidification::EnthalpyTable;
+use castfmu_core::casting::{CastingConfig, CastingSimulation};
 use castfmu_fmi2::model::ValueReference;
 use castfmu_fmi2::variables::{Causality, Initial, ScalarVariable, Variability, VariableKind};
 

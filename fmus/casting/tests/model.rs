@@ -1,8 +1,8 @@
 //! The Casting model through the `Fmi2Model` trait (the C ABI is tested on the packed
 //! FMU in the workspace's `tests/` crate).
 
-use castfmu_core::porosity::MASS_FRACTION_PER_CC_100G;
-use castfmu_core::{CastingConfig, CastingSimulation};
+use castfmu_core::casting::porosity::MASS_FRACTION_PER_CC_100G;
+use castfmu_core::casting::{CastingConfig, CastingSimulation};
 use castfmu_fmi2::fmu_state::{self, Identity, LayerState, Snapshot};
 use castfmu_fmi2::model::{Fmi2Model, Log, LogLevel, SetPhase, StepOutcome, VariableError};
 use castfmu_fmi2::variables::{Causality, VariableKind};

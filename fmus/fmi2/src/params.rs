@@ -2,7 +2,7 @@
 //! configuration `C` (feature `params`): the ScalarVariable of a parameter and a
 //! checked set by value reference, shared by Casting.fmu and Bifilm.fmu.
 
-use castfmu_core::{ParamKind, ParamSpec, ParamValue};
+use castfmu_core::config::{ParamKind, ParamSpec, ParamValue};
 
 use crate::model::{SetPhase, ValueReference, VariableError};
 use crate::units::fmi_unit;

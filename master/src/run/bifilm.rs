@@ -14,8 +14,8 @@ use std::time::Instant;
 
 use anyhow::{anyhow, bail, Context as _};
 use bifilm::outputs::{output_values, Output, OUTPUTS};
+use castfmu_core::bifilm::iefgm::IefgmSimulation;
 use castfmu_core::bifilm::{BifilmConfig, FarField};
-use castfmu_core::iefgm::IefgmSimulation;
 
 use super::{parse_preset, RunOptions};
 use crate::output::csv::TimeSeriesWriter;

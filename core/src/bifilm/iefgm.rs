@@ -1,0 +1,1244 @@
+//! Immersed Element-Free Galerkin (IEFGM) coupling, PHYSICS.md part B, thesis
+//! ch. III: a Lagrangian EFG solid ([`ElasticSolid`]) on top of the Eulerian
+//! Q4 fluid ([`FluidSolver`]) that fills the whole domain, coupled by MLS.
+//!
+//! # One step (thesis (b)–(f), each stage a function in [`coupling`])
+//! With Φ the MLS shape functions of the fluid nodes at the particles xⁿ:
+//! (b) [`coupling::interaction_force`] F_I = −m̃_I a_I − f_int,I(xⁿ) + m̃_I g,
+//!     m̃_I = (ρs − ρf) V_I (3.3)/(3.7);
+//! (c) [`coupling::distribute_force`] F_k = Σ_I Φ_k(x_I) F_I onto
+//!     [`FluidSolver::nodal_load`] (3.19)–(3.21);
+//! (f) the fluid solve (backward Euler) for v^{n+1};
+//! (d) [`coupling::interpolate_velocity`] v_I = Σ_k Φ_k(x_I) v_k^{n+1} (3.18);
+//! (e) [`coupling::move_particles`] x^{n+1} = xⁿ + Δt v_I (3.22).
+//! The thesis runs (d)–(e) before (f) with the velocity of the previous solve;
+//! that is the same sequence shifted by one step except that here the position
+//! update uses the new velocity (symplectic Euler), which is also what the
+//! implicit scheme needs (x^{n+1} = xⁿ + Δt Φ v^{n+1}). Φ is the same matrix in
+//! (c) and (d): the coupling is power-consistent and, by the partition of
+//! unity, Σ_k F_k = Σ_I F_I exactly (checked every step, [`StepReport`]).
+//!
+//! # Modes ([`CouplingMode`])
+//! * `Tracer`: particles advected by the fluid, no force on it; a fluid at
+//!   rest with no load and resting walls is not solved at all.
+//! * `Rigid`: the particle velocities are the mass-weighted least-squares rigid
+//!   motion (translation and rotation, [`coupling::RigidMotion`]) of the
+//!   interpolated ones; the thesis (3.24) keeps only the mean translation, which
+//!   leaves the fluid inside free to circulate (a heavy drop, not a cylinder).
+//!   Here a constraint force enforces rigidity of the fluid under the body: the
+//!   penalty (κ M_s/Δt)(I − P), P = R(RᵀMR)⁻¹RᵀM, pulled back to the fluid
+//!   nodes as Φᵀ(κ M_s/Δt)(I − P)Φ and treated implicitly in both schemes (it
+//!   is a constraint, not a physical stiffness: explicit it would limit Δt
+//!   like a stiff spring). κ = [`RIGID_PENALTY`]. The particles move by the
+//!   exact rigid motion (rotation by ωΔt), so a rigid body stays strain-free.
+//! * `Elastic`: f_int from [`ElasticSolid`] (Hooke updated Lagrangian or
+//!   neo-Hooke), particles move with the interpolated velocity and the solid
+//!   commits the new configuration every step.
+//!
+//! # Schemes ([`CouplingScheme`])
+//! * `Explicit` (the thesis): F from the state at tⁿ, the acceleration lagged,
+//!   aⁿ = (v_Iⁿ − v_I^{n−1})/Δt. Stable only while the lagged excess inertia
+//!   m̃ is smaller than the fluid mass it acts on (the fluid under the body
+//!   plus its added mass, ≈ 2ρf V for a cylinder, so ρs ≲ 3ρf; measured on
+//!   the Table 3.1 disk: stable at ρs/ρf = 4, unstable at 6) — a
+//!   density-ratio limit that no step size cures, caught as
+//!   [`IefgmError::EnergyGrowth`] — and for Δt below the elastic limit (see
+//!   [`IefgmSimulation::stable_step`]).
+//! * `Implicit`: with v_s = Φ v^{n+1} and x^{n+1} = xⁿ + Δt Φ v^{n+1},
+//!   f_int(x^{n+1}) ≈ f_int(xⁿ) + K_t Δt Φ v^{n+1}, so the fluid system becomes
+//!   [A_f + Φᵀ(M̃/Δt + Δt K_t)Φ] v^{n+1} = b_f + Φᵀ(M̃ v_sⁿ/Δt − f_int(xⁿ) + M̃ g):
+//!   inertia and stiffness pulled back to the fluid nodes (one Newton step of
+//!   the coupled backward-Euler problem per time step). The extra terms live
+//!   in a dense block over the footprint dofs ([`FluidSolver::set_augmentation`]).
+//!
+//! # Divergence detection ([`IefgmError`])
+//! Non-finite values (forces, velocities, positions), a particle leaving the
+//! domain, a singular MLS moment matrix, and energy growth: with E = fluid
+//! kinetic energy ½Σ ρf A_k |v_k|² + excess kinetic energy ½Σ m̃_I |v_I|² +
+//! strain energy, and W = Σ_n Δt Σ_I m̃_I g·v_I^{n+1} the work of the
+//! buoyancy-corrected weight (the only energy source of a closed box: the
+//! fluid dissipates, backward Euler and SUPG dissipate), the exact balance is
+//! E(t) = E(0) + W − D, D ≥ 0. A step is refused when
+//! E > [`ENERGY_MARGIN`]·(E(0) + max(W, 0)) + floor, with the floor
+//! 1e-10·(M_s|g|L + E(0)) (round-off of a body that should stay at rest). The margin covers the
+//! O(Δt) energy error of the lagged terms; an instability grows
+//! geometrically and crosses it within a few steps. The check is skipped
+//! once a wall has been driven (it supplies work the budget does not count;
+//! walls may change between steps, e.g. the far field of Bifilm.fmu).
+
+pub mod coupling;
+
+use crate::bifilm::solid::{ElasticSolid, SolidError, SolidState};
+use crate::flow::{
+    FluidError, FluidNumerics, FluidProperties, FluidSolver, SolveReport, WallBc, WallConditions,
+};
+use crate::numerics::mls::{MlsError, MlsScratch};
+use crate::numerics::neighbours::CellList;
+use crate::numerics::node_mesh::NodeMesh;
+use coupling::{CouplingMap, Footprint, RigidMotion};
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+/// Rigidity penalty factor κ of the rigid mode (dimensionless): the
+/// constraint force (κ M_s/Δt)(I − P)v removes the non-rigid part of the
+/// interpolated velocity to O(1/κ) each step (measured in tests/iefgm.rs).
+pub const RIGID_PENALTY: f64 = 1e3;
+
+/// Node rings added around the footprint of the augmentation block (the
+/// block's pattern then survives a displacement of about one fluid spacing).
+pub const FOOTPRINT_PAD: usize = 1;
+
+/// Factor on the energy budget before a step is refused as unstable.
+pub const ENERGY_MARGIN: f64 = 1.5;
+
+/// Version of the serialised [`IefgmState`].
+pub const IEFGM_STATE_VERSION: u32 = 2;
+
+/// How the solid acts on the fluid.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum CouplingMode {
+    /// Passive tracer particles, no feedback.
+    Tracer,
+    /// Rigid body: translation and rotation, rigidity constraint on the fluid.
+    Rigid,
+    /// Elastic body ([`ElasticSolid`]).
+    Elastic,
+}
+
+/// Time coupling of the interaction force.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum CouplingScheme {
+    /// Force from the state at tⁿ (thesis), stability-limited step.
+    Explicit,
+    /// Inertia and stiffness pulled back into the fluid system.
+    Implicit,
+}
+
+/// Everything needed to start a coupled simulation.
+#[derive(Debug, Clone)]
+pub struct IefgmSetup {
+    /// Fluid node mesh.
+    pub fluid_mesh: NodeMesh,
+    /// Fluid density and viscosity.
+    pub fluid: FluidProperties,
+    /// Fluid numerics (penalty, SUPG, nonlinear iteration).
+    pub fluid_numerics: FluidNumerics,
+    /// Wall conditions.
+    pub walls: WallConditions,
+    /// The solid, particles at their initial positions.
+    pub solid: ElasticSolid,
+    /// Solid density ρs (kg/m³).
+    pub solid_density: f64,
+    /// Coupling mode.
+    pub mode: CouplingMode,
+    /// Coupling scheme.
+    pub scheme: CouplingScheme,
+    /// Gravity (m/s²).
+    pub gravity: [f64; 2],
+    /// Upper bound on the internal step (s).
+    pub max_step: f64,
+    /// Fraction of the stability limits taken (0 < safety ≤ 1).
+    pub safety: f64,
+    /// MLS support size d_max over the fluid nodes (support d_max·h_f).
+    pub fluid_support: f64,
+}
+
+/// Why a coupled step failed.
+#[derive(Debug, Clone, Error, PartialEq)]
+pub enum IefgmError {
+    /// A NaN or infinity appeared.
+    #[error("non-finite {what} at {location}, t = {time} s")]
+    NonFinite {
+        /// Which quantity.
+        what: &'static str,
+        /// Where (particle index and position).
+        location: String,
+        /// Time at the end of the attempted step (s).
+        time: f64,
+    },
+    /// Energy grew beyond what gravity supplied (an unstable coupling).
+    #[error(
+        "energy growth at t = {time} s: E = {energy:.4e} J/m exceeds {margin} x (E0 + W_gravity) = \
+         {budget:.4e} J/m ({scheme:?} {mode:?} coupling unstable at dt = {dt:.3e} s; explicit needs \
+         rho_s below about 3-4 rho_f and dt below the elastic limit, try the implicit scheme)"
+    )]
+    EnergyGrowth {
+        /// Time at the end of the step (s).
+        time: f64,
+        /// Total energy (J/m).
+        energy: f64,
+        /// Allowed energy (J/m).
+        budget: f64,
+        /// The margin factor.
+        margin: f64,
+        /// Step (s).
+        dt: f64,
+        /// Mode.
+        mode: CouplingMode,
+        /// Scheme.
+        scheme: CouplingScheme,
+    },
+    /// A particle left the fluid domain.
+    #[error(
+        "particle {particle} left the domain at t = {time} s: position ({:.6e}, {:.6e}) m outside \
+         [{:.4e}, {:.4e}] x [{:.4e}, {:.4e}] m", position[0], position[1], domain.0[0], domain.1[0],
+        domain.0[1], domain.1[1]
+    )]
+    ParticleLeftDomain {
+        /// Particle index.
+        particle: usize,
+        /// Its position (m).
+        position: [f64; 2],
+        /// Domain (min, max) corners (m).
+        domain: ([f64; 2], [f64; 2]),
+        /// Time (s).
+        time: f64,
+    },
+    /// The MLS moment matrix over the fluid nodes is singular at a particle.
+    #[error("singular MLS over the fluid nodes at particle {particle} ({:.6e}, {:.6e}) m, t = {time} s: {source}", position[0], position[1])]
+    SingularMls {
+        /// Particle index.
+        particle: usize,
+        /// Particle position (m).
+        position: [f64; 2],
+        /// Time (s).
+        time: f64,
+        /// The MLS error.
+        #[source]
+        source: MlsError,
+    },
+    /// The fluid solve failed.
+    #[error("fluid: {0}")]
+    Fluid(#[from] FluidError),
+    /// The solid failed.
+    #[error("solid: {0}")]
+    Solid(#[from] SolidError),
+    /// A setup parameter is out of range.
+    #[error("IEFGM parameter {name} = {value} {unit} out of range: {allowed}")]
+    InvalidParameter {
+        /// Name.
+        name: &'static str,
+        /// Value.
+        value: f64,
+        /// Unit.
+        unit: &'static str,
+        /// Allowed range.
+        allowed: &'static str,
+    },
+}
+
+/// A failed [`IefgmSimulation::advance`]: the state is that of `reached_time`.
+#[derive(Debug, Clone, Error, PartialEq)]
+#[error("IEFGM advance stopped at t = {reached_time} s: {error}")]
+pub struct AdvanceError {
+    /// Time of the last completed sub-step (s).
+    pub reached_time: f64,
+    /// The cause.
+    #[source]
+    pub error: IefgmError,
+}
+
+/// What one coupled step did.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepReport {
+    /// Step (s).
+    pub dt: f64,
+    /// The fluid solve (None when skipped: quiescent tracer fluid).
+    pub fluid: Option<SolveReport>,
+    /// |Σ_k F_k − Σ_I F_I|∞ / Σ_I |F_I| (action–reaction, relative).
+    pub action_reaction_residual: f64,
+    /// Σ_I F_I, the total force the solid region applied to the fluid (N/m).
+    pub total_force: [f64; 2],
+    /// Total energy E after the step (J/m).
+    pub energy: f64,
+    /// Energy budget E0 + max(W, 0) (J/m).
+    pub energy_budget: f64,
+    /// Non-rigid fraction of the interpolated velocity (rigid mode):
+    /// ‖(I − P)Φv‖ / ‖Φv‖ (mass-weighted RMS), 0 otherwise.
+    pub non_rigid: f64,
+}
+
+/// What an [`IefgmSimulation::advance`] did.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AdvanceReport {
+    /// Sub-steps taken.
+    pub steps: u64,
+    /// Last sub-step length (s).
+    pub dt: f64,
+    /// Largest action–reaction residual over the sub-steps.
+    pub max_action_reaction_residual: f64,
+}
+
+/// Outputs of the coupled model (the FMU outputs of issue 3).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Diagnostics {
+    /// Area-weighted centroid of the particles (m).
+    pub centroid: [f64; 2],
+    /// Area-weighted mean particle velocity (m/s).
+    pub velocity: [f64; 2],
+    /// Rotation angle (rad, counter-clockwise; rigid: integrated ω, else the
+    /// best-fit rotation against the initial positions).
+    pub rotation: f64,
+    /// Least-squares angular velocity (rad/s).
+    pub angular_velocity: f64,
+    /// Solid area (m²): [`ElasticSolid::area`] (rigid and tracer: the initial one).
+    pub area: f64,
+    /// (A − A0)/A0.
+    pub area_change: f64,
+    /// x extent of the particles (m).
+    pub frontal_width: f64,
+    /// Largest principal strain ([`ElasticSolid::max_strain`]; 0 rigid/tracer).
+    pub max_strain: f64,
+    /// Largest nodal fluid speed (m/s).
+    pub fluid_max_speed: f64,
+    /// ρf |v| d0/μ with d0 the initial frontal width.
+    pub reynolds: f64,
+    /// Internal steps taken since the start.
+    pub substeps: u64,
+    /// Action–reaction residual of the last step (relative).
+    pub action_reaction_residual: f64,
+}
+
+/// Serialisable dynamic state (FMU get/set state), versioned. The solid's own
+/// dynamic state ([`SolidState`], the updated-Lagrangian Hooke history
+/// included) travels with it, so a serde round trip restores bit for bit.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct IefgmState {
+    /// [`IEFGM_STATE_VERSION`].
+    pub version: u32,
+    /// Time (s).
+    pub time: f64,
+    /// Fluid nodal velocities (interleaved, m/s).
+    pub fluid_velocity: Vec<f64>,
+    /// Particle positions (m).
+    pub particles: Vec<[f64; 2]>,
+    /// Particle velocities (m/s).
+    pub particle_velocities: Vec<[f64; 2]>,
+    /// Lagged particle accelerations (m/s²).
+    pub acceleration: Vec<[f64; 2]>,
+    /// Integrated rotation angle (rad, rigid mode).
+    pub angle: f64,
+    /// Internal steps.
+    pub substeps: u64,
+    /// Energy at the start (J/m).
+    pub energy0: f64,
+    /// Work of the buoyancy-corrected weight so far (J/m).
+    pub gravity_work: f64,
+    /// Last action–reaction residual.
+    pub residual: f64,
+    /// The solid's state (elastic mode; rigid and tracer modes never change
+    /// the solid).
+    #[serde(default)]
+    pub solid: Option<SolidState>,
+    /// Whether a wall has driven the flow so far (energy check off).
+    #[serde(default)]
+    pub walls_driven: bool,
+}
+
+/// The coupled fluid + solid model. Clone is a deep copy.
+#[derive(Debug, Clone)]
+pub struct IefgmSimulation {
+    fluid: FluidSolver,
+    solid: ElasticSolid,
+    solid_density: f64,
+    mode: CouplingMode,
+    scheme: CouplingScheme,
+    gravity: [f64; 2],
+    max_step: f64,
+    safety: f64,
+    fluid_support: f64,
+    node_xy: Vec<[f64; 2]>,
+    node_cells: CellList,
+    node_area: Vec<f64>,
+    domain: ([f64; 2], [f64; 2]),
+    /// Particle positions xⁿ (m), velocities v_Iⁿ (m/s), lagged accelerations.
+    x: Vec<[f64; 2]>,
+    v: Vec<[f64; 2]>,
+    accel: Vec<[f64; 2]>,
+    /// m̃_I = (ρs − ρf) V_I and ρs V_I (kg/m).
+    excess_mass: Vec<f64>,
+    mass: Vec<f64>,
+    area0: f64,
+    width0: f64,
+    /// Explicit elastic step limit (s), ∞ when not elastic.
+    elastic_limit: f64,
+    time: f64,
+    angle: f64,
+    substeps: u64,
+    energy0: f64,
+    /// M_s |g| L (J/m): the scale of the energy-growth floor.
+    energy_scale: f64,
+    gravity_work: f64,
+    residual: f64,
+    /// Whether a wall has prescribed a non-zero velocity at any step so far
+    /// (sticky: the work such a wall did is not in the energy budget and its
+    /// energy stays in the fluid), so the energy-growth check is off.
+    driven_walls: bool,
+    neighbours: Vec<usize>,
+    mls: MlsScratch,
+}
+
+fn invalid(
+    name: &'static str,
+    value: f64,
+    unit: &'static str,
+    allowed: &'static str,
+) -> IefgmError {
+    IefgmError::InvalidParameter {
+        name,
+        value,
+        unit,
+        allowed,
+    }
+}
+
+/// Whether any wall prescribes a non-zero velocity (does work on the fluid).
+fn walls_driven(walls: &WallConditions) -> bool {
+    crate::flow::Wall::ALL.iter().any(|&w| match walls.get(w) {
+        WallBc::Velocity(v) => v[0] != 0.0 || v[1] != 0.0,
+        WallBc::Parabolic { v_max } => *v_max != 0.0,
+        WallBc::Nodal(vals) => vals.iter().any(|v| v[0] != 0.0 || v[1] != 0.0),
+        WallBc::NoSlip | WallBc::Slip | WallBc::ParallelFlow | WallBc::TractionFree => false,
+    })
+}
+
+/// Lumped nodal areas ∫N_k dA (m²) of a Q4 mesh.
+fn nodal_areas(mesh: &NodeMesh) -> Vec<f64> {
+    let mut a = vec![0.0; mesh.n_nodes()];
+    for e in 0..mesh.n_elements() {
+        let (_, _, hx, hy) = mesh.element_box(e);
+        for k in mesh.element_nodes(e) {
+            a[k] += 0.25 * hx * hy;
+        }
+    }
+    a
+}
+
+/// Operator X acting on the interpolated particle velocities u = Φv in the
+/// implicit/rigid fluid system (the part pulled back into the matrix).
+struct ParticleOperator {
+    /// Diagonal s_I (both components), N s/m per metre.
+    diagonal: Vec<f64>,
+    /// Triplets (row dof, col dof, value).
+    triplets: Vec<(usize, usize, f64)>,
+    /// Rigidity penalty κ/Δt with the rigid motion about which P projects.
+    rigid: Option<(f64, RigidMotion)>,
+}
+
+impl ParticleOperator {
+    /// X u per particle.
+    fn apply(&self, mass: &[f64], x: &[[f64; 2]], u: &[[f64; 2]]) -> Vec<[f64; 2]> {
+        let mut out: Vec<[f64; 2]> = u
+            .iter()
+            .zip(&self.diagonal)
+            .map(|(u, s)| [s * u[0], s * u[1]])
+            .collect();
+        for &(r, c, v) in &self.triplets {
+            out[r / 2][r % 2] += v * u[c / 2][c % 2];
+        }
+        if let Some((k, about)) = &self.rigid {
+            // κ/Δt M (u − P u): P u is the least-squares rigid motion of u.
+            let p = RigidMotion::project(mass, x, u);
+            let p = RigidMotion {
+                centroid: about.centroid,
+                ..p
+            };
+            for (i, o) in out.iter_mut().enumerate() {
+                let pu = p.velocity_at(x[i]);
+                o[0] += k * mass[i] * (u[i][0] - pu[0]);
+                o[1] += k * mass[i] * (u[i][1] - pu[1]);
+            }
+        }
+        out
+    }
+}
+
+impl IefgmSimulation {
+    /// Validates the setup, builds the fluid and the MLS neighbour structure.
+    pub fn new(setup: IefgmSetup) -> Result<Self, IefgmError> {
+        let IefgmSetup {
+            fluid_mesh,
+            fluid,
+            fluid_numerics,
+            walls,
+            solid,
+            solid_density,
+            mode,
+            scheme,
+            gravity,
+            max_step,
+            safety,
+            fluid_support,
+        } = setup;
+        if !(solid_density.is_finite() && solid_density > 0.0) {
+            return Err(invalid(
+                "solid_density",
+                solid_density,
+                "kg/m3",
+                "finite, > 0",
+            ));
+        }
+        if !(max_step.is_finite() && max_step > 0.0) {
+            return Err(invalid("max_step", max_step, "s", "finite, > 0"));
+        }
+        if !(safety.is_finite() && safety > 0.0 && safety <= 1.0) {
+            return Err(invalid("safety", safety, "1", "0 < safety <= 1"));
+        }
+        if !(fluid_support.is_finite() && (1.5..=6.0).contains(&fluid_support)) {
+            return Err(invalid("fluid_support", fluid_support, "1", "1.5 to 6"));
+        }
+        for g in gravity {
+            if !g.is_finite() {
+                return Err(invalid("gravity", g, "m/s2", "finite"));
+            }
+        }
+        if solid.is_empty() {
+            return Err(invalid("solid particles", 0.0, "1", "at least 3"));
+        }
+        let driven_walls = walls_driven(&walls);
+        let fluid_solver = FluidSolver::new(fluid_mesh, fluid, fluid_numerics, walls)?;
+        let mesh = fluid_solver.mesh();
+        let node_xy: Vec<[f64; 2]> = (0..mesh.n_nodes()).map(|k| mesh.node_xy(k)).collect();
+        let h_max = mesh
+            .xs()
+            .windows(2)
+            .chain(mesh.ys().windows(2))
+            .map(|w| w[1] - w[0])
+            .fold(0.0, f64::max);
+        let node_cells = CellList::new(&node_xy, fluid_support * h_max)
+            .map_err(|e| FluidError::Mesh(format!("cell list over the fluid nodes: {e}")))?;
+        let node_area = nodal_areas(mesh);
+        let (xs, ys) = (mesh.xs(), mesh.ys());
+        let domain = ([xs[0], ys[0]], [xs[xs.len() - 1], ys[ys.len() - 1]]);
+        let x = solid.positions().to_vec();
+        let areas = solid.particle_areas();
+        let rho_f = fluid.density;
+        let excess_mass: Vec<f64> = areas.iter().map(|a| (solid_density - rho_f) * a).collect();
+        let mass: Vec<f64> = areas.iter().map(|a| solid_density * a).collect();
+        let n = x.len();
+        let (lo, hi) = x.iter().fold(
+            ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]),
+            |(lo, hi), p| {
+                (
+                    [lo[0].min(p[0]), lo[1].min(p[1])],
+                    [hi[0].max(p[0]), hi[1].max(p[1])],
+                )
+            },
+        );
+        let mut sim = Self {
+            fluid: fluid_solver,
+            area0: solid.area(),
+            width0: hi[0] - lo[0],
+            solid,
+            solid_density,
+            mode,
+            scheme,
+            gravity,
+            max_step,
+            safety,
+            fluid_support,
+            node_xy,
+            node_cells,
+            node_area,
+            domain,
+            v: vec![[0.0; 2]; n],
+            accel: vec![[0.0; 2]; n],
+            x,
+            excess_mass,
+            mass,
+            elastic_limit: f64::INFINITY,
+            time: 0.0,
+            angle: 0.0,
+            substeps: 0,
+            energy0: 0.0,
+            energy_scale: 0.0,
+            gravity_work: 0.0,
+            residual: 0.0,
+            driven_walls,
+            neighbours: Vec::new(),
+            mls: MlsScratch::default(),
+        };
+        sim.check_domain(&sim.x.clone(), 0.0)?;
+        sim.map(&sim.x.clone(), 0.0)?;
+        if mode == CouplingMode::Elastic {
+            sim.elastic_limit = sim.elastic_step_limit()?;
+        }
+        sim.energy0 = sim.energy();
+        let diagonal = (domain.1[0] - domain.0[0]).hypot(domain.1[1] - domain.0[1]);
+        sim.energy_scale = sim.mass.iter().sum::<f64>() * gravity[0].hypot(gravity[1]) * diagonal;
+        Ok(sim)
+    }
+
+    /// Explicit elastic step limit (s): Δt_e = h / c with the plane-strain
+    /// P-wave speed c = √(E(1−ν)/((1+ν)(1−2ν)) / ρ_e), ρ_e = min(ρf, ρs) (with
+    /// the excess inertia lagged only the fluid mass under the body resists
+    /// f_int instantly) and h = max(h_s, h_f): f_int reaches the fluid through
+    /// Φᵀ, which filters out the particle-scale modes finer than the fluid
+    /// spacing. This is the thesis's h_s/√(E/ρs) with the modulus, density and
+    /// length the lagged scheme actually sees. Measured on the Table 3.1 disk
+    /// (E = 1e4 and 1e5 Pa, tests/iefgm.rs): stable at 2.4 Δt_e, energy growth
+    /// at 4.7 Δt_e, so safety ≤ 1 keeps a margin above 2.
+    fn elastic_step_limit(&self) -> Result<f64, IefgmError> {
+        let m = self.solid.material();
+        let (e, nu) = (m.youngs_modulus, m.poisson);
+        let modulus = e * (1.0 - nu) / ((1.0 + nu) * (1.0 - 2.0 * nu));
+        let rho = self.fluid.properties().density.min(self.solid_density);
+        let mesh = self.fluid.mesh();
+        let h_f = self
+            .x
+            .iter()
+            .map(|&p| coupling::local_spacing(mesh, p))
+            .fold(f64::INFINITY, f64::min);
+        Ok(self.solid.spacing().max(h_f) / (modulus / rho).sqrt())
+    }
+
+    fn map(&mut self, x: &[[f64; 2]], time: f64) -> Result<CouplingMap, IefgmError> {
+        CouplingMap::build(
+            self.fluid.mesh(),
+            &self.node_xy,
+            &self.node_cells,
+            x,
+            self.fluid_support,
+            &mut self.neighbours,
+            &mut self.mls,
+        )
+        .map_err(|e| IefgmError::SingularMls {
+            particle: e.particle,
+            position: x[e.particle],
+            time,
+            source: e.source,
+        })
+    }
+
+    fn check_domain(&self, x: &[[f64; 2]], time: f64) -> Result<(), IefgmError> {
+        let (lo, hi) = self.domain;
+        for (particle, p) in x.iter().enumerate() {
+            if !(p[0].is_finite() && p[1].is_finite()) {
+                return Err(IefgmError::NonFinite {
+                    what: "particle position",
+                    location: format!("particle {particle} ({}, {})", p[0], p[1]),
+                    time,
+                });
+            }
+            if p[0] < lo[0] || p[0] > hi[0] || p[1] < lo[1] || p[1] > hi[1] {
+                return Err(IefgmError::ParticleLeftDomain {
+                    particle,
+                    position: *p,
+                    domain: self.domain,
+                    time,
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Total energy E (J/m): fluid kinetic + excess kinetic + strain energy.
+    fn energy(&self) -> f64 {
+        let rho = self.fluid.properties().density;
+        let v = self.fluid.velocity();
+        let fluid: f64 = self
+            .node_area
+            .iter()
+            .enumerate()
+            .map(|(k, a)| 0.5 * rho * a * (v[2 * k] * v[2 * k] + v[2 * k + 1] * v[2 * k + 1]))
+            .sum();
+        let excess: f64 = self
+            .excess_mass
+            .iter()
+            .zip(&self.v)
+            .map(|(m, u)| 0.5 * m * (u[0] * u[0] + u[1] * u[1]))
+            .sum();
+        let strain = if self.mode == CouplingMode::Elastic {
+            self.solid.strain_energy()
+        } else {
+            0.0
+        };
+        fluid + excess + strain
+    }
+
+    /// Current time (s).
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// The coupling mode.
+    pub fn mode(&self) -> CouplingMode {
+        self.mode
+    }
+
+    /// The coupling scheme.
+    pub fn scheme(&self) -> CouplingScheme {
+        self.scheme
+    }
+
+    /// Explicit elastic stability limit (s) without the safety factor
+    /// (∞ unless elastic).
+    pub fn elastic_limit(&self) -> f64 {
+        self.elastic_limit
+    }
+
+    /// The step the scheme takes now (s): min(max_step, safety·h_f/|v|max,
+    /// safety·Δt_e (explicit elastic only)).
+    ///
+    /// * advective: a particle moves at most `safety` local fluid spacings per
+    ///   step (3.22 is explicit; the MLS map and the footprint follow it);
+    ///   |v|max over the fluid nodes and the particles;
+    /// * elastic ([`Self::elastic_limit`]): only for the explicit elastic
+    ///   scheme; the implicit scheme takes f_int into the fluid matrix;
+    /// * viscous ρf h_f²/μ: does not apply, viscosity is backward Euler in the
+    ///   fluid (unconditionally stable) and never lagged by the coupling.
+    pub fn stable_step(&self) -> f64 {
+        let mesh = self.fluid.mesh();
+        let h = self
+            .x
+            .iter()
+            .map(|&p| coupling::local_spacing(mesh, p))
+            .fold(f64::INFINITY, f64::min);
+        let vmax = self
+            .fluid_max_speed()
+            .max(self.v.iter().map(|u| u[0].hypot(u[1])).fold(0.0, f64::max));
+        let mut dt = self.max_step;
+        if vmax > 0.0 {
+            dt = dt.min(self.safety * h / vmax);
+        }
+        if self.mode == CouplingMode::Elastic && self.scheme == CouplingScheme::Explicit {
+            dt = dt.min(self.safety * self.elastic_limit);
+        }
+        dt
+    }
+
+    fn fluid_max_speed(&self) -> f64 {
+        let v = self.fluid.velocity();
+        (0..v.len() / 2)
+            .map(|k| v[2 * k].hypot(v[2 * k + 1]))
+            .fold(0.0, f64::max)
+    }
+
+    /// One coupled step (b)–(f) of length `dt` (s). On error the state is
+    /// unchanged.
+    pub fn step(&mut self, dt: f64) -> Result<StepReport, IefgmError> {
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(invalid("dt", dt, "s", "finite, > 0"));
+        }
+        // Walls may be changed between steps (the far field, `fluid_mut`).
+        self.driven_walls |= walls_driven(self.fluid.walls());
+        let t_new = self.time + dt;
+        let backup_velocity = self.fluid.velocity().to_vec();
+        let backup_time = self.fluid.time();
+        let result = self.try_step(dt, t_new);
+        if result.is_err() {
+            // The fluid keeps its velocity on its own errors; restore it after
+            // failures of the later stages too.
+            self.fluid
+                .set_velocity(&backup_velocity)
+                .expect("same length, finite: it was the fluid's own state");
+            self.fluid.set_time(backup_time);
+        }
+        result
+    }
+
+    fn try_step(&mut self, dt: f64, t_new: f64) -> Result<StepReport, IefgmError> {
+        let n = self.x.len();
+        let x = self.x.clone();
+        let map = self.map(&x, self.time)?;
+        let mut solve = None;
+        let mut report = StepReport {
+            dt,
+            fluid: None,
+            action_reaction_residual: 0.0,
+            total_force: [0.0; 2],
+            energy: 0.0,
+            energy_budget: 0.0,
+            non_rigid: 0.0,
+        };
+        if self.mode == CouplingMode::Tracer {
+            if self.fluid.is_quiescent() {
+                self.fluid.set_time(self.fluid.time() + dt);
+            } else {
+                solve = Some(self.fluid.step(dt)?);
+            }
+            let mut u = vec![[0.0; 2]; n];
+            coupling::interpolate_velocity(&map, self.fluid.velocity(), &mut u);
+            let mut xn = x;
+            coupling::move_particles(&mut xn, &u, dt);
+            self.check_velocities(&u, t_new)?;
+            self.check_domain(&xn, t_new)?;
+            for (a, (un, uo)) in self.accel.iter_mut().zip(u.iter().zip(&self.v)) {
+                *a = [(un[0] - uo[0]) / dt, (un[1] - uo[1]) / dt];
+            }
+            self.x = xn;
+            self.v = u;
+            report.fluid = solve;
+            return Ok(self.finish(report, dt));
+        }
+
+        // (b) interaction force at the particles, from the state at tⁿ.
+        let mut fint = vec![0.0; 2 * n];
+        let elastic = self.mode == CouplingMode::Elastic;
+        if elastic {
+            self.solid.internal_force(&x, &mut fint)?;
+            if let Some(k) = fint.iter().position(|f| !f.is_finite()) {
+                return Err(IefgmError::NonFinite {
+                    what: "internal force",
+                    location: format!(
+                        "particle {} ({:e}, {:e}) m",
+                        k / 2,
+                        x[k / 2][0],
+                        x[k / 2][1]
+                    ),
+                    time: t_new,
+                });
+            }
+        }
+        let implicit = self.scheme == CouplingScheme::Implicit;
+        let mut forces = vec![[0.0; 2]; n];
+        if implicit {
+            // Load part: F_I = m̃ v_sⁿ/Δt − f_int(xⁿ) + m̃ g (the −m̃ v^{n+1}/Δt
+            // and −Δt K v^{n+1} parts go into the matrix).
+            let minus_a: Vec<[f64; 2]> = self.v.iter().map(|u| [-u[0] / dt, -u[1] / dt]).collect();
+            coupling::interaction_force(
+                &self.excess_mass,
+                &minus_a,
+                elastic.then_some(&fint[..]),
+                self.gravity,
+                &mut forces,
+            );
+        } else {
+            coupling::interaction_force(
+                &self.excess_mass,
+                &self.accel,
+                elastic.then_some(&fint[..]),
+                self.gravity,
+                &mut forces,
+            );
+        }
+        if let Some(i) = forces
+            .iter()
+            .position(|f| !(f[0].is_finite() && f[1].is_finite()))
+        {
+            return Err(IefgmError::NonFinite {
+                what: "interaction force",
+                location: format!("particle {i} ({:e}, {:e}) m", x[i][0], x[i][1]),
+                time: t_new,
+            });
+        }
+        // (c) distribute to the fluid nodes.
+        let mut loads = vec![[0.0; 2]; self.node_xy.len()];
+        coupling::distribute_force(&map, &forces, &mut loads);
+        self.fluid.nodal_load.copy_from_slice(&loads);
+
+        // Matrix part: X = M̃/Δt + Δt K_t (implicit) + κ M_s/Δt (I − P) (rigid).
+        let rigid_now = RigidMotion::project(&self.mass, &x, &self.v);
+        let mut op = ParticleOperator {
+            diagonal: vec![0.0; n],
+            triplets: Vec::new(),
+            rigid: None,
+        };
+        if implicit {
+            for (d, m) in op.diagonal.iter_mut().zip(&self.excess_mass) {
+                *d = m / dt;
+            }
+            if elastic {
+                let mut k = Vec::new();
+                self.solid.tangent(&x, &mut k)?;
+                op.triplets = k.into_iter().map(|(r, c, v)| (r, c, dt * v)).collect();
+            }
+        }
+        if self.mode == CouplingMode::Rigid {
+            op.rigid = Some((RIGID_PENALTY / dt, rigid_now));
+        }
+        let uses_block = implicit || self.mode == CouplingMode::Rigid;
+        // Block nodes: the current set while it still covers the footprint,
+        // else the footprint padded by FOOTPRINT_PAD node rings, so that the
+        // pattern and its symbolic LU change only every few steps.
+        let needed = map.footprint();
+        let current: Vec<usize> = self
+            .fluid
+            .augmentation_dofs()
+            .iter()
+            .step_by(2)
+            .map(|d| d / 2)
+            .collect();
+        let nodes =
+            if !current.is_empty() && needed.iter().all(|k| current.binary_search(k).is_ok()) {
+                current
+            } else {
+                coupling::pad_nodes(self.fluid.mesh(), &needed, FOOTPRINT_PAD)
+            };
+        let fp = Footprint::from_nodes(nodes, self.node_xy.len());
+        let mut block = Vec::new();
+        if uses_block {
+            block = vec![0.0; fp.len() * fp.len()];
+            coupling::pull_back_diagonal(&map, &fp, &op.diagonal, &mut block);
+            coupling::pull_back_triplets(&map, &fp, &op.triplets, &mut block);
+            if let Some((k, about)) = &op.rigid {
+                coupling::pull_back_rigid_penalty(&map, &fp, &self.mass, &x, about, *k, &mut block);
+            }
+            self.fluid.set_augmentation(&fp.dofs, &block)?;
+        } else if !self.fluid.augmentation_dofs().is_empty() {
+            self.fluid.set_augmentation(&[], &[])?;
+        }
+
+        // (f) fluid solve.
+        solve = Some(self.fluid.step(dt)?);
+        let vf = self.fluid.velocity().to_vec();
+
+        // (d) interpolate the solid velocity.
+        let mut u = vec![[0.0; 2]; n];
+        coupling::interpolate_velocity(&map, &vf, &mut u);
+        self.check_velocities(&u, t_new)?;
+
+        // Action–reaction: Σ_k (F_k − (B v)_k) against Σ_I (F_I − (X u)_I).
+        let xu = op.apply(&self.mass, &x, &u);
+        let mut particle_total = [0.0; 2];
+        let mut scale = 0.0;
+        for (f, g) in forces.iter().zip(&xu) {
+            for c in 0..2 {
+                particle_total[c] += f[c] - g[c];
+                scale += f[c].abs() + g[c].abs();
+            }
+        }
+        let mut nodal_total = [0.0; 2];
+        for f in &loads {
+            nodal_total[0] += f[0];
+            nodal_total[1] += f[1];
+        }
+        if uses_block {
+            let nb = fp.len();
+            for a in 0..nb {
+                let bv: f64 = (0..nb).map(|b| block[a * nb + b] * vf[fp.dofs[b]]).sum();
+                nodal_total[fp.dofs[a] % 2] -= bv;
+            }
+        }
+        let diff = (nodal_total[0] - particle_total[0])
+            .abs()
+            .max((nodal_total[1] - particle_total[1]).abs());
+        report.action_reaction_residual = if scale > 0.0 { diff / scale } else { 0.0 };
+        report.total_force = particle_total;
+
+        // (e) move the particles.
+        let mut xn = x.clone();
+        let mut vn = u.clone();
+        let mut omega_dt = 0.0;
+        if self.mode == CouplingMode::Rigid {
+            let rigid = RigidMotion::project(&self.mass, &x, &u);
+            let (mut num, mut den) = (0.0, 0.0);
+            for (i, ui) in u.iter().enumerate() {
+                let r = rigid.velocity_at(x[i]);
+                let d = [ui[0] - r[0], ui[1] - r[1]];
+                num += self.mass[i] * (d[0] * d[0] + d[1] * d[1]);
+                den += self.mass[i] * (ui[0] * ui[0] + ui[1] * ui[1]);
+            }
+            report.non_rigid = if den > 0.0 { (num / den).sqrt() } else { 0.0 };
+            let cn = rigid.advance(&mut xn, dt);
+            let moved = RigidMotion {
+                centroid: cn,
+                ..rigid
+            };
+            for (v, p) in vn.iter_mut().zip(&xn) {
+                *v = moved.velocity_at(*p);
+            }
+            omega_dt = rigid.angular_velocity * dt;
+        } else {
+            coupling::move_particles(&mut xn, &u, dt);
+        }
+        self.check_domain(&xn, t_new)?;
+        // Committing changes the solid; on a later failure restore a copy.
+        let saved = elastic.then(|| self.solid.clone());
+        if elastic {
+            if let Err(e) = self.solid.commit(&xn) {
+                if let Some(solid) = saved {
+                    self.solid = solid;
+                }
+                return Err(e.into());
+            }
+        }
+        // Energy of the new state (its excess kinetic part uses v^{n+1}).
+        let old_v = std::mem::replace(&mut self.v, vn);
+        let work = self.work(&self.v, dt);
+        let energy = self.energy();
+        let budget = self.energy0 + (self.gravity_work + work).max(0.0);
+        if let Err(e) = self.energy_check(energy, budget, dt, t_new) {
+            self.v = old_v;
+            if let Some(solid) = saved {
+                self.solid = solid;
+            }
+            return Err(e);
+        }
+        // Commit.
+        self.gravity_work += work;
+        for (a, (un, uo)) in self.accel.iter_mut().zip(self.v.iter().zip(&old_v)) {
+            *a = [(un[0] - uo[0]) / dt, (un[1] - uo[1]) / dt];
+        }
+        self.x = xn;
+        self.angle += omega_dt;
+        report.fluid = solve;
+        report.energy = energy;
+        report.energy_budget = self.energy0 + self.gravity_work.max(0.0);
+        Ok(self.finish(report, dt))
+    }
+
+    fn finish(&mut self, report: StepReport, dt: f64) -> StepReport {
+        self.time += dt;
+        self.substeps += 1;
+        self.residual = report.action_reaction_residual;
+        report
+    }
+
+    /// Work of the buoyancy-corrected weight over a step, Δt Σ m̃ g·v (J/m).
+    fn work(&self, v: &[[f64; 2]], dt: f64) -> f64 {
+        dt * self
+            .excess_mass
+            .iter()
+            .zip(v)
+            .map(|(m, u)| m * (self.gravity[0] * u[0] + self.gravity[1] * u[1]))
+            .sum::<f64>()
+    }
+
+    fn energy_check(&self, energy: f64, budget: f64, dt: f64, time: f64) -> Result<(), IefgmError> {
+        if !energy.is_finite() {
+            return Err(IefgmError::NonFinite {
+                what: "energy",
+                location: "whole domain".into(),
+                time,
+            });
+        }
+        if self.driven_walls {
+            return Ok(());
+        }
+        // Floor: round-off of a state at rest. With ρs = ρf the budget is 0,
+        // and the elastic solid's f_int at its reference configuration is
+        // round-off, not 0 (measured 6e-31 J/m of strain energy on the fast
+        // soft disk, tests/iefgm_extremes.rs): the floor is the larger of the
+        // strain energy ½ E A0 ε² of a uniform strain ε = 1e-8 (elastic) and
+        // 1e-10 of the energy scale M_s |g| L + E0 (the body's weight over the
+        // domain diagonal), far below any physical motion and crossed within a
+        // few steps by a geometric growth.
+        let strain_floor = if self.mode == CouplingMode::Elastic {
+            0.5 * self.solid.material().youngs_modulus * self.area0 * 1e-16
+        } else {
+            0.0
+        };
+        let floor = strain_floor
+            .max(1e-10 * (self.energy_scale + self.energy0))
+            .max(1e-300);
+        let allowed = ENERGY_MARGIN * budget + floor;
+        if energy > allowed {
+            return Err(IefgmError::EnergyGrowth {
+                time,
+                energy,
+                budget: allowed,
+                margin: ENERGY_MARGIN,
+                dt,
+                mode: self.mode,
+                scheme: self.scheme,
+            });
+        }
+        Ok(())
+    }
+
+    fn check_velocities(&self, u: &[[f64; 2]], time: f64) -> Result<(), IefgmError> {
+        if let Some(i) = u
+            .iter()
+            .position(|v| !(v[0].is_finite() && v[1].is_finite()))
+        {
+            return Err(IefgmError::NonFinite {
+                what: "particle velocity",
+                location: format!("particle {i} ({:e}, {:e}) m", self.x[i][0], self.x[i][1]),
+                time,
+            });
+        }
+        Ok(())
+    }
+
+    /// Sub-steps to time() + h with equal steps ≤ [`Self::stable_step`]
+    /// (re-planned when the limit drops); on failure the state is that of the
+    /// last completed sub-step and the error says the time reached.
+    pub fn advance(&mut self, h: f64) -> Result<AdvanceReport, AdvanceError> {
+        if !(h.is_finite() && h >= 0.0) {
+            return Err(AdvanceError {
+                reached_time: self.time,
+                error: invalid("h", h, "s", "finite, >= 0"),
+            });
+        }
+        let end = self.time + h;
+        let mut report = AdvanceReport {
+            steps: 0,
+            dt: 0.0,
+            max_action_reaction_residual: 0.0,
+        };
+        // Relative end tolerance: the sum of equal steps hits `end` to round-off.
+        let tol = 1e-12 * end.abs().max(h);
+        let mut planned = 0.0;
+        while end - self.time > tol {
+            let remaining = end - self.time;
+            let limit = self.stable_step();
+            if planned <= 0.0
+                || planned > limit * (1.0 + 1e-9)
+                || planned > remaining * (1.0 + 1e-9)
+            {
+                // 1e-9 slack: `end − time` carries the round-off of the sum.
+                let steps = (remaining / limit * (1.0 - 1e-9)).ceil().max(1.0);
+                planned = remaining / steps;
+            }
+            let dt = planned.min(remaining);
+            match self.step(dt) {
+                Ok(r) => {
+                    report.steps += 1;
+                    report.dt = dt;
+                    report.max_action_reaction_residual = report
+                        .max_action_reaction_residual
+                        .max(r.action_reaction_residual);
+                }
+                Err(error) => {
+                    return Err(AdvanceError {
+                        reached_time: self.time,
+                        error,
+                    })
+                }
+            }
+        }
+        Ok(report)
+    }
+
+    /// Particle positions (m).
+    pub fn particles(&self) -> &[[f64; 2]] {
+        &self.x
+    }
+
+    /// Particle velocities (m/s).
+    pub fn particle_velocities(&self) -> &[[f64; 2]] {
+        &self.v
+    }
+
+    /// The solid (its configuration is committed every step in elastic mode only).
+    pub fn solid(&self) -> &ElasticSolid {
+        &self.solid
+    }
+
+    /// The fluid.
+    pub fn fluid(&self) -> &FluidSolver {
+        &self.fluid
+    }
+
+    /// The fluid, mutable (boundary data from the far field).
+    pub fn fluid_mut(&mut self) -> &mut FluidSolver {
+        &mut self.fluid
+    }
+
+    /// The outputs.
+    pub fn diagnostics(&self) -> Diagnostics {
+        let areas = self.solid.particle_areas();
+        let total: f64 = areas.iter().sum();
+        let mut c = [0.0; 2];
+        let mut v = [0.0; 2];
+        for ((a, p), u) in areas.iter().zip(&self.x).zip(&self.v) {
+            for k in 0..2 {
+                c[k] += a * p[k] / total;
+                v[k] += a * u[k] / total;
+            }
+        }
+        let fit = RigidMotion::project(areas, &self.x, &self.v);
+        let rotation = match self.mode {
+            CouplingMode::Rigid => self.angle,
+            _ => coupling::rotation_angle(areas, self.solid.reference_positions(), &self.x),
+        };
+        let (area, max_strain) = match self.mode {
+            CouplingMode::Elastic => (self.solid.area(), self.solid.max_strain()),
+            _ => (self.area0, 0.0),
+        };
+        let (lo, hi) = self
+            .x
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+                (lo.min(p[0]), hi.max(p[0]))
+            });
+        let props = self.fluid.properties();
+        Diagnostics {
+            centroid: c,
+            velocity: v,
+            rotation,
+            angular_velocity: fit.angular_velocity,
+            area,
+            area_change: (area - self.area0) / self.area0,
+            frontal_width: hi - lo,
+            max_strain,
+            fluid_max_speed: self.fluid_max_speed(),
+            reynolds: props.density * v[0].hypot(v[1]) * self.width0 / props.viscosity,
+            substeps: self.substeps,
+            action_reaction_residual: self.residual,
+        }
+    }
+
+    /// The dynamic state (serde).
+    pub fn state(&self) -> IefgmState {
+        IefgmState {
+            version: IEFGM_STATE_VERSION,
+            time: self.time,
+            fluid_velocity: self.fluid.velocity().to_vec(),
+            particles: self.x.clone(),
+            particle_velocities: self.v.clone(),
+            acceleration: self.accel.clone(),
+            angle: self.angle,
+            substeps: self.substeps,
+            energy0: self.energy0,
+            gravity_work: self.gravity_work,
+            residual: self.residual,
+            solid: (self.mode == CouplingMode::Elastic).then(|| self.solid.state()),
+            walls_driven: self.driven_walls,
+        }
+    }
+
+    /// Restores a state from [`Self::state`] of a simulation with the same
+    /// setup. Elastic: the solid's state when present, else the solid
+    /// re-committed at the stored positions.
+    pub fn restore(&mut self, state: &IefgmState) -> Result<(), IefgmError> {
+        let n = self.x.len();
+        if state.version != IEFGM_STATE_VERSION {
+            return Err(invalid(
+                "state version",
+                state.version as f64,
+                "1",
+                "the current IEFGM_STATE_VERSION",
+            ));
+        }
+        if state.particles.len() != n
+            || state.particle_velocities.len() != n
+            || state.acceleration.len() != n
+        {
+            return Err(invalid(
+                "state particles",
+                state.particles.len() as f64,
+                "1",
+                "the setup's particle count",
+            ));
+        }
+        if !state.time.is_finite() {
+            return Err(invalid("state time", state.time, "s", "finite"));
+        }
+        self.check_domain(&state.particles, state.time)?;
+        let mut fluid = self.fluid.clone();
+        fluid.set_velocity(&state.fluid_velocity)?;
+        fluid.set_time(state.time);
+        if self.mode == CouplingMode::Elastic {
+            let mut solid = self.solid.clone();
+            match &state.solid {
+                Some(st) => solid.restore(st)?,
+                None => solid.commit(&state.particles)?,
+            }
+            self.solid = solid;
+        }
+        self.fluid = fluid;
+        self.time = state.time;
+        self.x = state.particles.clone();
+        self.v = state.particle_velocities.clone();
+        self.accel = state.acceleration.clone();
+        self.angle = state.angle;
+        self.substeps = state.substeps;
+        self.energy0 = state.energy0;
+        self.gravity_work = state.gravity_work;
+        self.residual = state.residual;
+        self.driven_walls = state.walls_driven || walls_driven(self.fluid.walls());
+        Ok(())
+    }
+}

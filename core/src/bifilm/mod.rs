@@ -1,0 +1,24 @@
+//! The bifilm-scale model (PHYSICS.md part B, thesis ch. III): the Immersed
+//! Element-Free Galerkin method — the FEM fluid of [`crate::flow`] on a fixed mesh, a
+//! meshfree EFG solid ([`efg`], [`solid`]) on top, coupled by moving least squares
+//! ([`iefgm`], (3.17)–(3.21)). [`BifilmConfig`] is the scene / FMU parameter struct,
+//! [`params`] its registry, [`preset`] what the presets mean, [`farfield`] the
+//! exchange-grid input; `BifilmConfig::setup` builds the IEFGM problem.
+
+pub mod config;
+pub mod efg;
+pub mod farfield;
+pub mod iefgm;
+pub mod params;
+pub mod preset;
+pub mod setup;
+pub mod solid;
+
+pub use config::{
+    terminal_speed_estimate, BifilmConfig, BifilmNumerics, CouplingConfig, DomainConfig,
+    FarFieldConfig, FluidConfig, GravityConfig, MaterialKind, MeshConfig, ModeKind, NonlinearKind,
+    NumericsConfig, OutputConfig, RunConfig, SchemeKind, ShapeKind, SolidConfig, MODEL_NAME,
+};
+pub use farfield::FarField;
+pub use params::{bifilm_params, find_bifilm_param, BifilmParam};
+pub use preset::{rule as preset_rule, BifilmPresetRule};

@@ -1,0 +1,392 @@
+//! Conservative finite-volume transport of the solutes (2.4):
+//! `∂Q_j/∂t + ∇·(ρl u C_l,j) = ∇·(g_l ρl D_j ∇C_l,j)` (module doc of
+//! [`crate::casting::solute`] for the algebra from (2.4) and (2.1)).
+//!
+//! Backward Euler, first-order upwind advection with the face fluxes F of
+//! [`FaceFluxes`] (m²/s), two-point diffusion with the face coefficient the
+//! harmonic mean of `g_l ρl D(T)` (zero next to a solid cell), implicit in C_l with
+//! the closure's balance `Q_P = a_P C_P + b_P` at the current liquid fraction:
+//!
+//! `a_P V/Δt C_P + Σ_f ρl F_f⁺ C_P + Σ_f ρl F_f⁻ C_N + Σ_f G_f (C_P − C_N)
+//!  = V/Δt (Q_P^n − b_P) + Σ_{inflow walls} ρl |F_f| C_in`
+//!
+//! (F⁺ / F⁻ the outward / inward parts). Off-diagonals are ≤ 0 and every column sums
+//! to `a_P V/Δt + ρl Σ_{open walls} F⁺ > 0` (the upwind outflow of P is the inflow
+//! of its neighbour; diffusion is symmetric): a strictly column diagonally dominant
+//! Z-matrix, i.e. an M-matrix — the band LU without pivoting of [`JacobianSolver`] is
+//! stable on it and the solution creates no new extrema at any Péclet number (C_l
+//! is a convex combination of old values, neighbours and inflow). Cells whose C_l is
+//! pinned by the closure (Si inside its eutectic plateau, or no liquid at both ends
+//! of the step) get the row `d C_P = d C_pinned` with `d = ρl V/Δt + Σ` (P's column
+//! entries), which keeps the column dominance.
+//!
+//! After the solve Q is updated for *every* cell by the conservative balance
+//! `Q_P = Q_P^n − Δt/V Σ_f (face flux)` with each face flux computed once and used
+//! with opposite signs by its two cells: Σ V Q changes only through open walls,
+//! whatever the linear-solver residual (it equals `a_P C_P + b_P` to that
+//! residual in unpinned cells). Closed walls: zero flux (the flow gives F = 0); an
+//! open wall face with inflow brings `C_in` (the nominal melt feeding the riser),
+//! with outflow it carries C_P; no diffusion through walls.
+
+use crate::numerics::linalg::JacobianSolver;
+use crate::numerics::mesh::{FaceFluxes, Mesh};
+
+use super::{CellState, Closure, SoluteError, SoluteField, A_MIN_REL};
+
+/// Solves per solute before every eutectic pin is released (see `solve`).
+const MAX_RELEASE_PASSES: usize = 8;
+
+/// What one transport solve did.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct TransportReport {
+    /// Per solute, the largest |ΔQ| of this solve against the previous iterate,
+    /// relative to the nominal content ρl C0 (–): the coupling's convergence measure.
+    pub max_relative_change: Vec<f64>,
+    /// Per solute, net solute mass that entered through open walls in the step
+    /// (kg per metre of depth); for an untransported solute the total gained by
+    /// local feeding.
+    pub boundary_inflow: Vec<f64>,
+}
+
+/// The inputs of one transport solve.
+#[derive(Clone, Copy, Debug)]
+pub struct TransportStep<'a> {
+    /// The casting mesh.
+    pub mesh: &'a Mesh,
+    /// Face fluxes (m²/s), satisfying (2.1) discretely.
+    pub fluxes: &'a FaceFluxes,
+    /// Closure per cell at the current iterate ([`Closure::state`]).
+    pub states: &'a [CellState],
+    /// Time step (s).
+    pub dt: f64,
+    /// Inflow concentration per solute for open wall faces with inflow (mass
+    /// fraction; the nominal melt).
+    pub inflow: &'a [f64],
+}
+
+/// The solver scratch of the transport (not serialised; rebuilt on demand).
+#[derive(Default)]
+pub struct SoluteTransport {
+    solver: Option<(usize, usize, JacobianSolver)>,
+}
+
+impl std::fmt::Debug for SoluteTransport {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("SoluteTransport")
+    }
+}
+
+impl Clone for SoluteTransport {
+    /// Scratch only: a clone starts empty (same pattern ⇒ same results).
+    fn clone(&self) -> Self {
+        Self::default()
+    }
+}
+
+/// Outward flux of cell (i, j) through its four faces, west, east, south, north,
+/// with the neighbour (None at a wall).
+fn faces(
+    mesh: &Mesh,
+    fluxes: &FaceFluxes,
+    i: usize,
+    j: usize,
+) -> [(f64, Option<usize>, f64, f64); 4] {
+    // (outward flux, neighbour, face length, centre distance to the neighbour half)
+    let (nx, ny) = (mesh.nx, mesh.ny);
+    let p = mesh.index(i, j);
+    [
+        (
+            -fluxes.x_face(mesh, i, j),
+            (i > 0).then(|| p - 1),
+            mesh.dy[j],
+            0.5 * mesh.dx[i],
+        ),
+        (
+            fluxes.x_face(mesh, i + 1, j),
+            (i + 1 < nx).then(|| p + 1),
+            mesh.dy[j],
+            0.5 * mesh.dx[i],
+        ),
+        (
+            -fluxes.y_face(mesh, i, j),
+            (j > 0).then(|| p - nx),
+            mesh.dx[i],
+            0.5 * mesh.dy[j],
+        ),
+        (
+            fluxes.y_face(mesh, i, j + 1),
+            (j + 1 < ny).then(|| p + nx),
+            mesh.dx[i],
+            0.5 * mesh.dy[j],
+        ),
+    ]
+}
+
+/// Half-distance of the neighbour across face `f` (0 W, 1 E, 2 S, 3 N).
+fn neighbour_half(mesh: &Mesh, i: usize, j: usize, f: usize) -> f64 {
+    match f {
+        0 => 0.5 * mesh.dx[i - 1],
+        1 => 0.5 * mesh.dx[i + 1],
+        2 => 0.5 * mesh.dy[j - 1],
+        _ => 0.5 * mesh.dy[j + 1],
+    }
+}
+
+impl SoluteTransport {
+    /// Empty scratch.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// One backward Euler transport solve of every solute over `step.dt` with the
+    /// face fluxes fixed, the closure `step.states` at the current iterate (liquid
+    /// fraction, temperature for D(T), balances a, b) and the inflow concentrations.
+    /// Updates the iterate Q of `field` from its start-of-step Q.
+    pub fn solve(
+        &mut self,
+        closure: &Closure,
+        field: &mut SoluteField,
+        step: &TransportStep<'_>,
+    ) -> Result<TransportReport, SoluteError> {
+        let TransportStep {
+            mesh,
+            fluxes,
+            states,
+            dt,
+            inflow,
+        } = *step;
+        let n = mesh.len();
+        let ns = closure.solutes().len();
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(SoluteError::InvalidStep { dt });
+        }
+        for (what, got, expected) in [
+            ("states", states.len(), n),
+            ("field cells", field.len(), n),
+            ("inflow concentrations", inflow.len(), ns),
+            ("field solutes", field.solute_count(), ns),
+            ("x face fluxes", fluxes.x.len(), (mesh.nx + 1) * mesh.ny),
+            ("y face fluxes", fluxes.y.len(), mesh.nx * (mesh.ny + 1)),
+        ] {
+            if got != expected {
+                return Err(SoluteError::SizeMismatch {
+                    what,
+                    got,
+                    expected,
+                });
+            }
+        }
+        for (k, v) in fluxes.x.iter().chain(&fluxes.y).enumerate() {
+            if !v.is_finite() {
+                return Err(SoluteError::NonFinite {
+                    cell: k,
+                    quantity: "face flux",
+                    value: *v,
+                });
+            }
+        }
+        for (j, c) in inflow.iter().enumerate() {
+            if !(c.is_finite() && *c >= 0.0) {
+                return Err(SoluteError::InvalidParameter {
+                    solute: closure.solutes()[j].name.clone(),
+                    parameter: "inflow concentration",
+                    value: *c,
+                    allowed: "finite and >= 0",
+                });
+            }
+        }
+        let (nx, ny) = (mesh.nx, mesh.ny);
+        let rebuild = !matches!(&self.solver, Some((a, b, _)) if *a == nx && *b == ny);
+        if rebuild {
+            let s = JacobianSolver::new(nx, ny).map_err(|e| SoluteError::Linalg(e.to_string()))?;
+            self.solver = Some((nx, ny, s));
+        }
+        let Some((_, _, lu)) = self.solver.as_mut() else {
+            return Err(SoluteError::Linalg("solver scratch missing".into()));
+        };
+        let rl = closure.alloy().rho_l;
+        let mut report = TransportReport::default();
+        let mut rhs = vec![0.0; n];
+        let mut kappa = vec![0.0; n];
+        for (js, spec) in closure.solutes().iter().enumerate() {
+            // g_l ρl D(T) per cell (kg/(m s)).
+            for (k, st) in states.iter().enumerate() {
+                kappa[k] = st.liquid_fraction * rl * spec.diffusivity.at(st.temperature);
+            }
+            let cond = |p: usize, dp: f64, q: usize, dq: f64, len: f64| {
+                if kappa[p] > 0.0 && kappa[q] > 0.0 {
+                    len / (dp / kappa[p] + dq / kappa[q])
+                } else {
+                    0.0
+                }
+            };
+            let c_in = inflow[js];
+            if !spec.transported {
+                // Local feeding at the cell's own liquid composition (SoluteSpec doc):
+                // V (Q − Q^n)/Δt = −ρl N_P C_P with N_P the net volumetric outflow.
+                let mut change = 0.0f64;
+                let mut gained = 0.0;
+                for j in 0..ny {
+                    for i in 0..nx {
+                        let p = mesh.index(i, j);
+                        let st = &states[p];
+                        let w = dt * rl * fluxes.net_outflow(mesh, i, j) / mesh.volume(i, j);
+                        let q_old = field.content_old(js)[p];
+                        let d = st.a[js] + w;
+                        let c = if st.pinned[js] || d <= A_MIN_REL * rl {
+                            st.c_l[js]
+                        } else {
+                            ((q_old - st.b[js]) / d).max(0.0)
+                        };
+                        let q_new = q_old - w * c;
+                        let slot = &mut field.content_mut(js)[p];
+                        change = change.max((q_new - *slot).abs() / (rl * spec.c0.max(1e-12)));
+                        *slot = q_new;
+                        gained += mesh.volume(i, j) * (q_new - q_old);
+                    }
+                }
+                report.max_relative_change.push(change);
+                report.boundary_inflow.push(gained);
+                continue;
+            }
+            // A pinned (eutectic) cell whose balance would leave less solute than its
+            // solid holds (Q < b: a strong through-flow of leaner liquid) leaves the
+            // plateau: released to its linear balance and solved again; each pass
+            // releases at least one cell, the last pass releases every pin.
+            let mut released = vec![false; n];
+            let mut out = vec![0.0; n]; // net solute outflow (kg/(m s))
+            let mut wall_in = 0.0;
+            for pass in 0..MAX_RELEASE_PASSES {
+                if pass + 1 == MAX_RELEASE_PASSES {
+                    released.iter_mut().for_each(|r| *r = true);
+                }
+                lu.begin();
+                for j in 0..ny {
+                    for i in 0..nx {
+                        let p = mesh.index(i, j);
+                        let v = mesh.volume(i, j);
+                        let st = &states[p];
+                        let a_p = st.a[js];
+                        let pinned = (st.pinned[js] && !released[p]) || a_p <= A_MIN_REL * rl;
+                        let mut diag = a_p * v / dt;
+                        let mut col = rl * v / dt; // pinned-row scale: V/Δt + P's column entries
+                        let mut r = v / dt * (field.content_old(js)[p] - st.b[js]);
+                        let mut offs = [(0usize, 0.0f64); 4];
+                        let mut m = 0;
+                        for (f, &(phi, nb, len, dp)) in faces(mesh, fluxes, i, j).iter().enumerate()
+                        {
+                            match nb {
+                                Some(q) => {
+                                    let g = cond(p, dp, q, neighbour_half(mesh, i, j, f), len);
+                                    let adv_out = rl * phi.max(0.0);
+                                    let adv_in = rl * phi.min(0.0); // ≤ 0: coefficient of C_N
+                                    diag += adv_out + g;
+                                    col += adv_out + g;
+                                    offs[m] = (q, adv_in - g);
+                                    m += 1;
+                                }
+                                None => {
+                                    if phi > 0.0 {
+                                        diag += rl * phi;
+                                        col += rl * phi;
+                                    } else {
+                                        r -= rl * phi * c_in;
+                                    }
+                                }
+                            }
+                        }
+                        if pinned {
+                            lu.set(p, p, col);
+                            for &(q, _) in &offs[..m] {
+                                lu.set(p, q, 0.0);
+                            }
+                            rhs[p] = col * st.c_l[js];
+                        } else {
+                            lu.set(p, p, diag);
+                            for &(q, val) in &offs[..m] {
+                                lu.set(p, q, val);
+                            }
+                            rhs[p] = r;
+                        }
+                    }
+                }
+                lu.factorize_and_solve(&mut rhs)
+                    .map_err(|e| SoluteError::Linalg(e.to_string()))?;
+                if let Some((k, v)) = rhs.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+                    return Err(SoluteError::NonFinite {
+                        cell: k,
+                        quantity: "C_l (transport)",
+                        value: *v,
+                    });
+                }
+                let c = &rhs;
+                // Conservative update: each face flux once, opposite signs.
+                out.iter_mut().for_each(|v| *v = 0.0);
+                wall_in = 0.0;
+                for j in 0..ny {
+                    for i in 0..nx {
+                        let p = mesh.index(i, j);
+                        for (f, &(phi, nb, len, dp)) in faces(mesh, fluxes, i, j).iter().enumerate()
+                        {
+                            match nb {
+                                // Each interior face once: from its west/south cell (E, N).
+                                Some(q) if f == 1 || f == 3 => {
+                                    let g = cond(p, dp, q, neighbour_half(mesh, i, j, f), len);
+                                    let up = if phi >= 0.0 { c[p] } else { c[q] };
+                                    let flux = rl * phi * up - g * (c[q] - c[p]);
+                                    out[p] += flux;
+                                    out[q] -= flux;
+                                }
+                                Some(_) => {}
+                                None => {
+                                    let up = if phi > 0.0 { c[p] } else { c_in };
+                                    let flux = rl * phi * up;
+                                    out[p] += flux;
+                                    wall_in -= flux;
+                                }
+                            }
+                        }
+                    }
+                }
+                let mut again = false;
+                for p in 0..n {
+                    let st = &states[p];
+                    let v = mesh.volume(p % nx, p / nx);
+                    let q_new = field.content_old(js)[p] - dt * out[p] / v;
+                    if st.pinned[js]
+                        && !released[p]
+                        && st.a[js] > A_MIN_REL * rl
+                        && q_new < st.b[js]
+                    {
+                        released[p] = true;
+                        again = true;
+                    }
+                }
+                if !again {
+                    break;
+                }
+            }
+            let scale = rl * spec.c0.max(1e-12);
+            let mut change = 0.0f64;
+            for j in 0..ny {
+                for i in 0..nx {
+                    let p = mesh.index(i, j);
+                    let q_new = field.content_old(js)[p] - dt * out[p] / mesh.volume(i, j);
+                    if !q_new.is_finite() {
+                        return Err(SoluteError::NonFinite {
+                            cell: p,
+                            quantity: "Q (transport)",
+                            value: q_new,
+                        });
+                    }
+                    let slot = &mut field.content_mut(js)[p];
+                    change = change.max((q_new - *slot).abs() / scale);
+                    *slot = q_new;
+                }
+            }
+            report.max_relative_change.push(change);
+            report.boundary_inflow.push(dt * wall_in);
+        }
+        Ok(report)
+    }
+}

@@ -1,0 +1,117 @@
+//! Serialized FMU states written by the build before the core's reorganisation
+//! (`tests/fixtures/make_old_layout_states.py` made them with those FMUs) still load
+//! into today's FMUs and continue as they did there: Casting.fmu bit for bit, Bifilm.fmu
+//! to the fluid tolerance (its LU cache is not part of the state, so a restored
+//! instance refactorises: the importer_bifilm bound, 1e-6 relative).
+
+use castfmu_tests::{ensure_fmu, workspace_root};
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::instance::{CoSimulation, Common, Instance};
+use fmi::traits::FmiStatus;
+use fmi::CS;
+
+mod common;
+use common::vr;
+
+/// The case a fixture was written with (the generator's CASES).
+struct Case {
+    model: &'static str,
+    integers: &'static [(&'static str, i32)],
+    /// The state was saved after two steps of this size (s).
+    step: f64,
+    /// Relative tolerance of the continued outputs against the old build's.
+    tolerance: f64,
+}
+
+const CASTING: Case = Case {
+    model: "Casting",
+    integers: &[("mesh.nx", 6), ("mesh.ny", 40)],
+    step: 2.0,
+    // The casting's state is everything its step reads: exact continuation.
+    tolerance: 0.0,
+};
+
+const BIFILM: Case = Case {
+    model: "Bifilm",
+    integers: &[("mesh.nx", 10), ("mesh.ny", 20), ("numerics.preset", 0)],
+    step: 0.005,
+    tolerance: 1e-6,
+};
+
+/// `(step, output name, value)` rows of `<model>_continued.txt`.
+fn expected(model: &str) -> Vec<(usize, String, f64)> {
+    let path = workspace_root()
+        .join("tests/fixtures")
+        .join(format!("{}_continued.txt", model.to_lowercase()));
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path:?}: {e}"));
+    text.lines()
+        .map(|line| {
+            let mut f = line.split_whitespace();
+            let (Some(k), Some(name), Some(bits)) = (f.next(), f.next(), f.next()) else {
+                panic!("{path:?}: malformed line {line:?}");
+            };
+            let bits = u64::from_str_radix(bits, 16).expect("16 hex digits");
+            (
+                k.parse().expect("step index"),
+                name.to_string(),
+                f64::from_bits(bits),
+            )
+        })
+        .collect()
+}
+
+fn initialised(import: &Fmi2Import, case: &Case) -> Instance<CS> {
+    let mut inst = import
+        .instantiate_cs("old-layout", false, true)
+        .expect("instantiate");
+    let (names, values): (Vec<u32>, Vec<i32>) = case
+        .integers
+        .iter()
+        .map(|&(n, v)| (vr(import, n), v))
+        .unzip();
+    inst.set_integer(&names, &values).expect("set mesh");
+    inst.setup_experiment(None, 0.0, None).expect("setup");
+    inst.enter_initialization_mode().expect("enter init");
+    inst.exit_initialization_mode().expect("exit init");
+    inst
+}
+
+fn continues_like_the_old_build(case: &Case) {
+    let import: Fmi2Import =
+        fmi::import::from_path(ensure_fmu(case.model)).expect("the FMU imports");
+    let mut inst = initialised(&import, case);
+    let path = workspace_root()
+        .join("tests/fixtures")
+        .join(format!("{}_state.bin", case.model.to_lowercase()));
+    let blob = std::fs::read(&path).unwrap_or_else(|e| panic!("{path:?}: {e}"));
+    let state = inst
+        .deserialize_fmu_state(&blob)
+        .expect("a state of the old layout deserializes");
+    inst.set_fmu_state(&state).ok().expect("and is accepted");
+    let rows = expected(case.model);
+    let steps = rows.iter().map(|r| r.0).max().expect("rows") + 1;
+    for k in 0..steps {
+        let t = (2 + k) as f64 * case.step;
+        inst.do_step(t, case.step, true).expect("doStep");
+        for (_, name, old) in rows.iter().filter(|r| r.0 == k) {
+            let mut v = [0.0];
+            inst.get_real(&[vr(&import, name)], &mut v).expect("get");
+            assert!(
+                (v[0] - old).abs() <= case.tolerance * old.abs(),
+                "{}: {name} after continued step {k} is {} (old build {old})",
+                case.model,
+                v[0]
+            );
+        }
+    }
+}
+
+#[test]
+fn a_casting_state_of_the_old_layout_continues_bit_for_bit() {
+    continues_like_the_old_build(&CASTING);
+}
+
+#[test]
+fn a_bifilm_state_of_the_old_layout_continues_to_the_fluid_tolerance() {
+    continues_like_the_old_build(&BIFILM);
+}
