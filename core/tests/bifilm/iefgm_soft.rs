@@ -6,7 +6,7 @@
 use castfmu_core::bifilm::iefgm::IefgmSimulation;
 use castfmu_core::bifilm::{BifilmConfig, MaterialKind, SchemeKind};
 
-const SOFT_DISK: &str = include_str!("../../scenes/bifilm-soft-disk.toml");
+const SOFT_DISK: &str = include_str!("../../../scenes/bifilm-soft-disk.toml");
 
 /// Runs the soft-disk scene with `material` and `scheme` to `t_end` (s), checking
 /// after every step; returns the largest |ΔA/A0| and the last diagnostics.

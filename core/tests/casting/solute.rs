@@ -1,7 +1,6 @@
 //! Solutes (2.4): the local-equilibrium closure with transported composition and
 //! the conservative upwind FV transport.
 // Per-solute index loops over parallel arrays read like the balances.
-#![allow(clippy::needless_range_loop)]
 use castfmu_core::casting::solidification::{Alloy, EnthalpyTable, Microsegregation, Solute};
 use castfmu_core::casting::solute::{
     CellState, Closure, Diffusivity, SoluteError, SoluteField, SoluteSpec, SoluteTransport,

@@ -8,7 +8,7 @@ use castfmu_core::bifilm::iefgm::{Diagnostics, IefgmError, IefgmSimulation};
 use castfmu_core::bifilm::{BifilmConfig, ModeKind, SchemeKind};
 use castfmu_core::config::Preset;
 
-const SOFT_DISK: &str = include_str!("../../scenes/bifilm-soft-disk.toml");
+const SOFT_DISK: &str = include_str!("../../../scenes/bifilm-soft-disk.toml");
 
 /// The soft disk on the fast preset (21 × 41, 91 particles) with E (Pa),
 /// ρs/ρf and μ (Pa s).

@@ -1,0 +1,11 @@
+//! Tests of the bifilm model (PHYSICS.md part B): configuration, the EFG solid and
+//! the IEFGM coupling against the Table 3.1 cases and published references. One test
+//! binary, a module per topic.
+
+mod bifilm_config;
+mod efg;
+mod iefgm;
+mod iefgm_disk;
+mod iefgm_extremes;
+mod iefgm_soft;
+mod solid;
