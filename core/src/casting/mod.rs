@@ -12,6 +12,8 @@ pub mod mushy_flow;
 pub mod params;
 pub mod porosity;
 pub mod preset;
+pub mod scene;
+pub mod similarity;
 pub mod simulation;
 pub mod solidification;
 pub mod solute;

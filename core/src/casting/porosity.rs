@@ -126,7 +126,7 @@ pub enum PoreFlux {
 /// χ makes that β Scriven's exact β_S(ε) (liquid displaced by the growth, κ = 1):
 /// `χ = β_S² / ((β_S/√π + 1/2) ε)`. Tabulated once over ε ∈ [1e-8, 10] (10 points
 /// per decade, quadratic in log ε: interpolation error in β < 1e-4, tested) from
-/// [`crate::verification::bubble::scriven_beta`]; 1 below, the last value above.
+/// [`super::similarity::scriven_beta`]; 1 below, the last value above.
 pub fn similarity_factor(eps: f64) -> f64 {
     use std::sync::OnceLock;
     const LO: f64 = -8.0;
@@ -138,7 +138,7 @@ pub fn similarity_factor(eps: f64) -> f64 {
         (0..n)
             .map(|i| {
                 let e = 10f64.powf(LO + i as f64 / PER_DECADE);
-                match crate::verification::bubble::scriven_beta(e, 1.0) {
+                match super::similarity::scriven_beta(e, 1.0) {
                     Ok(b) => b * b / ((b / PI.sqrt() + 0.5) * e),
                     Err(_) => 1.0,
                 }
@@ -1025,7 +1025,7 @@ mod tests {
             let chi = similarity_factor(eps);
             let e = chi * eps;
             let beta_ep = 0.5 * (e / PI.sqrt() + (e * e / PI + 2.0 * e).sqrt());
-            let beta_s = crate::verification::bubble::scriven_beta(eps, 1.0).unwrap();
+            let beta_s = crate::casting::similarity::scriven_beta(eps, 1.0).unwrap();
             assert!(
                 (beta_ep / beta_s - 1.0).abs() < 1e-4,
                 "eps {eps}: {beta_ep} vs {beta_s}"

@@ -22,7 +22,7 @@ mod melt;
 mod outputs;
 
 use energy::{Scratch, Wall};
-use melt::Melt;
+use melt::{Melt, Solutes};
 pub use outputs::{Fields, Probe, Totals};
 
 /// One foundry Niyama unit (°C·s)^0.5/mm in SI K^0.5 s^0.5 m^-1.
@@ -144,6 +144,20 @@ pub struct StepReport {
     pub newton_iterations: usize,
     /// Sub-step halvings after Newton failures.
     pub halvings: usize,
+}
+
+/// A converged energy step before it is accepted.
+struct EnergySolution {
+    /// Enthalpy after the conservative update (J/m³).
+    pub(super) enthalpy: Vec<f64>,
+    /// Heat flow in through the walls (W/m).
+    pub(super) boundary_heat: f64,
+    /// Heat flow carried in by the liquid (W/m).
+    pub(super) advected_heat: f64,
+    /// Newton iterations.
+    pub(super) iterations: usize,
+    /// Accepted at the relaxed residual (see `solve_energy`).
+    pub(super) relaxed: bool,
 }
 
 /// The casting thermal model. `Clone` is a deep copy; serde round trips are
@@ -386,6 +400,11 @@ impl CastingSimulation {
     /// Per-cell enthalpy (J/m³).
     pub fn enthalpy(&self) -> &[f64] {
         &self.enthalpy
+    }
+
+    /// The transported solutes and their closure, `None` without `physics.solutes`.
+    fn transported_solutes(&self) -> Option<&Solutes> {
+        self.melt.as_deref().and_then(Melt::solutes)
     }
 
     /// Replaces the uniform initial temperature by a field `t(x, y)` (K) at the cell

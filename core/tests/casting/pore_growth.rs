@@ -5,6 +5,7 @@
 //! the reference at A356 conditions.
 //!
 //! Figures: `cargo test --release -p castfmu-core --test pore_growth -- --nocapture`.
+use castfmu_core::casting::similarity::*;
 use castfmu_core::verification::bubble::*;
 
 /// A356-like melt: T = 870 K, 1 atm.
@@ -83,7 +84,7 @@ fn scriven_equation_limits_and_closed_form() {
     // No growing similarity solution without displacement for ε ≥ 1.
     assert!(matches!(
         scriven_beta(1.0, 0.0),
-        Err(BubbleError::NoRoot { .. })
+        Err(SimilarityError::NoRoot { .. })
     ));
 }
 
@@ -467,7 +468,7 @@ fn bad_input_is_a_typed_error() {
     }
     assert!(matches!(
         scriven_beta(-0.1, 1.0),
-        Err(BubbleError::InvalidParameter {
+        Err(SimilarityError::InvalidParameter {
             name: "epsilon",
             ..
         })

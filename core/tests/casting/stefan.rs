@@ -1,5 +1,6 @@
 //! Stefan/Neumann two-phase solidification with superheat (scenes/stefan.toml).
 use castfmu_core::config::Preset;
+use castfmu_core::numerics::special::{erf, erfc};
 use castfmu_core::verification::*;
 
 #[test]

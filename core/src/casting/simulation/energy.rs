@@ -8,8 +8,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::melt::Melt;
-use super::{CastingSimulation, BOTTOM, LEFT, RIGHT, TOP};
+use super::{CastingSimulation, EnergySolution, BOTTOM, LEFT, RIGHT, TOP};
 use crate::casting::config::{WallConfig, WallKind};
 use crate::casting::solidification::State;
 use crate::numerics::linalg::JacobianSolver;
@@ -27,20 +26,6 @@ const WEST: usize = 0;
 const EAST: usize = 1;
 const SOUTH: usize = 2;
 const NORTH: usize = 3;
-
-/// A converged energy step before it is accepted.
-pub(super) struct EnergySolution {
-    /// Enthalpy after the conservative update (J/m³).
-    pub(super) enthalpy: Vec<f64>,
-    /// Heat flow in through the walls (W/m).
-    pub(super) boundary_heat: f64,
-    /// Heat flow carried in by the liquid (W/m).
-    pub(super) advected_heat: f64,
-    /// Newton iterations.
-    pub(super) iterations: usize,
-    /// Accepted at the relaxed residual (see `solve_energy`).
-    pub(super) relaxed: bool,
-}
 
 /// Largest energy residual accepted, in units of the tolerance, when the closure of
 /// transported solutes stalls Newton (see `solve_energy`).
@@ -325,7 +310,7 @@ impl CastingSimulation {
         let mut trial = vec![0.0; n];
         let mut delta = vec![0.0; n];
         // The previous Newton iterate: secant slopes where T(H) decreases (below).
-        let transported = self.melt.as_deref().and_then(Melt::solutes).is_some();
+        let transported = self.transported_solutes().is_some();
         let mut h_prev = vec![0.0; n];
         let mut t_prev = vec![0.0; n];
         let (mut max_r, mut sq) =
@@ -448,9 +433,8 @@ impl CastingSimulation {
         // tolerance; up to RELAXED_FACTOR × tolerance the step is accepted and counted
         // (the conservative update keeps the energy balance exact whatever the
         // residual; the residual is the temperature mismatch it leaves, in K).
-        let relaxed = !converged
-            && max_r <= RELAXED_FACTOR * tol
-            && self.melt.as_deref().and_then(Melt::solutes).is_some();
+        let relaxed =
+            !converged && max_r <= RELAXED_FACTOR * tol && self.transported_solutes().is_some();
         if !converged && !relaxed {
             return Err(format!(
                 "no convergence in {max_it} Newton iterations (largest residual {max_r:.3e} K > tolerance {tol:e} K)"
@@ -496,7 +480,7 @@ impl CastingSimulation {
     /// alloy's table, or with transported solutes the cell's local-equilibrium
     /// closure at its current composition.
     fn cell_state(&self, k: usize, h: f64) -> Result<State, String> {
-        match self.melt.as_deref().and_then(Melt::solutes) {
+        match self.transported_solutes() {
             Some(sol) => sol
                 .closure
                 .state(&sol.field, k, h)
@@ -525,9 +509,7 @@ impl CastingSimulation {
         // Liquidus and end-of-solidification enthalpies per cell: the table's, or
         // with transported solutes those of each cell's own composition.
         let levels: Option<Vec<(f64, f64)>> = self
-            .melt
-            .as_deref()
-            .and_then(Melt::solutes)
+            .transported_solutes()
             .filter(|_| states.is_some())
             .map(|sol| {
                 (0..self.mesh.len())

@@ -572,7 +572,7 @@ impl CastingSimulation {
     fn finish_coupled_step(
         &mut self,
         dt: f64,
-        energy: super::energy::EnergySolution,
+        energy: super::EnergySolution,
         g_old: &[f64],
         iterations: usize,
         cell_states: &mut Vec<CellState>,

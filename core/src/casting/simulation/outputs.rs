@@ -227,9 +227,7 @@ impl CastingSimulation {
     /// Names of the transported-solute closure's solutes ("Si", "Mg", "H"), empty
     /// without solutes.
     pub fn solute_names(&self) -> Vec<String> {
-        self.melt
-            .as_deref()
-            .and_then(Melt::solutes)
+        self.transported_solutes()
             .map(|s| {
                 s.closure
                     .solutes()
@@ -243,7 +241,7 @@ impl CastingSimulation {
     /// Macrosegregation C̄ − C0 of solute `name` per cell (mass fraction), `None`
     /// when that solute is not in the model.
     pub fn segregation(&self, name: &str) -> Option<Vec<f64>> {
-        let sol = self.melt.as_deref().and_then(Melt::solutes)?;
+        let sol = self.transported_solutes()?;
         let j = sol.closure.index_of(name)?;
         Some(sol.field.segregation_field(&sol.closure, j))
     }
@@ -262,14 +260,14 @@ impl CastingSimulation {
 
     /// Liquid concentration of solute `name` per cell (mass fraction).
     pub fn liquid_concentration(&self, name: &str) -> Option<&[f64]> {
-        let sol = self.melt.as_deref().and_then(Melt::solutes)?;
+        let sol = self.transported_solutes()?;
         let j = sol.closure.index_of(name)?;
         Some(sol.field.liquid_concentration(j))
     }
 
     /// Total mass of solute `name` in the casting, Σ V ρ̄C̄ (kg per metre of depth).
     pub fn solute_mass(&self, name: &str) -> Option<f64> {
-        let sol = self.melt.as_deref().and_then(Melt::solutes)?;
+        let sol = self.transported_solutes()?;
         let j = sol.closure.index_of(name)?;
         Some(sol.field.total_mass(j, &self.mesh))
     }
@@ -277,7 +275,7 @@ impl CastingSimulation {
     /// Mass of solute `name` that entered through open walls since t = 0 (kg per
     /// metre of depth): with it, `solute_mass(t) − solute_mass(0)` closes.
     pub fn solute_boundary_inflow(&self, name: &str) -> Option<f64> {
-        let sol = self.melt.as_deref().and_then(Melt::solutes)?;
+        let sol = self.transported_solutes()?;
         Some(sol.boundary_mass(sol.closure.index_of(name)?))
     }
 
