@@ -1,42 +1,16 @@
 //! Element-free Galerkin (EFG) discretisation of a 2D linear-elastic solid,
-//! PHYSICS.md part B, thesis §3 (weak form (3.7), MLS (3.12)–(3.16)).
+//! PHYSICS.md part B, thesis §3 (weak form (3.7), MLS (3.12)–(3.16)): small-strain
+//! Hooke on the configuration the shape tables were built on.
 //!
-//! Pieces, each usable alone:
-//! * shapes ([`SolidShape`], open: [`Disk`], [`Square`]; a ring implements the
-//!   same trait later) generate the particles, their spacing h and a boundary
-//!   quadrature;
-//! * a background integration-cell mesh: uniform square cells of side
-//!   `cell_factor·h` covering the bounding box, `gauss_order²` Gauss–Legendre
-//!   points per cell, weight w_g = w_i w_j |J|, |J| = (cell/2)². **Cells cut by
-//!   the boundary keep only their Gauss points inside the shape** (with their
-//!   full weights): the integrated region then differs from the shape by
-//!   O(cell·perimeter/gauss_order) (≈1 % of the disk area with the defaults,
-//!   measured in tests/efg.rs). That quadrature is not consistent with the
-//!   rational MLS functions either, so plain Gauss integration fails the patch
-//!   test at the 1e-4 level (Dolbow & Belytschko 1999);
-//! * [`Integration::VariationallyConsistent`] (Chen, Hillman & Rüter 2013, VCI)
-//!   corrects the *test*-function gradients by a constant per particle,
-//!   ∇φ̃_I = ∇φ_I + ξ_I with ξ_I = (Σ_b φ_I n w_b − Σ_g ∇φ_I w_g)/Σ_{g∈supp I} w_g,
-//!   so that the discrete divergence identity Σ_g ∇φ̃_I w_g = ∮ φ_I n dΓ holds on
-//!   the quadrature actually used: the linear patch test then passes to
-//!   round-off. Trial gradients (strains) are not corrected, so K·u_rigid = 0
-//!   still holds exactly; K is no longer symmetric (Petrov–Galerkin). Explicit
-//!   time integration only needs f_int = K u, so that costs nothing;
-//! * assembly: stiffness K = Σ_g B̃ᵀ D B w_g (plane strain, Hooke), consistent
-//!   and lumped mass, strains from particle displacements;
-//! * essential boundary conditions by **Nitsche's method** (EFG shape
-//!   functions are not interpolating, u^h(x_I) ≠ u_I): consistent, so the
-//!   patch test is exact for any penalty β above the stability bound, unlike a
-//!   pure penalty (error O(1/β)).
+//! Pieces, each usable alone: shapes ([`SolidShape`]: [`Disk`], [`Square`]) giving the
+//! particles, their spacing and a boundary quadrature; background Gauss cells (cut cells
+//! keep their points inside the shape); the test-gradient correction
+//! [`Integration::VariationallyConsistent`] (VCI: the linear patch test to round-off);
+//! stiffness and mass ([`EfgSolid`], [`Hooke`]); Nitsche essential conditions. Particle
+//! I owns dofs (2I, 2I+1) = (u_x, u_y) [m]; Voigt order (ε_xx, ε_yy, γ_xy). The
+//! large-deformation solid is [`crate::bifilm::solid::ElasticSolid`].
 //!
-//! Degrees of freedom: particle I owns (2I, 2I+1) = (u_x, u_y) [m].
-//! Voigt order (ε_xx, ε_yy, γ_xy), γ_xy = 2ε_xy engineering shear.
-//!
-//! # Large deformation
-//! Everything here is small-strain Hooke on the configuration the tables were
-//! built on. The large-deformation solid (total-Lagrangian neo-Hookean and
-//! the thesis's updated-Lagrangian Hooke, with tables moved and rebuilt by
-//! [`EfgSolid::reconfigure`]) is [`crate::bifilm::solid::ElasticSolid`].
+//! Derivation and why (VCI, Nitsche): `docs/NUMERICS.md`, "EFG solid and VCI".
 
 use crate::numerics::mls::{shape_functions, MlsError, MlsScratch, MlsSupport};
 use crate::numerics::neighbours::{CellList, NeighbourError};

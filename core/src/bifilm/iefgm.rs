@@ -2,69 +2,16 @@
 //! ch. III: a Lagrangian EFG solid ([`ElasticSolid`]) on top of the Eulerian
 //! Q4 fluid ([`FluidSolver`]) that fills the whole domain, coupled by MLS.
 //!
-//! # One step (thesis (b)–(f), each stage a function in [`coupling`])
-//! With Φ the MLS shape functions of the fluid nodes at the particles xⁿ:
-//! (b) [`coupling::interaction_force`] F_I = −m̃_I a_I − f_int,I(xⁿ) + m̃_I g,
-//!     m̃_I = (ρs − ρf) V_I (3.3)/(3.7);
-//! (c) [`coupling::distribute_force`] F_k = Σ_I Φ_k(x_I) F_I onto
-//!     [`FluidSolver::nodal_load`] (3.19)–(3.21);
-//! (f) the fluid solve (backward Euler) for v^{n+1};
-//! (d) [`coupling::interpolate_velocity`] v_I = Σ_k Φ_k(x_I) v_k^{n+1} (3.18);
-//! (e) [`coupling::move_particles`] x^{n+1} = xⁿ + Δt v_I (3.22).
-//! The thesis runs (d)–(e) before (f) with the velocity of the previous solve;
-//! that is the same sequence shifted by one step except that here the position
-//! update uses the new velocity (symplectic Euler), which is also what the
-//! implicit scheme needs (x^{n+1} = xⁿ + Δt Φ v^{n+1}). Φ is the same matrix in
-//! (c) and (d): the coupling is power-consistent and, by the partition of
-//! unity, Σ_k F_k = Σ_I F_I exactly (checked every step, [`StepReport`]).
+//! One step is the thesis's stages (b)–(f), each a function in [`coupling`]: interaction
+//! force (3.3)/(3.7), distribution to the fluid (3.19)–(3.21), fluid solve, velocity
+//! interpolation (3.18), particle move (3.22). Modes ([`CouplingMode`]): tracer, rigid
+//! (a constraint penalty, [`RIGID_PENALTY`]), elastic; schemes ([`CouplingScheme`]):
+//! the thesis's explicit one, and an implicit one with the solid's inertia and stiffness
+//! pulled back to the fluid. A step is refused on divergence ([`IefgmError`]), energy
+//! growth beyond [`ENERGY_MARGIN`] of the work budget included.
 //!
-//! # Modes ([`CouplingMode`])
-//! * `Tracer`: particles advected by the fluid, no force on it; a fluid at
-//!   rest with no load and resting walls is not solved at all.
-//! * `Rigid`: the particle velocities are the mass-weighted least-squares rigid
-//!   motion (translation and rotation, [`coupling::RigidMotion`]) of the
-//!   interpolated ones; the thesis (3.24) keeps only the mean translation, which
-//!   leaves the fluid inside free to circulate (a heavy drop, not a cylinder).
-//!   Here a constraint force enforces rigidity of the fluid under the body: the
-//!   penalty (κ M_s/Δt)(I − P), P = R(RᵀMR)⁻¹RᵀM, pulled back to the fluid
-//!   nodes as Φᵀ(κ M_s/Δt)(I − P)Φ and treated implicitly in both schemes (it
-//!   is a constraint, not a physical stiffness: explicit it would limit Δt
-//!   like a stiff spring). κ = [`RIGID_PENALTY`]. The particles move by the
-//!   exact rigid motion (rotation by ωΔt), so a rigid body stays strain-free.
-//! * `Elastic`: f_int from [`ElasticSolid`] (Hooke updated Lagrangian or
-//!   neo-Hooke), particles move with the interpolated velocity and the solid
-//!   commits the new configuration every step.
-//!
-//! # Schemes ([`CouplingScheme`])
-//! * `Explicit` (the thesis): F from the state at tⁿ, the acceleration lagged,
-//!   aⁿ = (v_Iⁿ − v_I^{n−1})/Δt. Stable only while the lagged excess inertia
-//!   m̃ is smaller than the fluid mass it acts on (the fluid under the body
-//!   plus its added mass, ≈ 2ρf V for a cylinder, so ρs ≲ 3ρf; measured on
-//!   the Table 3.1 disk: stable at ρs/ρf = 4, unstable at 6) — a
-//!   density-ratio limit that no step size cures, caught as
-//!   [`IefgmError::EnergyGrowth`] — and for Δt below the elastic limit (see
-//!   [`IefgmSimulation::stable_step`]).
-//! * `Implicit`: with v_s = Φ v^{n+1} and x^{n+1} = xⁿ + Δt Φ v^{n+1},
-//!   f_int(x^{n+1}) ≈ f_int(xⁿ) + K_t Δt Φ v^{n+1}, so the fluid system becomes
-//!   [A_f + Φᵀ(M̃/Δt + Δt K_t)Φ] v^{n+1} = b_f + Φᵀ(M̃ v_sⁿ/Δt − f_int(xⁿ) + M̃ g):
-//!   inertia and stiffness pulled back to the fluid nodes (one Newton step of
-//!   the coupled backward-Euler problem per time step). The extra terms live
-//!   in a dense block over the footprint dofs ([`FluidSolver::set_augmentation`]).
-//!
-//! # Divergence detection ([`IefgmError`])
-//! Non-finite values (forces, velocities, positions), a particle leaving the
-//! domain, a singular MLS moment matrix, and energy growth: with E = fluid
-//! kinetic energy ½Σ ρf A_k |v_k|² + excess kinetic energy ½Σ m̃_I |v_I|² +
-//! strain energy, and W = Σ_n Δt Σ_I m̃_I g·v_I^{n+1} the work of the
-//! buoyancy-corrected weight (the only energy source of a closed box: the
-//! fluid dissipates, backward Euler and SUPG dissipate), the exact balance is
-//! E(t) = E(0) + W − D, D ≥ 0. A step is refused when
-//! E > [`ENERGY_MARGIN`]·(E(0) + max(W, 0)) + floor, with the floor
-//! 1e-10·(M_s|g|L + E(0)) (round-off of a body that should stay at rest). The margin covers the
-//! O(Δt) energy error of the lagged terms; an instability grows
-//! geometrically and crosses it within a few steps. The check is skipped
-//! once a wall has been driven (it supplies work the budget does not count;
-//! walls may change between steps, e.g. the far field of Bifilm.fmu).
+//! [`IefgmSimulation`], [`IefgmSetup`], [`StepReport`]. Derivation and why (one MLS
+//! matrix both ways, the implicit scheme): `docs/NUMERICS.md`, "IEFGM coupling".
 
 pub mod coupling;
 

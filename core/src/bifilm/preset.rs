@@ -6,15 +6,12 @@
 //! | balanced | 81  | 41 × 81 (Table 3.1) | 7 (169) | 11 (121) | 2.5 / 2.0 | 4 | 1e-3 s | 0.5 | linearised |
 //! | accurate | 161 | 81 × 161 | 10 (331) | 16 | 2.5 / 2.0 | 4 | 2.5e-4 s| 0.5 | Picard to 1e-8     |
 //!
-//! The mesh rule: the longer side gets `cells_long` elements, the shorter side
-//! `round(cells_long · short/long)` (so the thesis box is 41 × 81 at balanced). The
-//! internal step is the smallest of `max_step` and `safety` × the scheme's stability
-//! limit (IefgmSimulation::stable_step); the fluid is solved once per step
-//! (linearised advection, an O(Δt) error like backward Euler itself) except at
-//! accurate. The balanced numbers are those of the iefgm helper's Table 3.1
-//! rigid-disk study (`iefgm::disk::DiskCase::table_3_1`: implicit coupling, Δt ≤ 1 ms,
-//! safety 0.5, 4 × 4 Gauss points, d_max 2.5), which reaches t = 0.125 s within the
-//! 10 s wall of issue 3. Explicit keys always win.
+//! The longer side gets `cells_long` elements, the shorter side in proportion (the
+//! thesis box is 41 × 81 at balanced); the internal step is the smallest of `max_step`
+//! and `safety` × the scheme's stability limit; the fluid is solved once per step
+//! except at accurate. The balanced numbers are those of the Table 3.1 rigid-disk study
+//! ([`crate::verification::disk::DiskCase::table_3_1`]). Explicit keys always win.
+//! Why: `docs/NUMERICS.md`, "Bifilm presets".
 
 use crate::config::Preset;
 

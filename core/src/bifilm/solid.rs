@@ -1,80 +1,17 @@
-//! Large-deformation EFG solid of the IEFGM bifilm model, PHYSICS.md part B
-//! ((3.3) momentum of the solid, weak form (3.7) ∫∇δu : σ), built on the
-//! particles, background Gauss points, MLS shape tables (3.12)–(3.16) and VCI
-//! test-gradient correction of [`crate::bifilm::efg`].
+//! Large-deformation EFG solid of the IEFGM bifilm model, PHYSICS.md part B ((3.3)
+//! momentum of the solid, weak form (3.7) ∫∇δu : σ), built on the particles, background
+//! Gauss points, MLS shape tables (3.12)–(3.16) and VCI test-gradient correction of
+//! [`crate::bifilm::efg`].
 //!
-//! # Kinematics
-//! Particle I has position x_I (dofs (2I, 2I+1) [m]). At a Gauss point g the
-//! deformation gradient relative to the configuration the shape tables
-//! describe is the MLS gradient of the positions,
+//! F_g = Σ_I x_I ⊗ ∇φ_I at each Gauss point (rigid motions strain-free to round-off);
+//! internal force f_int = Σ_g P(F_g) ∇φ̃ w_g and its exact tangent (not symmetric with
+//! VCI). Materials ([`MaterialModel`]): total-Lagrangian compressible neo-Hooke, and the
+//! thesis's updated-Lagrangian Hooke as St Venant–Kirchhoff increments (the Truesdell
+//! rate), the shape tables pushed forward at each commit and rebuilt past a strain
+//! threshold ([`ElasticSolid::set_rebuild_strain`]).
 //!
-//!   F_g = Σ_I x_I ⊗ ∇φ_I(X_g)        (trial gradients, not VCI-corrected),
-//!
-//! which is exactly a rotation for a rigid motion (linear consistency of the
-//! MLS basis: Σ_I X_I ⊗ ∇φ_I = I), so rigid motions are strain-free to
-//! round-off.
-//!
-//! # Internal force and tangent
-//! With P the first Piola–Kirchhoff stress (relative to the tables'
-//! configuration, weights w_g, VCI test gradients ∇φ̃_I):
-//!
-//!   f_int,Ii = Σ_g P_iJ(F_g) ∇φ̃_I,J w_g                       [N/m]
-//!   K_(Ii)(Kk) = ∂f_int,Ii/∂x_Kk = Σ_g ∇φ̃_I,J A_iJkL ∇φ_K,L w_g,  A = ∂P/∂F
-//!
-//! (material and geometric parts together in A). K is not symmetric with VCI
-//! (Petrov–Galerkin, as in [`crate::bifilm::efg`]); it is the exact derivative of
-//! f_int, which is what Newton and implicit coupling need.
-//!
-//! # Materials (plane strain, Lamé μ = E/(2(1+ν)), λ = Eν/((1+ν)(1−2ν)))
-//! * [`MaterialModel::NeoHooke`], total Lagrangian on the reference
-//!   configuration (compressible neo-Hookean, Simo & Hughes 1998 / Bonet &
-//!   Wood 2008 §6.4.3; F₃₃ = 1 so J = det F of the in-plane 2×2):
-//!   W = μ/2 (tr C − 2) − μ ln J + λ/2 (ln J)²,  P = μ(F − F⁻ᵀ) + λ ln J F⁻ᵀ,
-//!   A_iJkL = μ δ_ik δ_JL + (μ − λ ln J) F⁻¹_Jk F⁻¹_Li + λ F⁻¹_Ji F⁻¹_Lk.
-//! * [`MaterialModel::Hooke`]: Hooke's law in the thesis's **updated
-//!   Lagrangian** form ((3.3), displacement = current minus previous
-//!   position), integrated as in Bathe (1996) §6.2.3: the Cauchy stress σ_n is
-//!   carried at the Gauss points, which are material points moving with the
-//!   interpolated motion x_g = Σ φ_I x_I. For a trial configuration x with
-//!   step gradient f = ∂x/∂x_n = Σ x_I ⊗ ∇_nφ_I,
-//!   `E = ½(fᵀf − I),  S = σ_n + C : E,  P = f S,  A_iJkL = δ_ik S_JL + f_iM C_MJNL f_kN`
-//!   (St Venant–Kirchhoff on configuration n with prestress σ_n,
-//!   C_MJNL = λ δ_MJ δ_NL + μ(δ_MN δ_JL + δ_ML δ_JN)), and at the commit
-//!   σ_{n+1} = f S fᵀ / det f. This integrates the **Truesdell rate**
-//!   σ̊ = σ̇ − lσ − σlᵀ + tr(l) σ = C : d (for small increments). Why Truesdell
-//!   and not Jaumann: the update is objective for *finite* increments (a
-//!   rotation step f = R has E = 0 and gives σ_{n+1} = R σ_n Rᵀ exactly,
-//!   whatever the step, no polar decomposition or half-step rotation needed),
-//!   it has an exact consistent tangent of the same closed form as the
-//!   hyperelastic one, and the increment is hyperelastic (SVK) so f_int is
-//!   the gradient of an incremental energy (see strain_energy). Uniaxial
-//!   plane-strain stretch λ then gives σxx = D11(λ − 1), σyy = D12(1 − 1/λ)
-//!   (tests/solid.rs), with a first-order error in the increment size.
-//!   The shape tables are pushed forward at each commit (∇_nφ = F_r⁻ᵀ∇_rφ,
-//!   w_n = det F_r w_r from the tables' configuration r, F_r = Σ x_I ⊗ ∇_rφ_I:
-//!   the same functions, exactly) and **rebuilt on the
-//!   current configuration** (MLS at the current particles and Gauss points,
-//!   boundary points moved with normals by Nanson, VCI redone) when the strain
-//!   since the last rebuild exceeds a threshold
-//!   ([`ElasticSolid::set_rebuild_strain`]; 0 = every commit, as the thesis).
-//!   The MLS support radius d = d_max·h stays that of the reference spacing.
-//!
-//! With VCI the internal force is Petrov–Galerkin: f_int = ∂W/∂x +
-//! Σ_g P ξ_I w_g (ξ_I the VCI correction), so it is the exact gradient of
-//! the strain energy only with [`crate::bifilm::efg::Integration::Gauss`]
-//! (measured in tests/solid.rs: the difference is 0.5–4 % of max |f| on the
-//! thesis square and disk). Consequence for dynamics (free thesis disk,
-//! velocity Verlet, tests/solid.rs): with plain Gauss integration the total
-//! energy stays within 1.2e-3 over 12 periods (neo-Hooke; 3.6e-3 for the
-//! updated-Lagrangian Hooke, whose table rebuilds switch discretisation),
-//! with VCI it **grows** by ≈ 0.5 % per period (5.7 % over 12 periods for
-//! neo-Hooke). VCI buys the exact patch test; an undamped solid run long
-//! should use Gauss integration, a coupled run relies on the fluid's
-//! dissipation (or on the coupling's energy-growth check).
-//!
-//! Scratch for the tangent's assembly is stored in the solid, so after the
-//! first call neither [`ElasticSolid::internal_force`] nor
-//! [`ElasticSolid::tangent`] allocates (the latter only grows `out`).
+//! [`ElasticSolid`], [`Material`], [`SolidState`]. Derivation and why (Truesdell, energy
+//! with VCI): `docs/NUMERICS.md`, "Large-deformation solid".
 
 use crate::bifilm::efg::{BoundaryPoint, EfgError, EfgOptions, EfgSolid, GaussPoint, SolidShape};
 use serde::{Deserialize, Serialize};

@@ -1,104 +1,17 @@
 //! Mushy-zone flow of the casting model: mass (2.1) and momentum (2.2) of PHYSICS.md
-//! part A for the superficial velocity u = g_l v_l, on the casting [`Mesh`], with the
+//! part A for the superficial velocity u = g_l v_l on the casting [`Mesh`], with the
 //! face fluxes that the finite-volume heat and solute transport need.
 //!
-//! # Discretisation
-//! The casting cells are exactly the Q4 elements of
-//! `NodeMesh::from_lines(mesh.x_faces, mesh.y_faces)` (element e = cell e = `j nx + i`),
-//! so the velocity lives on the cell corners and every cell-centred quantity (g_l, T,
-//! C_l, λ2) is an element constant. The solve reuses [`FluidSolver`] (Q4, penalty,
-//! SUPG, backward Euler, Picard, faer LU with the pattern built once) through its
-//! per-element terms ([`ElementTerms`]).
+//! The cells are the Q4 elements of a [`FluidSolver`] (penalty, SUPG, backward Euler,
+//! Picard), driven through its per-element terms ([`ElementTerms`]: density ρl/g_l,
+//! viscosity μl/g_l, Darcy drag μl/K clamped as g_l → 0, buoyancy (ρ(T, C) − ρl) g,
+//! the shrinkage dilatation β ∂g_l/∂t of (2.1)). A cell-centred projection of the face
+//! fluxes then makes (2.1) exact per cell; its potential is the Darcy feeding pressure.
+//! The solve covers only the bounding box of the cells holding liquid.
 //!
-//! Momentum: (2.2) multiplied by ρl/g_l, so that the pressure enters as −∇p, the form
-//! the penalty needs:
-//!   (ρl/g_l) [∂u/∂t + (u/g_l)·∇u] = −∇p + ∇·((μl/g_l)(∇u + ∇uᵀ)) − (μl/K) u
-//!                                  + (ρ(T, C) − ρl) g,
-//! per element: density ρ_e = ρl/g_l, viscosity μ_e = μl/g_l, advection velocity
-//! a = u/g_l, drag D_e = μl/K(g_l, λ2), force (ρ − ρl) g.
-//! * Inertia. (2.2)'s g_l ∂(u/g_l)/∂t + u·∇(u/g_l), divided by g_l, is approximated by
-//!   (1/g_l) ∂u/∂t + (1/g_l²)(u·∇)u: the dropped terms −(u/g_l²) ∂g_l/∂t and
-//!   −(u/g_l³)(u·∇g_l) live only where g_l varies, i.e. in the mush, where the Darcy
-//!   term exceeds them by (μl/K)/(ρl |∂ ln g_l/∂t| / g_l) ~ 1e4 (A356, λ2 = 30 µm,
-//!   g_l = 0.9, ∂g_l/∂t = 0.1 /s) and (μl/K)/(ρl |u| |∇g_l|/g_l²) ~ 1e4 (u = 1 mm/s,
-//!   a 1 cm mush): the usual superficial-velocity closure (Bennon & Incropera,
-//!   Prescott & Incropera).
-//! * Viscosity. The coefficient on ∇²u is μl/g_l in this form (μl in (2.2)×ρl, where
-//!   the drag is μl g_l u/K and the pressure g_l ∇p): the Brinkman length of a uniform
-//!   medium is √(K/g_l). It is an element constant, so the weak form is that of
-//!   ∇·((μl/g_l)(∇u + ∇uᵀ)); the difference from (μl/g_l)∇²u is first order in ∇g_l,
-//!   again only in the mush where the drag dominates it. The ∇(∇·u) part of the
-//!   symmetric stress and (2.2)'s (μl β/3ρl)∇(∂g_l/∂t) term are gradients: with a
-//!   penalty pressure they are absorbed in p (they change p, not u), so neither is
-//!   assembled (together they are the compressible Newtonian stress
-//!   μ(∇u + ∇uᵀ) − (2/3)μ(∇·u)I with ∇·u = β ∂g_l/∂t).
-//! * Buoyancy. (2.2)'s (ρ(T,C) g_l/ρl) g becomes ρ(T, C) g here, with
-//!   ρ = ρl[1 − β_T(T − T_ref) − Σ_j β_C,j (C_l,j − C_ref,j)]; the uniform hydrostatic
-//!   part ρl g is removed (balanced by the metallostatic pressure, added back in
-//!   [`MushyFlow::pressure`]) because a penalty pressure would need ∇·u = −ρl g y/λ ≠ 0
-//!   to carry it (see [`crate::flow`]). Scaled by [`MushyFlow::buoyancy_scale`].
-//! * Mass (2.1), ∇·u = β ∂g_l/∂t, β = (ρs − ρl)/ρl: the prescribed dilatation of the
-//!   penalty term, p_e = −λ(∇·u − β (g_l^{n+1} − g_lⁿ)/Δt).
-//!
-//! # Penalty, not SUPG/PSPG
-//! The penalty is kept: it is the original model's formulation and the bifilm fluid's,
-//! so one tested solver serves both; it has velocity unknowns only (2 per node, against
-//! 3 with PSPG), and the shrinkage source enters it as one right-hand-side term. Its
-//! weakness, a compressibility O(p/λ), is largest exactly here: in the mush the Darcy
-//! pressure needed to feed shrinkage is p ~ β ∂g_l/∂t μl ℓ²/K, so the element
-//! divergence misses its target by ~ (μl/K) ℓ²/λ, which is ≫ 1 for a 1 cm mush. PSPG
-//! would not remove this (its stabilisation also relaxes ∇·u by τ∇p). Both are cured
-//! the same way, by the flux projection below, which makes (2.1) exact per cell, with a
-//! Darcy-consistent pressure correction.
-//!
-//! # Drag clamp for g_l → 0
-//! K → 0 as g_l³, so μl/K is infinite in solid cells and ~1e17 N s/m⁴ at g_l = 1e-3.
-//! The assembled drag is clamped to D_e ≤ C λ/A_e (C = [`MushyNumerics::drag_cap`],
-//! default 1e4, A_e the element area), so a Q4 drag entry (≤ D_e A_e/9) is at most
-//! ~1e3 penalty entries (~λ/2). Conditioning: the drag is a mass-matrix term, it adds
-//! to the diagonal blocks and creates no near null space (the penalty does), so it
-//! does not cost digits: on a 10 × 32 mush with solid cells inside the solve box the
-//! Picard change stalls at 1e-10 for any C from 1 to 1e12 (measured). What the value
-//! decides is how still a capped element is, u ≈ f A_e/(C λ): with C = 1e4 a node
-//! between a solid and a liquid cell moved at 8e-12 m/s under a 4.5e-4 m/s melt
-//! (2e-8 of it; 5e-9 m/s at C = 1), negligible against shrinkage velocities
-//! (β ∂g_l/∂t ℓ ≳ 1e-6 m/s). Inertia, viscosity and advection use
-//! max(g_l, [`LIQUID_FRACTION_FLOOR`]). The projection uses the unclamped K.
-//!
-//! # Face fluxes and the projection
-//! F* = ∫_f u·n by the trapezoid rule along each face (exact: u is linear on an element
-//! edge), so the net outflow of F* is the element's ∫∇·u. Then F = F* − G_f Δφ with a
-//! cell-centred five-point solve for φ (Pa) so that, in every cell,
-//!   Σ_f F_f = β V (g_l^{n+1} − g_lⁿ)/Δt
-//! to round-off. The face conductance is the series (harmonic) combination of the two
-//! cells' mobilities m = 1/(ρl/(g_l Δt) + μl/K) (the inverse diagonal of the momentum
-//! operator: Darcy K/μl in the mush, Chorin's g_l Δt/ρl in the liquid), at the step's
-//! mean liquid fraction (g_lⁿ + g_l^{n+1})/2 so that a cell completing solidification
-//! in the step can still be fed (the FEM drag uses g_l^{n+1}: the pressure then carries
-//! an O(Δg_l) time error, 2e-4 of a Darcy drop at Δg_l = 1e-4 per step, 4e-2 at 1e-2,
-//! measured). So φ is the pressure correction the momentum balance
-//! would attach to the flux correction, and [`MushyFlow::pressure`] includes it (in
-//! the mush it is the Darcy feeding pressure the penalty cannot carry). Faces with no
-//! mobility (a cell with no liquid at either time level, closed walls, the edges of
-//! the solve box) carry no flux; φ = 0 on open faces. A connected liquid region with no
-//! open face cannot be fed: its shrinkage is spread uniformly per volume over it and
-//! reported as [`FlowReport::unfed_shrinkage`] (the porosity model's input); φ is
-//! pinned to 0 in its first cell, so its pressure level is the penalty's, not a
-//! physical one (a closed pocket's pressure is set by the pores that form in it).
-//!
-//! # Fully solid regions cost nothing extra
-//! The FEM solve runs on the bounding box (whole element rows and columns) of the
-//! cells with liquid at either time level, a sub-[`NodeMesh`] with no-slip on its
-//! interior edges; nodes outside are u = 0. The [`FluidSolver`] (pattern, symbolic LU)
-//! is rebuilt only when the box changes: the current box is kept while it contains the
-//! liquid's box and has at most (1 + [`MushyNumerics::box_slack`]) times its cells
-//! (the slack bounds the rebuilds as the front sweeps the casting). An all-solid mesh
-//! does no solve ([`FlowReport::solved`] = false).
-//!
-//! # Use per time step
-//! [`MushyFlow::solve`] computes the step from the accepted state (it may be called
-//! again with a better g_l^{n+1} estimate); [`MushyFlow::accept`] makes it the new
-//! state; [`MushyFlow::step`] does both. Outputs are those of the last solve.
+//! [`MushyFlow`] (solve, accept, step) with its [`MushyProperties`] and
+//! [`MushyNumerics`], the [`FlowReport`] of a solve. Derivation and why (penalty rather
+//! than PSPG, the drag clamp, the projection): `docs/NUMERICS.md`, "Mushy-zone flow".
 
 use serde::{Deserialize, Serialize};
 use thiserror::Error;

@@ -1,82 +1,16 @@
 //! Hydrogen microporosity, PHYSICS.md part A (2.5)–(2.12): pores that originate on
-//! transported inclusions and grow by hydrogen diffusion from the liquid.
+//! transported inclusions (2.5) and grow by hydrogen diffusion from the liquid
+//! (2.6)–(2.10); the sink (2.12) is implicit in the cell's dissolved hydrogen, so that
+//! liquid + solid + pores conserve hydrogen to round-off; the casting average (2.11).
 //!
-//! # Pore origin (2.5)
-//! A cell originates pores where (2.5a) it holds free inclusions (n > 0) and liquid,
-//! and (2.5b) `p + 2σ/r0 < p_S`, p_S the Sievert pressure of the dissolved
-//! hydrogen, `C_l,H = f S(T) √(p_S/p°)` ([`PoreParams::sievert_pressure`]). Every
-//! free inclusion of the cell becomes a spherical pore of radius r0 (the thesis:
-//! "spherical pores are formed with a concentration n"); the inclusions are consumed
-//! (removed from the transported pseudo-solute), the pores stay where they
-//! originated (the mushy zone holds them; the solid is stationary). The gas of the
-//! new pores, `m0 = p_g V0/(R_H T)`, is taken from the cell's dissolved hydrogen:
-//! as many sites become pores as the supersaturation `a (C_l − C_P(r0))` can fill,
-//! the rest wait (with 1e15 sites per m³ the first ones drain the supersaturation).
+//! Options: the gradient closure [`PoreFlux`] (the thesis's boundary layer (2.9) or
+//! Epstein–Plesset), the gas pressure [`GasPressure`] (the thesis's rate form or
+//! mechanical equilibrium), the pressure the pores see [`PorePressure`] (metallostatic
+//! or the flow's), and [`PoreConfinement`] (pores pinned between the dendrite arms,
+//! curvature radius at most λ2/2; not in PHYSICS.md). Types: [`PoreParams`], [`Pore`],
+//! [`PoreField`] (the pores of every cell).
 //!
-//! # Growth (2.6)–(2.10)
-//! Per pore: `dm_H/dt = α 4π r² ρl D ∂C/∂r` with the radial gradient of the closure
-//! [`PoreFlux`]: the thesis's boundary layer (2.9) `(C_l − C_P)/δ`, `δ = √(4 D τ)`
-//! (τ the pore age), or the Epstein–Plesset quasi-stationary gradient of a sphere
-//! in an infinite liquid, `(C_l − C_P)(1/r + 1/√(π D τ))` (Epstein & Plesset, J.
-//! Chem. Phys. 18 (1950) 1505). C_P is the solubility at the pore pressure
-//! `p + 2σ/r` and the local temperature. D is the liquid/solid average
-//! `g D_l + (1 − g) D_s` and α the shape factor (2.10), applied in the mushy zone
-//! (g_l < 1; α = 1 in the bulk liquid). Ideal gas (2.7): the thesis's rate form
-//! `dV = R_H T dm / p_S`, or the pore in mechanical equilibrium, `p_g = p + 2σ/r`,
-//! with the equation of state itself `p_g V = m R_H T` ([`GasPressure`]; the rate
-//! form with that p_g would drop the `−V dp_g` of the falling Laplace pressure);
-//! (2.8) `r = (3V/4π)^⅓`.
-//! Pores grow only while liquid surrounds them (g_l > 0) and never shrink; they lock
-//! at complete solidification.
-//!
-//! # Confinement ([`PoreConfinement`])
-//! Not in PHYSICS.md; the thesis's own remark on α (pores "distorted by dendrites")
-//! made quantitative. A pore in the mushy zone grown past the interdendritic space
-//! cannot stay a sphere: its interface is pinned between the secondary arms and
-//! its radius of curvature is at most `r_c = λ2/2` (the pore-radius limit of the
-//! classic interdendritic-porosity models), so its gas is at `p + 2σ/min(r, r_c)`:
-//! the solubility C_P it grows against, the equation of state
-//! ([`PoreParams::equilibrium_volume`]) and the origin (2.5b) all use that
-//! curvature ([`Surroundings::curvature`]); r in (2.6) and (2.8) stays the
-//! equivalent sphere's. λ2 coarsens with the cell's time in the mush
-//! ([`ArmSpacing`]), so r_c only grows and a pinned pore is never compressed by it.
-//! With it the porosity falls as the cooling rate rises wherever the pores
-//! outgrow λ2/2 (fine arms, high pinned pressure: more hydrogen stays dissolved,
-//! its gas denser): the 0.25 and 0.31 cc/100 g castings; the 0.11 casting's
-//! pores (29 µm) only above ~3 K/s, and its trend stays flat. Free pores drain
-//! their cell to the same final solubility at any cooling rate (hydrogen-limited,
-//! flat; `core/tests/porosity.rs`).
-//!
-//! # The sink (2.12) and conservation
-//! Within a step the growth is implicit in the cell's liquid concentration: with the
-//! hydrogen balance of a lever-rule solute `Q_H = a C_l`, `a = ρl g + ρs k (1 − g)`,
-//! a piece h of the step gives `Δm = K h (C_l − N Δm/a − C_P)` per pore, i.e.
-//! `Δm = K h (C_l − C_P)/(1 + N K h / a)`, never overshooting equilibrium at any
-//! step or pore count. Exactly `N Δm` is removed from the cell's dissolved hydrogen
-//! ([`crate::casting::solute::SoluteField::withdraw`]): liquid + solid + pores is conserved to
-//! round-off. The step is cut into pieces over which the pore volume grows by at most
-//! [`MAX_PIECE_GROWTH`], with r, C_P and p_g taken at the piece's mid volume
-//! (second order) and the age factor of the gradient integrated exactly
-//! (`∫ dτ/√τ`), so a single pore in a fixed liquid follows the closure's ODE to
-//! O(piece²).
-//!
-//! # Pressure ([`PorePressure`])
-//! The pores see either the metallostatic pressure (ambient + ρl g depth) or the
-//! flow solution's pressure with the Darcy feeding drop of the mushy zone, floored
-//! at 0 (a liquid under tension does not pull the gas below its Laplace pressure
-//! 2σ/r). In liquid pockets cut off from every feeding path the flow's pressure
-//! falls without bound (measured −2.7e10 Pa on the fast plate): there the pores grow
-//! against 2σ/r alone, i.e. they take the place of the unfed shrinkage — which this
-//! hydrogen model does not couple back (its gas phase is neglected in (2.1)), so the
-//! casting then holds more gas than the 1-atm hydrogen bound of PHYSICS.md (fast
-//! plate, 0.25 cc/100 g: f_P 2.2 % with the flow's pressure, 0.89 % metallostatic).
-//! The scenes use the metallostatic pressure; the flow's is the option to study the
-//! feeding drop.
-//!
-//! # Results
-//! Porosity `f = N V_P` (pore volume fraction), mean pore diameter `2 r_P`, the
-//! liquid fraction at which the cell's pores originated, and the casting average
-//! (2.11) `f_P = (1/V) ∫ N V_P dx`.
+//! Derivation and why: `docs/NUMERICS.md`, "Hydrogen porosity".
 
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;

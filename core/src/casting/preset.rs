@@ -1,16 +1,7 @@
 //! What the speed/accuracy presets stand for in the casting model: mesh spacing, time
-//! step and Newton tolerance.
-//!
-//! A preset is a rule, not a fixed mesh, so that it fits every scene type (the
-//! 1D-like Stefan strip as well as the 26 × 300 mm plate):
-//!
-//! * the longer side of the domain gets `cells_long` cells, the shorter side the
-//!   number that keeps cells as square as possible (at least 1);
-//! * Δt = Fo · Δx² / α_max, a fixed mesh Fourier number with the largest thermal
-//!   diffusivity of the alloy (α = κ/(ρc) of solid or liquid): backward Euler is
-//!   first order in time and the fluxes second order in space, so Δt ∝ Δx² keeps
-//!   the two error terms balanced as the preset is refined;
-//! * the Newton tolerance (largest cell energy residual, expressed in kelvin).
+//! step and Newton tolerance, as a rule ([`CastingPresetRule`], [`rule`]) that fits every
+//! scene type: the longer side gets `cells_long` cells, the shorter side keeps them as
+//! square as possible ([`cells`]); Δt = Fo · Δx²/α_max ([`time_step`]).
 //!
 //! | preset   | cells on long side | Fo  | tolerance (K) | plate (26 × 300 mm)      |
 //! |----------|--------------------|-----|---------------|---------------------------|
@@ -19,7 +10,7 @@
 //! | accurate | 300                | 8   | 1e-5          | 26 × 300, Δt ≈ 0.15 s     |
 //!
 //! Explicit `mesh.nx`, `mesh.ny`, `mesh.grading_*`, `time.dt`, `solver.tolerance`
-//! always win over the preset.
+//! always win. Why Δt ∝ Δx²: `docs/NUMERICS.md`, "Casting presets".
 
 use crate::config::Preset;
 

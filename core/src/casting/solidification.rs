@@ -1,55 +1,17 @@
-//! Alloy, microsegregation and the volumetric enthalpy H(T) of the mushy zone.
+//! Alloy, microsegregation and the volumetric enthalpy H(T) of the mushy zone, for the
+//! energy (2.3) of PHYSICS.md part A.
 //!
-//! Local equilibrium in the mushy zone (PHYSICS.md part A):
-//! `T = T_m + Σ_j m_j C_l,j`, `C_s,j* = k_j C_l,j`, with the liquid concentration
-//! of each solute given by its microsegregation model as a function of the liquid
-//! fraction `g_l` alone (no macrosegregation: u = 0 and no liquid diffusion on the
-//! casting scale):
+//! Local equilibrium `T = T_m + Σ_j m_j C_l,j`, `C_s,j* = k_j C_l,j`, each liquid
+//! concentration a function of g_l by its [`Microsegregation`] model (lever rule or
+//! Scheil), down to the Si eutectic plateau (with none reachable, to the solidus or
+//! [`SCHEIL_FLOOR`]). The enthalpy is the state function
+//! `H(T, g) = ρs cs T + g [ρs L + (ρl cl − ρs cs)(T − T_m)]` ([`Alloy::enthalpy_at`]):
+//! exact in ∂H/∂T, O(β) in ∂H/∂g, and independent of the path.
 //!
-//! * lever rule (complete diffusion in the solid): `C_l = C0 / (k + (1 − k) g_l)`;
-//! * Scheil (no diffusion in the solid): `C_l = C0 g_l^(k − 1)`.
-//!
-//! Because `T(g_l)` is explicit, the curve is tabulated on a grid of `g_l` from 1
-//! down to the eutectic point, where `C_l,Si` reaches `C_E`; the remaining liquid
-//! `g_E` then freezes isothermally (the eutectic plateau). The plateau temperature
-//! is the liquidus temperature at that point, `T_m + Σ m_j C_l,j(g_E)`: 850.1 K for
-//! binary Al–7Si (933.5 − 6.62 × 12.6) and ≈ 847 K for Al–7Si–0.35Mg with Scheil
-//! (Mg is enriched to ≈ 0.51 wt% in the last liquid). A pure metal (all `c0 = 0`)
-//! freezes isothermally at `T_m`.
-//!
-//! With no Si eutectic reachable (Si absent, or a lever-rule alloy with
-//! `C0/k < C_E`) the lever rule ends at `g_l = 0` (solidus `T(0)`), and Scheil,
-//! whose `T(g_l)` falls without bound, is cut at `g_l = SCHEIL_FLOOR` where the last
-//! liquid freezes isothermally (documented approximation).
-//!
-//! # The volumetric enthalpy, a state function H(T, g_l)
-//! The energy equation (2.3) with u = 0 is written as `∂H/∂t = ∇·(κ̄∇T)`. Its
-//! differential `dH = ρ̄c̄ dT + ρs [L + (cl − cs)(T − T_H)] dg_l` (T_H = T_m: L is the
-//! latent heat at the solvent's melting point, `ρ̄c̄ = g_l ρl cl + (1 − g_l) ρs cs`) is
-//! not exact when ρl ≠ ρs: `∂(ρ̄c̄)/∂g_l = ρl cl − ρs cs` but
-//! `∂/∂T (ρs L_eff) = ρs (cl − cs)`, a mismatch of `(ρl − ρs) cl` — integrating it
-//! along a path gives a path-dependent H, useless to a cell whose composition (and so
-//! its T(g_l) path) is set by transport. We use instead the explicit state function
-//! ([`Alloy::enthalpy_at`])
-//!
-//! `H(T, g) = ρs cs T + g [ρs L + (ρl cl − ρs cs)(T − T_m)]`
-//!
-//! = `(1 − g) ρs cs T + g [ρl cl (T − T_m) + ρs cs T_m + ρs L]`: the solid has the
-//! slope ρs cs (H = 0 at 0 K), the liquid the slope ρl cl, the jump at T_m is ρs L
-//! (latent heat per volume of solid formed). Its `∂H/∂T = ρ̄c̄` is exactly (2.3)'s;
-//! its `∂H/∂g = ρs L + (ρl cl − ρs cs)(T − T_m)` differs from (2.3)'s
-//! `ρs [L + (cl − cs)(T − T_m)]` by `(ρl − ρs) cl (T − T_m)` = O(β): for A356 at the
-//! eutectic (T − T_m = −83 K) 1.6e7 J/m³, 1.5 % of ρs L; at the liquidus 0.9 %. (The
-//! alternative — keep ∂H/∂g exact and err in ∂H/∂T — would misstate the liquid heat
-//! capacity by β = 6.6 %.) The exact route would be the conservative mixture
-//! enthalpy ρ̄h̄ with the feeding flux ∇·(ρl u h_l) in the energy equation; with the
-//! non-conservative advection of (2.3) the form above is the consistent O(β) choice.
-//!
-//! [`EnthalpyTable`] tabulates this same H along the nominal microsegregation path
-//! T(g_l) (nodes at exact H(T(g), g), linear between) as a monotone piecewise-linear
-//! table whose inverse T(H), g_l(H) is exact (the table *is* the material model),
-//! with the plateaus as segments of constant T; the solute closure
-//! ([`crate::casting::solute`]) uses the same H for cells whose path is set by transport.
+//! [`Alloy`] and [`Solute`] describe the alloy; [`EnthalpyTable`] tabulates H along the
+//! nominal path with an exact inverse T(H), g_l(H) (the table is the material model),
+//! [`State`] a point of it. Derivation: `docs/NUMERICS.md`, "Enthalpy and
+//! microsegregation".
 
 use serde::{Deserialize, Serialize};
 

@@ -1,80 +1,15 @@
-//! Solutes (2.4) and the local-equilibrium closure of the mushy zone with a
-//! transported composition.
+//! Solutes (2.4) of PHYSICS.md part A and the local-equilibrium closure of the mushy
+//! zone with a transported composition: given a cell's enthalpy, solute contents and
+//! solid history, find g_l, T and the liquid concentrations (T = T_m + Σ_j m_j C_l,j,
+//! the state function H(T, g_l) of [`Alloy::enthalpy_at`]), with Scheil, lever-rule and
+//! hydrogen (complete solid diffusion) partitioning and the Si eutectic plateau.
 //!
-//! # Unknowns per cell and solute j
-//! * `Q_j = ρ̄ C̄_j` (kg solute / m³): the transported, conserved quantity;
-//! * `S_j` (kg/m³): the solute held in the solid that does not re-equilibrate
-//!   (Scheil: all of the solid; lever: the eutectic solid only; hydrogen:
-//!   informational, the solid content of the last commit);
-//! * `C_l,j` (mass fraction): the liquid concentration; `g^n` the liquid fraction and
-//!   `E^n` the eutectic solid fraction at the start of the step.
+//! [`SoluteSpec`] and [`Diffusivity`] describe a solute, [`Closure`] solves a cell's
+//! state ([`Closure::state`], [`CellState`]), [`SoluteField`] holds the per-cell
+//! contents; [`transport`] is the conservative finite-volume transport of (2.4).
 //!
-//! # The closure (given H, Q_j, S_j, g^n, E^n: find g_l, T, C_l,j)
-//! Local equilibrium `T = T_m + Σ_j m_j C_l,j` (PHYSICS.md part A), and the state
-//! function `H = H(T, g_l)` of [`Alloy::enthalpy_at`]. For a trial g every solute
-//! balance is linear in its C_l, `Q_j = a_j(g) C_l,j + b_j(g)`, so C_l(g), T(g) are
-//! explicit and g solves the scalar equation `H(T(g), g) = H`, by Newton on g
-//! inside a bracket kept by bisection ([`Closure::state`]; never NaN).
-//!
-//! Solidification within a step (g < g^n) forms new *primary* solid at `k_j C_l,j`
-//! over `[g_p, g^n]` and *eutectic* solid at the liquid composition `C_l,j` over
-//! `[g, g_p]`; `g_p ∈ [g, g^n]` is where the eutectic solute (Si, the first solute
-//! with a eutectic concentration) reaches `C_E` in the step:
-//! * Scheil (Si, Mg, negligible solid diffusion):
-//!   `Q = S + C_l [ρs k (g^n − g_p) + ρs (g_p − g) + ρl g]`;
-//! * lever (complete diffusion in the primary solid, which re-equilibrates at
-//!   `k C_l`; the eutectic solid, fraction E, keeps its content S):
-//!   `Q = S + C_l [ρs k (1 − E^n − g_p) + ρs (g_p − g) + ρl g]`;
-//! * hydrogen (complete solid diffusion in all solid, no eutectic, no liquidus
-//!   shift, m = 0): `Q = C_l (ρl g + ρs k (1 − g))`.
-//!
-//! Without eutectic in the step `g_p = g` (all primary). With a Si eutectic `g_p`
-//! follows from the Si balance with `C_l,Si = C_E`; for g below it the liquid stays
-//! at C_E and the cell sits at `T_E = T_m + m_Si C_E + Σ_other m C_l`, and every
-//! other eutectic member (Mg) freezes into the eutectic at its liquid composition,
-//! which then stays constant (the Mg balance's coefficient `a` is independent of g
-//! there): an isothermal plateau, dT/dH = 0. *Ternary simplification*: the real
-//! alloy follows the Al–Si eutectic valley and ends at the Al–Si–Mg2Si ternary
-//! eutectic; here Mg only lowers the binary eutectic temperature. A Scheil alloy with
-//! no reachable eutectic freezes its last liquid below g = [`SCHEIL_FLOOR`] at the
-//! liquid composition (as [`crate::casting::solidification::EnthalpyTable`] cuts it).
-//! A liquid richer than C_E (hypereutectic, only reachable by transport) is held at
-//! the eutectic temperature (the eutectic solute's liquidus term capped at m C_E) and
-//! freezes there into solid of its own composition: eutectic and primary Si lumped,
-//! no separate primary-Si branch.
-//!
-//! Remelting (g > g^n) takes solid back at its *mean* composition (Scheil:
-//! `S (1 − g)/(1 − g^n)` remains; documented simplification — the last, richest
-//! solid would melt first); lever: the eutectic solid melts first (at its mean
-//! composition), then the primary solid, which is in equilibrium anyway.
-//!
-//! # The closed-cell checks (tests/solute.rs)
-//! With ρs ≠ ρl a fixed-volume cell that solidifies takes in liquid (shrinkage);
-//! keeping Q fixed would mean feeding solute-free liquid. Two checks are exact:
-//! * ρs = ρl, Q fixed: the classical Scheil `C_l = C0 g^(k−1)` and lever
-//!   `C0/(k + (1 − k) g)`, eutectic fraction 0.50890 (Scheil, Al–7Si) = the table's;
-//! * ρs ≠ ρl, the cell fed by liquid at its own liquid concentration,
-//!   `dQ = −β ρl C_l dg` (what a neighbourhood of equal composition feeds): Scheil
-//!   becomes `C_l = C0 g^(−(1−k) ρs/ρl)` (g_E = 0.5306 for A356 densities) and the
-//!   lever rule `C_l = C0 [ρl/(ρs k + (ρl − ρs k) g)]^(ρs (1−k)/(ρl − ρs k))`. The
-//!   nominal table path `C0 g^(k−1)` is the ρs = ρl curve: it differs from the fed
-//!   cell by O(β) (g_E 0.5089 vs 0.5306).
-//!
-//! # Conservative transport (2.4), [`transport`]
-//! `∂(ρ̄C̄)/∂t + ρl u·∇C_l = ∇·(g_l ρl D ∇C_l) − β ρl C_l ∂g_l/∂t`; with (2.1)
-//! `∇·u = β ∂g_l/∂t` the last term is `−ρl C_l ∇·u`, and
-//! `ρl u·∇C_l + ρl C_l ∇·u = ∇·(ρl u C_l)`: `∂Q/∂t + ∇·(ρl u C_l) = ∇·(g_l ρl D ∇C_l)`.
-//! On the FV mesh the face fluxes F (m²/s) satisfy `Σ_f F_f = β V Δg/Δt`, so the
-//! upwind conservative form is the discrete (2.4) including its shrinkage term.
-//!
-//! # Diffusivities (defaults)
-//! Si, Mg in liquid Al: [`DEFAULT_LIQUID_DIFFUSIVITY`] = 3e-9 m²/s *(default)*;
-//! the critical evaluation of Du et al., Mater. Sci. Eng. A 363 (2003) 140–151
-//! ("Diffusion coefficients of some solutes in fcc and liquid Al") gives liquid-Al
-//! solute diffusivities of order 1e-9 m²/s near the liquidus (its Arrhenius
-//! parameters were not retrieved here; replace the constants by them). H: `D_H = 2.34e-4 exp(−62 760/(R T))` m²/s
-//! (Vashchenko et al. 1972, PHYSICS.md). Macro-scale liquid diffusion is in any case
-//! negligible against advection (cell Péclet ≫ 1).
+//! Derivation, the closed-cell checks and the default diffusivities:
+//! `docs/NUMERICS.md`, "Solutes and the mushy-zone closure".
 
 pub mod transport;
 

@@ -1,28 +1,15 @@
-//! Thermal (natural) convection: the penalty/SUPG fluid of [`super`] and the
-//! energy equation of [`super::heat`] on one node mesh, coupled by the
-//! Boussinesq buoyancy of (3.4) (PHYSICS.md part B; part A (2.2) with
-//! ρ(T) = ρ[1 − β_T (T − T_ref)]):
+//! Thermal (natural) convection: the penalty/SUPG fluid of [`super`] and the energy
+//! equation of [`super::heat`] on one node mesh, coupled by the Boussinesq buoyancy of
+//! (3.4) (PHYSICS.md part B; part A (2.2) with ρ(T) = ρ[1 − β_T (T − T_ref)]),
+//! `f = −ρ β_T (T − T_ref) g` per node, the uniform ρ g left out as in the fluid.
 //!
-//!   f = −ρ β_T (T − T_ref) g   (N/m³, per node, into `FluidSolver::body_force`),
+//! [`NaturalConvection::solve_steady`] alternates buoyancy → one fluid solve → one heat
+//! solve (block Gauss–Seidel / Picard, with the under-relaxation, acceleration and
+//! pseudo-time damping of [`CouplingNumerics`]); [`NaturalConvection::step`] is a
+//! staggered backward-Euler step. [`Buoyancy`], [`ConvectionReport`].
 //!
-//! the uniform ρ g being left out as in the fluid solver (it only shifts the
-//! pressure).
-//!
-//! # Coupling
-//! [`NaturalConvection::solve_steady`] alternates (block Gauss–Seidel / Picard):
-//! buoyancy from T^k → one fluid solve → T^{k+1} from the new velocity, with
-//! optional under-relaxation of T, until both relative changes are below the
-//! tolerance. With the fluid in [`super::Nonlinear::Linearised`] mode each outer
-//! iteration is one Oseen solve and one heat solve, so the advection and the
-//! buoyancy nonlinearities converge together instead of nesting a full Picard
-//! loop inside every coupling iteration. A monolithic Newton on (v, T) would
-//! converge in fewer iterations but needs a coupled 3-dof system with the
-//! off-diagonal Jacobian blocks; the alternation reuses both solvers unchanged
-//! and its cost per iteration is one LU of each.
-//!
-//! [`NaturalConvection::step`] is a staggered backward-Euler step: T^{n+1}
-//! with vⁿ, then v^{n+1} with the buoyancy of T^{n+1}; first order in Δt, the
-//! order of backward Euler itself.
+//! Why the alternation rather than a monolithic Newton: `docs/NUMERICS.md`, "Natural
+//! convection".
 
 use super::heat::{HeatError, HeatSolver};
 use super::{FluidError, FluidSolver};

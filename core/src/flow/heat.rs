@@ -1,40 +1,15 @@
-//! Nodal temperature on the fluid's Q4 node mesh: the energy equation of the
-//! thermally convecting fluid (PHYSICS.md part B, (3.4) "+ Boussinesq with
-//! thermal convection"; part A (2.3) with g_l = 1, no latent heat):
+//! Nodal temperature on the fluid's Q4 node mesh: the energy equation of the thermally
+//! convecting fluid (PHYSICS.md part B, (3.4) "+ Boussinesq with thermal convection";
+//! part A (2.3) with g_l = 1, no latent heat), `ρ c (∂T/∂t + v·∇T) = ∇·(κ ∇T) + s`,
+//! T bilinear on the same [`NodeMesh`] as the velocity.
 //!
-//!   ρ c (∂T/∂t + v·∇T) = ∇·(κ ∇T) + s,
+//! SUPG-weighted Galerkin (as the momentum equation of [`super`]), backward Euler or
+//! steady ([`HeatSolver::solve_steady`]), one sparse LU per solve; the wall heat flow
+//! ([`HeatSolver::wall_heat_flow`]) is the variationally consistent residual flux, so
+//! steady wall flows balance to round-off. [`HeatSolver`], [`ThermalProperties`], walls
+//! [`ThermalBc`].
 //!
-//! T bilinear on the same [`NodeMesh`] as the velocity, v the fluid's nodal
-//! velocity interpolated with the same shape functions.
-//!
-//! # Weak form
-//! With the Petrov–Galerkin weight W_a = N_a + τ (v·∇N_a) (Brooks & Hughes
-//! 1982, as the momentum equation of [`super`]) on the transient, advection
-//! and source terms:
-//!   ∫ W_a ρc (T − Tⁿ)/Δt + ∫ W_a ρc v·∇T + ∫ κ ∇N_a·∇T + ∮_conv N_a h T
-//!     = ∫ W_a s + ∮_conv N_a h T∞ + ∮_flux N_a q̄.
-//! The diffusion term needs no SUPG part: the Laplacian of a bilinear function
-//! on a rectangle is zero, so the weighted residual stays consistent.
-//! τ = ξ(Pe) h/(2|v|), Pe = ρc|v|h/(2κ), ξ = coth Pe − 1/Pe, h the element
-//! length along the flow, evaluated at the element centre, limited by Δt/2 in
-//! transient steps. Backward Euler in time; [`HeatSolver::solve_steady`] drops
-//! the ∂T/∂t term. The equation is linear in T for a given v: one sparse LU per
-//! solve (pattern and symbolic LU built once).
-//!
-//! # Wall heat flow
-//! [`HeatSolver::wall_heat_flow`] returns the variationally consistent flux:
-//! at the nodes of a fixed-temperature wall the FE residual of the unconstrained
-//! equation, R_a = Σ_e (k_e T_e − f_e)_a = ∮ N_a q_in, is the heat entering
-//! through that node (W per metre of depth); summed over the wall it is exactly
-//! the heat the discrete solution receives, so in a steady state the wall flows
-//! balance to round-off (no one-sided difference).
-//!
-//! # Boundary conditions
-//! Per wall ([`ThermalBc`]): fixed temperature (uniform or one value per wall
-//! node, e.g. the far field from Casting.fmu), insulated, a prescribed flux, or
-//! convective h (T∞ − T). Where two walls meet a fixed temperature beats a
-//! natural condition; between two fixed temperatures the left and right walls
-//! win (the rule of the velocity walls).
+//! Weak form and why: `docs/NUMERICS.md`, "Fluid heat equation".
 
 use thiserror::Error;
 

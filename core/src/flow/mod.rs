@@ -1,63 +1,16 @@
-//! Eulerian FEM fluid of the IEFGM bifilm model (PHYSICS.md part B, thesis ch. III):
-//! incompressible Navier–Stokes on bilinear quadrilaterals (Q4), penalty
-//! incompressibility, SUPG (Petrov–Galerkin) advection, backward Euler in time,
-//! Picard iteration on the advection velocity, faer sparse LU.
+//! The Eulerian FEM fluid of both models (the IEFGM fluid of PHYSICS.md part B, thesis
+//! ch. III, and the casting's mushy flow): incompressible Navier–Stokes (3.4)–(3.5) on
+//! bilinear quadrilaterals (Q4), penalty incompressibility p = −λ∇·v with a reduced
+//! one-point penalty integral, SUPG (Petrov–Galerkin) advection (3.10)–(3.11), backward
+//! Euler in time, Picard iteration on the advection velocity, faer sparse LU.
 //!
-//! # Equations
-//! Momentum (3.4) and continuity (3.5) on the whole domain Ω:
-//!   ρ (∂v/∂t + v·∇v) = ∇·σ + f,   σ = −p I + μ (∇v + ∇vᵀ),   ∇·v = 0,
-//! with the penalty relaxation of (3.5)
-//!   p = −λ ∇·v,   λ ≫ μ (Pa·s),
-//! so the pressure is eliminated and the unknowns are the nodal velocities.
-//! Weak form (3.10)–(3.11) with the Petrov–Galerkin test function
-//! W_a = N_a + τ (a·∇N_a) on the inertia and force terms (Brooks & Hughes 1982):
-//!   ∫ W_a ρ (v − vⁿ)/Δt + ∫ W_a ρ (a·∇)v + ∫ μ ∇N_a : (∇v + ∇vᵀ)
-//!     + ∫₁ λ (∇·N_a)(∇·v) = ∫ W_a f + ∮ N_a t̄,
-//! where a is the previous Picard iterate of v, `∫` is 2 × 2 Gauss and `∫₁` the
-//! reduced one-point rule of the penalty term (it avoids locking; on Q4 it is
-//! equivalent to the Q1–P0 mixed element with p_e = −λ (∇·v)(centre)).
-//! The viscous second derivatives vanish inside a bilinear element, so the
-//! SUPG weight is applied only to inertia and force (consistent to O(h)).
+//! [`FluidSolver`] with its [`FluidProperties`], [`FluidNumerics`] and walls
+//! ([`WallBc`]); body forces (the FSI force (3.21), Boussinesq buoyancy; the uniform
+//! ρ g left out) and nodal loads; per-element porous, variable-density terms
+//! ([`ElementTerms`]) for the mushy zone (2.1)–(2.2). Submodules: [`heat`],
+//! [`convection`], [`sparse`].
 //!
-//! SUPG parameter (Brooks & Hughes): h = 2|a| / Σ_a |a·∇N_a| (element length along
-//! the flow), Pe = ρ|a|h/(2μ), ξ = coth Pe − 1/Pe, τ = ξ h/(2|a|), limited by
-//! Δt/2 in transient steps; evaluated at the element centre.
-//!
-//! # Forces
-//! [`FluidSolver::body_force`] holds a force density f (N/m³) per node,
-//! interpolated with the shape functions: the IEFGM interaction force f^FSI
-//! (3.21) and the Boussinesq buoyancy −ρ β_T (T − T_ref) g go there
-//! ([`FluidSolver::set_body_force_with`] fills it from a callback). The uniform
-//! hydrostatic part ρ_f g is deliberately absent: with a penalty pressure it would
-//! need ∇·v = −ρ g y/λ ≠ 0, a spurious compressibility; only density
-//! differences drive the flow (the solid's (ρs − ρf) g of (3.3) already is one).
-//! [`FluidSolver::nodal_load`] takes point loads (N/m) per node instead, when the
-//! coupling distributes forces rather than force densities.
-//!
-//! # Porous, variable-density media ([`ElementTerms`])
-//! [`FluidSolver::set_element_terms`] generalises (3.10) element by element, for the
-//! superficial-velocity momentum equation of a mushy zone (PHYSICS.md (2.1)–(2.2),
-//! [`crate::casting::mushy_flow`]): per element e a density ρ_e (inertia and advection), a
-//! viscosity μ_e, an advection factor s_e (advection velocity a = s_e v: 1/g_l for
-//! the interstitial velocity), a linear drag D_e (Darcy μ/K, N s/m⁴), a prescribed
-//! dilatation s_e′ (1/s) and a force density f_e (N/m³) constant over the element:
-//!   ∫ W_a [ρ_e (v − vⁿ)/Δt + ρ_e (a·∇)v + D_e v] + ∫ μ_e ∇N_a : (∇v + ∇vᵀ)
-//!     + ∫₁ λ (∇·N_a)(∇·v − s_e′) = ∫ W_a (f + f_e) + ∮ N_a t̄,
-//! so the penalty pressure is p_e = −λ (∇·v − s_e′) and ∫_e ∇·v → s_e′ A_e as λ grows.
-//! The drag is Petrov–Galerkin weighted like the inertia (it is part of the strong
-//! residual, so the SUPG perturbation stays consistent: a uniform Darcy flow is
-//! reproduced exactly), and τ is further limited by the drag relaxation time ρ_e/D_e
-//! (the reaction term of Tezduyar's τ). Absent terms (empty vectors) leave the plain
-//! equations, and their arithmetic, unchanged.
-//!
-//! # Boundary conditions
-//! Per wall ([`WallBc`]): no-slip, a prescribed velocity (moving lid), a
-//! parabolic normal profile, nodal values, slip (normal component zero),
-//! parallel flow (tangential component zero) or traction-free (σ·n = 0, the natural condition; outflow). Where two walls meet,
-//! the left and right walls override bottom and top (so a moving lid does not
-//! drag its corners). Dirichlet values are eliminated from the system
-//! symmetrically (their rows become identity rows, their columns move to the
-//! right-hand side).
+//! Weak forms and why: `docs/NUMERICS.md`, "Penalty/SUPG fluid".
 
 pub mod convection;
 pub mod heat;

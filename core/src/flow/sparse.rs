@@ -2,21 +2,14 @@
 //! unknowns per node — the fluid's velocity system [`QuadSystem`] (`D = 2`) and the
 //! heat solve's temperature system [`ScalarSystem`] (`D = 1`).
 //!
-//! The unknowns of a node are interleaved: dof `D k + c` is component `c` of node
-//! `k` (velocity: 0 = x, 1 = y). A node couples to the nodes of the elements around
-//! it (its 3 × 3 node neighbourhood), so column `D k + c` holds the D × 9 dofs of
-//! that neighbourhood. The pattern, the scatter map from element matrices to
-//! the CSC values and the symbolic LU (COLAMD ordering, elimination structure)
-//! are built once per mesh; each nonlinear iteration only refills `values` and
-//! redoes the numeric factorisation. Everything runs with `Par::Seq`: no thread
-//! pool inside an FMU, and bit-reproducible results.
+//! Dof `D k + c` is component `c` of node `k`; a node couples to its 3 × 3 node
+//! neighbourhood. The pattern, the scatter map and the symbolic LU are built once per
+//! mesh (each nonlinear iteration refills the values and refactorises), sequentially
+//! (`Par::Seq`). [`QuadSystem::set_dense_block`] adds the dense block of the IEFGM
+//! implicit/rigid coupling over the solid's footprint, analysed again only when the
+//! footprint's dofs change.
 //!
-//! # Augmented pattern (IEFGM implicit/rigid coupling)
-//! [`QuadSystem::set_dense_block`] adds a dense block over a set of dofs (the
-//! fluid nodes under the solid's footprint): the pattern becomes the union of
-//! the Q4 pattern and that block, the scatter map is rebuilt and the symbolic
-//! LU is redone — only when the dof set changes (the footprint moves by whole
-//! nodes, every few steps), not every step.
+//! `docs/NUMERICS.md`, "Sparse nodal systems".
 
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
 use faer::mat::MatMut;

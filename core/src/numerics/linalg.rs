@@ -1,22 +1,15 @@
-//! Sparse LU of the five-point Newton Jacobian on the structured mesh (faer).
+//! Sparse LU of the five-point Newton Jacobian on the structured mesh (faer), for the
+//! casting energy (2.3) and the solute transport (2.4).
 //!
-//! The sparsity pattern of a 2D five-point stencil never changes, so the
-//! symbolic factorisation (COLAMD ordering, elimination structure) is built once
-//! per mesh and only the numeric factorisation is refilled each Newton iteration.
-//! Everything runs sequentially (`Par::Seq`): no thread pool inside the FMU, and
-//! bit-reproducible results whatever the caller.
+//! The pattern never changes, so the symbolic factorisation is built once per mesh and
+//! only the numeric one refilled each Newton iteration; sequential (`Par::Seq`): no
+//! thread pool inside the FMU, and bit-reproducible results. [`JacobianSolver::new`]
+//! chooses [`BandLu`] (banded, no pivoting, ordered along the shorter axis: the strips
+//! and plates) or [`FivePointLu`] (faer's sparse LU, COLAMD, partial pivoting: wide
+//! meshes). The Jacobian `V/Δt + A diag(dT/dH)` is column diagonally dominant but not
+//! symmetric, and dT/dH = 0 on the plateaus: LU, not Cholesky.
 //!
-//! Two factorisations, chosen by [`JacobianSolver::new`]:
-//! * [`BandLu`]: a banded LU without pivoting, the unknowns ordered along the
-//!   shorter mesh axis so the half bandwidth is `min(nx, ny)`; cost n·b² per
-//!   factorisation, the fastest for the strips and plates we run (b ≤ 64);
-//! * [`FivePointLu`]: faer's sparse LU (COLAMD fill-reducing ordering, partial
-//!   pivoting) for wide meshes, where fill-reduction beats the band.
-//!
-//! The Jacobian `J = V/Δt + A D` (A the conductance matrix, D = diag(dT/dH) ≥ 0) is
-//! not symmetric but column diagonally dominant, so LU with partial pivoting is
-//! stable on it; a Cholesky factorisation would need D > 0, which fails on the
-//! eutectic and pure-metal plateaus (dT/dH = 0).
+//! `docs/NUMERICS.md`, "Newton Jacobian solve".
 
 //! Pivoting is not needed in [`BandLu`]: Gaussian elimination on a strictly
 //! column diagonally dominant matrix is stable without it and keeps the dominance

@@ -1,27 +1,15 @@
 //! Moving-least-squares (MLS) shape functions, PHYSICS.md part B, thesis
-//! (3.12)–(3.16): linear basis p = [1, x, y], cubic-spline weight with a
-//! circular support of radius d = d_max·h.
+//! (3.12)–(3.16): linear basis p = [1, x, y], cubic-spline weight ([`cubic_spline`])
+//! with a circular support of radius d = d_max·h ([`MlsSupport`]);
+//! φ_I(x) = p(x)ᵀ A(x)⁻¹ w_I(x) p(x_I), A(x) = Σ_I w_I(x) p(x_I) p(x_I)ᵀ, and their
+//! gradients ([`shape_functions`]).
 //!
-//! At a point x with neighbour nodes x_I (those with |x − x_I| ≤ d):
+//! The basis is shifted and scaled about the evaluation point, so A is O(1) and its
+//! condition estimate meaningful ([`DEFAULT_MAX_CONDITION`], [`MlsError`]). Scratch
+//! ([`MlsScratch`]) is passed in: once its buffers reach the largest neighbour count,
+//! evaluation allocates nothing.
 //!
-//! * (3.12) weighted residual J = Σ_I w_I(x) (p(x_I)ᵀa(x) − u_I)², minimised over a(x);
-//! * (3.14) moment matrix A(x) = Σ_I w_I(x) p(x_I) p(x_I)ᵀ;
-//! * (3.15)–(3.16) shape functions φ_I(x) = p(x)ᵀ A(x)⁻¹ w_I(x) p(x_I),
-//!   so that u^h(x) = Σ_I φ_I(x) u_I.
-//!
-//! Numerics: the basis is shifted and scaled about the evaluation point,
-//! p̂(y) = [1, (y − x̄)/d, (y_2 − ȳ)/d] with x̄ = x held fixed while differentiating.
-//! This is the same approximation space (an invertible affine change of basis)
-//! but A becomes O(1) and its condition number independent of the units and
-//! of the position of the body, so the condition estimate is meaningful.
-//! With γ = A⁻¹ p̂(x) = A⁻¹ e₁ (p̂(x̄) = e₁):
-//!
-//!   φ_I   = w_I γᵀ p̂_I,
-//!   γ_,k  = A⁻¹ (p̂_,k − A_,k γ),   A_,k = Σ_I w_I,k p̂_I p̂_Iᵀ,   p̂_,x = [0, 1/d, 0],
-//!   φ_I,k = w_I γ_,kᵀ p̂_I + w_I,k γᵀ p̂_I.
-//!
-//! Scratch ([`MlsScratch`]) is passed in: after its buffers reach the largest
-//! neighbour count, evaluation allocates nothing.
+//! Derivatives and why: `docs/NUMERICS.md`, "MLS shape functions".
 
 use nalgebra::{Matrix3, Vector3};
 use thiserror::Error;

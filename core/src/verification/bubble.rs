@@ -1,67 +1,16 @@
 //! Diffusion-controlled growth of one spherical gas bubble in an infinite liquid that is
 //! initially uniformly supersaturated: an independent reference for the single-pore model
-//! of PHYSICS.md (2.6)–(2.9) (issue 5, "the single-pore growth model against an
-//! independent solution").
+//! of PHYSICS.md (2.6)–(2.9), so that the pore model is checked against a solution that
+//! does not share its closure.
 //!
-//! # The problem (SI; concentrations are mass fractions)
-//! For r > R(t):
+//! [`BubbleProblem`] (Sievert interface condition, liquid displaced by the bubble or
+//! not), [`grow_bubble`] on a [`BubbleGrid`] (moving stretched radial grid, BDF2, fully
+//! implicit interface), and the analytic limits: Scriven's similarity solution
+//! ([`scriven_beta`]), pure diffusion ([`diffusive_supersaturation`]) and the
+//! Epstein–Plesset closure ([`epstein_plesset_beta`], [`epstein_plesset_growth`]).
 //!
-//! ```text
-//! ∂c/∂t + u ∂c/∂r = D (1/r²) ∂/∂r (r² ∂c/∂r),   u = U(t) R²/r²
-//! c(R, t) = C_s(R) = S₁ √(p_g/p°),   p_g = p + 2σ/R      (Sievert, S₁ = f S(T) at p°)
-//! c(∞, t) = c(r, 0) = C_∞
-//! d m/dt = 4π R² ρ_l D ∂c/∂r|_R,   m = ρ_g(R) 4/3 π R³,   ρ_g = p_g/(R_H T)
-//! ```
-//!
-//! The liquid is incompressible, so u = U R²/r² with U the liquid velocity at the
-//! interface. Mass continuity across the interface (only hydrogen enters the bubble)
-//! gives U = Ṙ − ṁ/(4π R² ρ_l); for σ = 0 this is the classic U = (1 − ρ_g/ρ_l) Ṙ
-//! (Scriven 1959). The factor 1/(1 − C_s) of the exact interface balance is dropped, as in
-//! (2.6): C_s ~ 1e-6 for hydrogen in aluminium. `displacement: false` sets U = 0 (pure
-//! diffusion, no liquid motion), a second verification case with a closed form.
-//!
-//! # Numerics ([`grow_bubble`])
-//! A moving, stretched radial grid r_i(t) = R(t) + X(t) φ(s_i), s_i = i/N,
-//! φ(s) = (e^{a s} − 1)/(e^a − 1) (a = `stretch`, cells clustered at the bubble), with the
-//! outer boundary X(t) = K √(D (t + τ)) (K = `extent` diffusion lengths, τ from
-//! √(D τ) = λ R₀, λ = `start_layer`). At fixed s, ∂c/∂t|_r = ∂c/∂t|_s − w ∂c/∂r with the
-//! grid velocity w = Ṙ + Ẋ φ, so the equation is solved as
-//! ∂c/∂t|_s + (u − w) ∂c/∂r = D (∂²c/∂r² + (2/r) ∂c/∂r) with three-point central
-//! differences on the (smoothly mapped, hence second-order) grid, a three-point one-sided
-//! second-order interface gradient, and variable-step BDF2 in time (backward Euler for
-//! the first step) for c and m alike. The time step grows with the self-similar clock,
-//! dt = θ (t + τ) (θ = `step_growth`), capped to at most twice the previous step and
-//! trimmed to land on the requested output times, and halved when R would change by more
-//! than 10 % or the iteration fails (a dissolving bubble collapses). Each step is fully implicit: R^{n+1} is
-//! the root (secant iteration) of ṁ(R) − 4π R² ρ_l D ∂c/∂r|_R(R), each residual one
-//! tridiagonal solve. [`BubbleGrid::refined`] halves h and dt together for convergence
-//! studies.
-//!
-//! # Analytic limits
-//! * [`scriven_beta`]: Scriven (1959), "On the dynamics of phase growth", Chem. Eng. Sci.
-//!   10, 1–13: for R₀ → 0, σ = 0 the growth is self-similar, R = 2β √(D t). With
-//!   η = r/(2√(D t)) the equation becomes c'' = −c' (2η + 2/η − 2κβ³/η²), κ = U/Ṙ
-//!   = 1 − ρ_g/ρ_l, so c' = A η⁻² exp(−η² − 2κβ³/η), A fixed by c(β) = C_s; the mass
-//!   balance ρ_g Ṙ = ρ_l D ∂c/∂r|_R then gives
-//!   ε = 2β³ exp(β²(1 + 2κ)) ∫_β^∞ x⁻² exp(−x² − 2κβ³/x) dx,
-//!   ε = ρ_l (C_∞ − C_s)/ρ_g. Substituting x = β/ξ:
-//!   ε = 2β² ∫₀¹ exp(β² [1 + 2κ − ξ⁻² − 2κξ]) dξ (integrand ≤ 1, smooth; evaluated by
-//!   adaptive Simpson). Limits: β → √(ε/2) (ε → 0); β → ε √(3/π) (ε → ∞, κ = 1).
-//! * κ = 0 (no displacement): ε = 2β² [1 − √π β e^{β²} erfc β], [`diffusive_supersaturation`]
-//!   (no growing solution for ε ≥ 1).
-//! * [`epstein_plesset_beta`]: the quasi-stationary Epstein & Plesset (1950) flux
-//!   ∂c/∂r|_R = (C_∞ − C_s)(1/R + 1/√(π D t)) with R₀ → 0 gives
-//!   β² − (ε/√π) β − ε/2 = 0. [`epstein_plesset_growth`] integrates that closure for finite
-//!   R₀ and σ (exact ideal-gas mass m(R)).
-//!
-//! # Measured (core/tests/pore_growth.rs)
-//! * Scriven β = 0.0753100, 0.273395, 1.31897 for ε = 0.01, 0.1, 1 (ρ_g/ρ_l = 1.17e-5);
-//!   the solver's R/(2√(D t)) is within 3.8e-4, 3.1e-4, 2.9e-4 at the default grid
-//!   (N = 200) and converges at second order (×4 per refinement).
-//! * Epstein–Plesset: (β − β_EP)/β = 0.23 √ε; within 1 % of the reference for
-//!   ε ≲ 1.7e-3 only (C∞ ≲ 1.055 S at 870 K); 4–8 % low at C∞ = 2–5 S.
-//! * The thesis boundary layer (2.9): β_BL = ε/2, i.e. R is ε/(2β_S) of the reference
-//!   (0.115–0.20 at C∞ = 2–5 S).
+//! Equations, numerics and limits: `docs/NUMERICS.md`, "Bubble growth reference"; what
+//! they are held to: `core/tests/casting/pore_growth.rs`.
 
 use std::f64::consts::PI;
 

@@ -1,29 +1,17 @@
 //! The differentially heated square cavity of de Vahl Davis (1983), the
 //! natural-convection benchmark of PHYSICS.md part A "Verification references":
-//! side L, left wall hot T_h, right wall cold T_c, top and bottom insulated,
-//! no slip everywhere, Pr = ν/α = 0.71, Ra = g β_T ΔT L³/(ν α).
+//! side L, left wall hot, right wall cold, top and bottom insulated, no slip,
+//! Pr = 0.71, Ra = g β_T ΔT L³/(ν α); solved in unit scales, so velocities come out in
+//! α/L and Nu is the hot wall's heat flow ([`crate::flow::heat::HeatSolver::wall_heat_flow`]).
+//! [`solve_cavity`] on a [`CavitySetup`] gives a [`CavityResult`] for [`reference_for`].
 //!
-//! Solved in SI with unit scales, L = 1 m, α = κ/(ρc) = 1 m²/s, ρ = 1 kg/m³,
-//! ΔT = 1 K, β_T = 1 1/K, so μ = Pr (Pa s) and |g| = Ra·Pr (m/s²): velocities
-//! come out directly in the benchmark's unit α/L, lengths in L, and the hot-wall
-//! Nusselt number Nu = Q_hot L/(H κ ΔT) is the heat flow through the hot wall
-//! (W/m), taken from the FE residual at the wall nodes (the variationally
-//! consistent flux, [`crate::flow::heat::HeatSolver::wall_heat_flow`]).
-//!
-//! References:
-//! - G. de Vahl Davis (1983), "Natural convection of air in a square cavity: a
-//!   bench mark numerical solution", Int. J. Numer. Meth. Fluids 3, 249–264,
-//!   Tables (the values restated by e.g. the Cardinal V&V page
-//!   cardinal.cels.anl.gov/vv/square_cavity_natural_convection.html):
-//!   Nu̅ 1.118, 2.243, 4.519, 8.800; u_max 3.649 (y 0.813), 16.178 (0.823),
-//!   34.73 (0.855), 64.63 (0.850); v_max 3.697 (x 0.178), 19.617 (0.119),
-//!   68.59 (0.066), 219.36 (0.0379) for Ra = 1e3 … 1e6. He states them accurate to
-//!   better than 1 % at Ra = 1e6 and to ≈ 0.1 % at Ra = 1e3.
-//! - P. Le Quéré (1991), "Accurate solutions to the square thermally driven
-//!   cavity at high Rayleigh number", Computers & Fluids 20, 29–41 (pseudo-
-//!   spectral): Ra = 1e6 Nu 8.8252, u_max 64.8344 (y 0.8504), v_max 220.6618
-//!   (x 0.0379); the refined reference at Ra = 1e6, where de Vahl Davis's own
-//!   error bound is 1 %.
+//! References: G. de Vahl Davis (1983), "Natural convection of air in a square cavity: a
+//! bench mark numerical solution", Int. J. Numer. Meth. Fluids 3, 249–264 (tables
+//! restated by e.g. cardinal.cels.anl.gov/vv/square_cavity_natural_convection.html;
+//! stated accurate to better than 1 % at Ra = 1e6, ≈ 0.1 % at 1e3): [`DE_VAHL_DAVIS`].
+//! P. Le Quéré (1991), "Accurate solutions to the square thermally driven cavity at high
+//! Rayleigh number", Computers & Fluids 20, 29–41 (pseudo-spectral): [`LE_QUERE_1E6`].
+//! Scales and continuation: `docs/NUMERICS.md`, "Natural-convection cavity".
 
 use crate::flow::convection::{Buoyancy, ConvectionError, CouplingNumerics, NaturalConvection};
 use crate::flow::heat::{HeatNumerics, HeatSolver, ThermalBc, ThermalProperties, ThermalWalls};

@@ -2,20 +2,15 @@
 //! (3.17)–(3.24)), each a function testable alone:
 //!
 //! * [`CouplingMap::build`]: MLS shape functions Φ_k(x_I) of the **fluid
-//!   nodes** at every particle (linear basis, cubic spline, support
-//!   `fluid_support`·local fluid spacing), neighbours from a [`CellList`] over
-//!   the fluid nodes;
-//! * [`interaction_force`] (3.3)/(3.7): F_I = −m̃_I a_I − f_int,I + m̃_I g;
-//! * [`distribute_force`] (3.19)–(3.21): F_k = Σ_I Φ_k(x_I) F_I;
-//! * [`interpolate_velocity`] (3.18): v_I = Σ_k Φ_k(x_I) v_k;
-//! * [`move_particles`] (3.22): x ← x + Δt v;
+//!   nodes** at every particle, neighbours from a [`CellList`] over the fluid nodes;
+//! * [`interaction_force`] (3.3)/(3.7), [`distribute_force`] (3.19)–(3.21),
+//!   [`interpolate_velocity`] (3.18), [`move_particles`] (3.22);
 //! * [`RigidMotion::project`]: the mass-weighted least-squares rigid motion
-//!   (translation and rotation) of a set of particle velocities, the
-//!   generalisation of the thesis's average (3.24).
+//!   (translation and rotation), the generalisation of the thesis's average (3.24).
 //!
-//! Φ is the same matrix in distribution and interpolation, so the coupling
-//! is power-consistent: Σ_k F_k·v_k = Σ_I F_I·v_I for any nodal field, and by
-//! the partition of unity Σ_k Φ_k(x) = 1, Σ_k F_k = Σ_I F_I (action–reaction).
+//! Φ is the same matrix in distribution and interpolation: the coupling is
+//! power-consistent and, by the partition of unity, Σ_k F_k = Σ_I F_I
+//! (action–reaction). `docs/NUMERICS.md`, "IEFGM coupling".
 
 use crate::numerics::mls::{shape_functions, MlsError, MlsScratch, MlsSupport};
 use crate::numerics::neighbours::CellList;

@@ -1,37 +1,15 @@
 //! The coupled step of the casting model: energy (2.3), solutes (2.4) and the
 //! mushy-zone flow (2.1)–(2.2) within one backward Euler sub-step.
 //!
-//! # The coupling loop (per sub-step Δt)
-//! With the start-of-step state fixed (gⁿ, Tⁿ, the solutes' Qⁿ and solid content Sⁿ),
-//! iterate k = 1, 2, … on the end-of-step liquid fraction g^{(k)} (predicted from the
-//! last sub-step's ∂g_l/∂t):
-//! 1. **flow** ([`MushyFlow::solve`], one linearised solve in the first iteration,
-//!    then [`MushyFlow::reproject`] onto the new shrinkage target) with g^{(k)} and the
-//!    buoyancy of the start-of-step temperatures and liquid concentrations (lagged:
-//!    iterating the buoyancy–advection loop of a vigorous convection inside a
-//!    thermal step does not contract, measured at Δt = 2 s on the plate): face
-//!    fluxes F that satisfy the discrete (2.1), `Σ_f F = β V (g^{(k)} − gⁿ)/Δt`,
-//!    exactly;
-//! 2. **energy**: the Newton solve of (2.3) with the upwind advection of F and the
-//!    cells' local-equilibrium closure at the current solute iterate
-//!    ([`crate::casting::solute::Closure::state`]), or the alloy's table without solutes;
-//! 3. **closure** at the new enthalpy: g^{(k+1)}, T, C_l per cell;
-//! 4. **solutes** ([`SoluteTransport::solve`]): the conservative (2.4) with the same
-//!    F, implicit in C_l through the closure's linearised balance;
-//! 5. converged when `max |g^{(k+1)} − g^{(k)}| ≤ solver.coupling_tolerance` and the
-//!    largest relative change of the solute contents in the last transport solve is
-//!    below it too; otherwise the next iteration starts from g^{(k+1)}.
+//! Per sub-step, iterate on the end-of-step liquid fraction: flow ([`MushyFlow::solve`],
+//! then [`MushyFlow::reproject`]; buoyancy lagged) → the energy Newton with the upwind
+//! advection of its face fluxes → closure ([`crate::casting::solute::Closure::state`])
+//! → solutes ([`SoluteTransport::solve`]), until g_l and the solute contents change by
+//! less than `solver.coupling_tolerance`. A sub-step that does not converge fails like
+//! a Newton failure (it is halved); on success flow, solutes and energy are accepted
+//! together. [`Melt`] holds the flow and the optional [`Solutes`] and [`Pores`].
 //!
-//! A sub-step that does not converge within `solver.coupling_iterations` fails like a
-//! Newton failure: it is halved (the mushy zone moving fast needs shorter steps), and
-//! after ten halvings the step reports the time reached with the state intact. On
-//! success the flow state, the solutes (their solid content: Scheil history) and the
-//! energy are accepted together.
-//!
-//! Without flow the solutes still obey (2.4) with F = 0 (liquid diffusion only;
-//! each cell keeps its solute: its shrinkage is not fed, the casting's total is
-//! conserved exactly). Without solutes the flow advects heat with the alloy's table
-//! as the material model (nominal composition).
+//! The loop and why: `docs/NUMERICS.md`, "The coupled melt step".
 
 use serde::{Deserialize, Serialize};
 

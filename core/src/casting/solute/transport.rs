@@ -1,32 +1,15 @@
 //! Conservative finite-volume transport of the solutes (2.4):
-//! `∂Q_j/∂t + ∇·(ρl u C_l,j) = ∇·(g_l ρl D_j ∇C_l,j)` (module doc of
-//! [`crate::casting::solute`] for the algebra from (2.4) and (2.1)).
+//! `∂Q_j/∂t + ∇·(ρl u C_l,j) = ∇·(g_l ρl D_j ∇C_l,j)` (from (2.4) with (2.1), see
+//! [`crate::casting::solute`]).
 //!
-//! Backward Euler, first-order upwind advection with the face fluxes F of
-//! [`FaceFluxes`] (m²/s), two-point diffusion with the face coefficient the
-//! harmonic mean of `g_l ρl D(T)` (zero next to a solid cell), implicit in C_l with
-//! the closure's balance `Q_P = a_P C_P + b_P` at the current liquid fraction:
+//! Backward Euler, first-order upwind advection with the face fluxes of [`FaceFluxes`],
+//! two-point diffusion with harmonic face coefficients, implicit in C_l through the
+//! closure's balance Q = a C_l + b: an M-matrix, solved by the band LU of
+//! [`JacobianSolver`], with no new extrema at any Péclet number. Q is then updated by
+//! the conservative face balance, so Σ V Q changes only through open walls whatever the
+//! solver residual. [`SoluteTransport`], [`TransportReport`].
 //!
-//! `a_P V/Δt C_P + Σ_f ρl F_f⁺ C_P + Σ_f ρl F_f⁻ C_N + Σ_f G_f (C_P − C_N)
-//!  = V/Δt (Q_P^n − b_P) + Σ_{inflow walls} ρl |F_f| C_in`
-//!
-//! (F⁺ / F⁻ the outward / inward parts). Off-diagonals are ≤ 0 and every column sums
-//! to `a_P V/Δt + ρl Σ_{open walls} F⁺ > 0` (the upwind outflow of P is the inflow
-//! of its neighbour; diffusion is symmetric): a strictly column diagonally dominant
-//! Z-matrix, i.e. an M-matrix — the band LU without pivoting of [`JacobianSolver`] is
-//! stable on it and the solution creates no new extrema at any Péclet number (C_l
-//! is a convex combination of old values, neighbours and inflow). Cells whose C_l is
-//! pinned by the closure (Si inside its eutectic plateau, or no liquid at both ends
-//! of the step) get the row `d C_P = d C_pinned` with `d = ρl V/Δt + Σ` (P's column
-//! entries), which keeps the column dominance.
-//!
-//! After the solve Q is updated for *every* cell by the conservative balance
-//! `Q_P = Q_P^n − Δt/V Σ_f (face flux)` with each face flux computed once and used
-//! with opposite signs by its two cells: Σ V Q changes only through open walls,
-//! whatever the linear-solver residual (it equals `a_P C_P + b_P` to that
-//! residual in unpinned cells). Closed walls: zero flux (the flow gives F = 0); an
-//! open wall face with inflow brings `C_in` (the nominal melt feeding the riser),
-//! with outflow it carries C_P; no diffusion through walls.
+//! Derivation and why: `docs/NUMERICS.md`, "Solute transport".
 
 use crate::numerics::linalg::JacobianSolver;
 use crate::numerics::mesh::{FaceFluxes, Mesh};
