@@ -3,8 +3,8 @@
 //! * Stefan/Neumann two-phase solidification of a pure metal with superheat
 //!   (scenes/stefan.toml): [`neumann_lambda`], [`stefan_front`], [`run_stefan`].
 //! * The conduction-only A356 plate (scenes/a356-plate-thermal.toml): [`run_plate`].
-//! * Diffusion-controlled growth of one gas bubble (the single-pore reference of issue 5):
-//!   [`bubble`].
+//! * Diffusion-controlled growth of one gas bubble (the independent reference
+//!   for the single-pore model): [`bubble`].
 
 pub mod bubble;
 pub mod cavity;
@@ -322,8 +322,8 @@ pub fn run_plate_config(cfg: &CastingConfig, h: f64) -> Result<PlateResult, Veri
 
 /// Mean cooling rate through the mushy zone per cell, `(T_liq − T_sol) / t_f` with
 /// t_f the local solidification time (K/s); −1 where the cell is not solid yet.
-/// The "local cooling rate" of the plate figures (issue 4 cooling-rate map, the
-/// thesis's fig. 2.1).
+/// The "local cooling rate" of the plate figures (the cooling-rate map along the
+/// plate, the thesis's fig. 2.1).
 pub fn mushy_cooling_rate(sim: &CastingSimulation) -> Vec<f64> {
     let tab = sim.enthalpy_table();
     let range = tab.liquidus() - tab.solidus();

@@ -1,4 +1,4 @@
-//! IEFGM coupling (PHYSICS.md part B, issue 3 item 3): action–reaction, rigid
+//! IEFGM coupling (PHYSICS.md part B, (3.17)–(3.24)): action–reaction, rigid
 //! and elastic free bodies in rigid flow, tracers in Poiseuille flow, implicit
 //! against explicit, divergence errors.
 

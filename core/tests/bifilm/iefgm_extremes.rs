@@ -1,4 +1,4 @@
-//! Stability at the extremes (issue 3 "Must show"): E 10 Pa–1e6 Pa, ρs/ρf
+//! Stability at the extremes (required of the bifilm model): E 10 Pa–1e6 Pa, ρs/ρf
 //! 1.0–3, μ 2e-4–2 Pa s. A few fast representative cases asserting the outcome
 //! class (runs with conservation holding, or stops with the named error) and
 //! never a NaN output; the full table with the largest stable steps is
@@ -152,7 +152,7 @@ fn neutrally_buoyant_body_stays_at_rest_in_every_mode() {
 
 /// The soft and viscous corners run with the implicit scheme: E = 10 Pa in
 /// μ = 2 Pa s (creeping) and E = 10 Pa at ρs/ρf = 3 in μ = 2e-4 Pa s (the
-/// high-Re corner), to t = 0.01 s; area change under 1 % (the issue's bound)
+/// high-Re corner), to t = 0.01 s; area change under 1 % (the required bound)
 /// and action–reaction to 1e-10 every step. Later the ratio-3 corner loses
 /// area: 3 % by t = 0.025 s on this coarse mesh (`castfmu bench stability`
 /// reports it as "runs, CONSERVATION FAILS"); the bound holds only this far.

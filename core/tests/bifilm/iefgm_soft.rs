@@ -1,5 +1,5 @@
-//! Soft disk of Table 3.1 (PHYSICS.md part B, "Cases"; issue 3 "Must show":
-//! area change under 1 % over the run). The full study (both material models,
+//! Soft disk of Table 3.1 (PHYSICS.md part B, "Cases"; required: area change under
+//! 1 % over the run). The full study (both material models,
 //! both schemes, to t = 0.125 s, the width at 0.075 s beside the thesis's
 //! 4.46 mm, the soft square) is `castfmu bench softdisk`.
 
@@ -44,7 +44,7 @@ fn run(material: MaterialKind, scheme: SchemeKind, t_end: f64) -> (f64, f64, f64
 
 /// The scene as written (updated-Lagrangian Hooke, explicit, balanced preset,
 /// 41 × 81) to its end t = 0.075 s, and the neo-Hookean solid with the implicit
-/// scheme to t = 0.125 s: |A − A0|/A0 < 1 % after every step, the issue's
+/// scheme to t = 0.125 s: |A − A0|/A0 < 1 % after every step, the required
 /// bound (both phases are incompressible, so the exact area is constant; the
 /// discrete change comes from the penalty fluid's O(1/λ) divergence and the MLS
 /// interpolation of the velocity: measured 0.20 % (Hooke, explicit, 412 steps

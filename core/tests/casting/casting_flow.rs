@@ -1,4 +1,4 @@
-//! The coupled casting model (issue 4): energy (2.3), solutes (2.4) and the
+//! The coupled casting model (PHYSICS.md part A): energy (2.3), solutes (2.4) and the
 //! mushy-zone flow (2.1)–(2.2) together in `CastingSimulation`.
 use castfmu_core::casting::{CastingConfig, CastingSimulation, StepError, WallKind};
 use castfmu_core::config::Preset;
@@ -134,7 +134,7 @@ fn flow_with_nothing_to_drive_it_reproduces_the_conduction_model() {
     assert!(diff < 5e-3, "largest temperature difference {diff} K");
 }
 
-// Stability at the extremes (issue 4 must-show): permeability λ2 5–500 µm, buoyancy
+// Stability at the extremes (required of the coupled model): permeability λ2 5–500 µm, buoyancy
 // off to 10× nominal, steps 1e-4 to 1 s, coarse to fine meshes — each run either
 // completes with finite fields and every solute balanced against what crossed the
 // open top, or stops with an error that names what failed, the state intact at the

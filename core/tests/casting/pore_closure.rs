@@ -1,7 +1,7 @@
 //! The similarity-scaled Epstein–Plesset pore gradient (`PoreFlux::Similarity`)
 //! against the independent moving-boundary bubble solution
-//! (castfmu_core::verification::bubble) at A356 conditions: the issue-5 line "the
-//! single-pore growth model against an independent solution … within 1 %".
+//! (castfmu_core::verification::bubble) at A356 conditions: the requirement that the
+//! single-pore growth model agree with an independent solution within 1 %.
 use castfmu_core::casting::porosity::{
     self, GasPressure, Pore, PoreFlux, PoreParams, Surroundings,
 };

@@ -1,4 +1,4 @@
-//! Single-pore growth (PHYSICS.md (2.6)–(2.9), issue 5) against an independent solution
+//! Single-pore growth (PHYSICS.md (2.6)–(2.9)) against an independent solution
 //! of diffusion-controlled growth of a gas bubble in a uniformly supersaturated liquid
 //! (castfmu_core::verification::bubble): the reference solver first against Scriven's
 //! (1959) similarity solution and the Epstein–Plesset limit, then the pore model against

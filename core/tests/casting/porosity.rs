@@ -1,4 +1,4 @@
-//! Hydrogen microporosity in the casting (issue 5): pores originate on inclusions
+//! Hydrogen microporosity in the casting (PHYSICS.md (2.5)–(2.12)): pores originate on inclusions
 //! (2.5), grow by diffusion (2.6)–(2.10), and the sink (2.12) removes exactly what
 //! enters them — in `CastingSimulation` with the flow and the solutes.
 use castfmu_core::casting::porosity::{PoreConfinement, PoreFlux, HYDROGEN_GAS_CONSTANT};
@@ -68,7 +68,7 @@ fn castings_conserve_hydrogen_and_porosity_falls_with_the_cooling_rate_at_025_03
         //   cells into the liquid centre, leaving slow cells with less porosity:
         //   porosity slope −0.011 / +0.001 / +0.013, diameter −0.005 / −0.004 /
         //   −0.002 — the thesis's falling trend at this hydrogen is not reproduced
-        //   (issue 5 note). Asserted |slope| < 0.05, as for free pores.
+        //   (a known departure from the thesis). Asserted |slope| < 0.05, as for free pores.
         let (sf, sd) = cooling_rate_slopes(&sim);
         if h0 < 0.2 {
             assert!(
@@ -239,7 +239,7 @@ fn porosity_needs_hydrogen_and_refuses_origins_beyond_the_model() {
 
 #[test]
 fn porosity_extremes_conserve_hydrogen_or_fail_clearly() {
-    // Issue 5: hydrogen 0.02–0.6 cc/100 g, n0 1e6–1e15 m⁻³, d0 0.1–50 µm, one at a
+    // The required ranges: hydrogen 0.02–0.6 cc/100 g, n0 1e6–1e15 m⁻³, d0 0.1–50 µm, one at a
     // time from the 0.25 casting, both gradient closures at the corners.
     let mut cases: Vec<(&str, CastingConfig)> = Vec::new();
     for h0 in [0.02, 0.6] {
