@@ -637,7 +637,7 @@ impl BifilmConfig {
             fluid_support: self.coupling.fluid_support.unwrap_or(r.fluid_support),
             max_step: self.coupling.max_step.unwrap_or(r.max_step),
             safety: self.coupling.safety.unwrap_or(r.safety),
-            // λ = 1e6 × max(μ, ρ U L) (core::fluid::FluidNumerics::for_flow): U the
+            // λ = 1e6 × max(μ, ρ U L) (crate::flow::FluidNumerics::for_flow): U the
             // constant-C_D terminal speed, L the solid's size.
             penalty: f
                 .penalty

@@ -494,9 +494,9 @@ impl ElasticSolid {
     /// mass is ρ V_I [kg/m] (mass is conserved, so V_I stays the reference one).
     /// Caution: MLS functions do not interpolate, and with a support
     /// d_max > 2 some particle patterns have u^h ≈ 0 (no strain) but full
-    /// lumped mass — spurious soft modes (thesis disk, d_max = 2.5: 56 modes
-    /// below the physical elliptical one, the lowest at 0.36 of its
-    /// frequency; none at d_max = 2.0; tests/solid.rs).
+    /// lumped mass — spurious soft modes (thesis disk, d_max = 2.5: many modes
+    /// below the physical elliptical one; none at d_max = 2.0;
+    /// core/tests/bifilm/solid.rs).
     pub fn particle_areas(&self) -> &[f64] {
         &self.areas
     }

@@ -925,8 +925,8 @@ mod tests {
     fn a_boundary_layer_pore_without_surface_tension_follows_its_closed_form() {
         // σ = 0, p_g = p (mechanical), constant C_l: dV/dt = (R T/p) 4π r² ρl D ΔC
         // /√(4Dt) ⇒ dr/dt = ε √D/(2√t), ε = ρl ΔC R T/p ⇒ r = r0 + ε √(D t).
-        // Midpoint pieces of ≤ 5 % volume growth are second order: measured
-        // 6e-5 at the first output (the fastest relative growth); 2e-4 allows for it.
+        // Midpoint pieces of ≤ 5 % volume growth are second order; the error is
+        // largest at the first output (the fastest relative growth), 2e-4 allows for it.
         let mut p = PoreParams::a356();
         p.surface_tension = 0.0;
         p.gas_pressure = GasPressure::Mechanical;
@@ -1035,7 +1035,7 @@ mod tests {
     #[test]
     fn a_confined_population_drains_its_cell_to_the_pinned_solubility() {
         // Many pores in a closed cell, 2000 s: long enough to reach equilibrium
-        // (measured 3.6e-5 away at 200 s, round-off at 2000 s; 1e-6 asserted): the
+        // (200 s is not; 1e-6 asserted): the
         // liquid ends at the solubility of the pinned gas pressure p + 2σ/r_c
         // (not of p + 2σ/r of the larger equivalent sphere), the pores hold what
         // the liquid lost and their volume is m R T/(p + 2σ/r_c).

@@ -199,7 +199,8 @@ pub struct BubbleGrid {
 impl Default for BubbleGrid {
     /// N = 200, a = 6, K = 8 (erfc 4 ≈ 2e-8 of the disturbance at the outer boundary),
     /// θ = 0.01, λ = 0.1. a = 6 (first cell ≈ 6e-4 √(D t) at N = 200) keeps
-    /// the error in β uniform, ≈ 4e-4, for ε from 6e-4 to 1 (a = 4: 5e-3 at ε = 6e-4).
+    /// the error in β about uniform for ε from 6e-4 to 1, where a = 4 loses
+    /// accuracy at small ε (the tests hold the default grid to its tolerance).
     fn default() -> Self {
         Self {
             cells: 200,

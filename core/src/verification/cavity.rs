@@ -120,10 +120,10 @@ pub struct CavitySetup {
 }
 
 impl CavitySetup {
-    /// Pr = 0.71, penalty factor 1e5, tolerance 1e-6 (the LU round-off floor of
-    /// the per-iteration velocity change reaches 2e-7 at 96² and 8e-7 at 128²
-    /// for Ra = 1e6, λ/μ ≈ 3.5e7; 1e-6 still fixes the benchmark quantities
-    /// to ≈ 1e-5).
+    /// Pr = 0.71, penalty factor 1e5, tolerance 1e-6 (just above the LU
+    /// round-off floor of the per-iteration velocity change on the finest
+    /// meshes at Ra = 1e6, and still tight enough to fix the benchmark
+    /// quantities far below their reference tolerances).
     pub fn new(rayleigh: f64, elements: usize, grading: f64) -> Self {
         Self {
             rayleigh,

@@ -406,7 +406,7 @@ impl CastingSimulation {
     }
 
     /// Coupled sub-steps accepted at a relaxed criterion: a two-branch coupling cycle
-    /// (`thermal/coupled.rs`) or an energy residual within 10 × tolerance at a kink of
+    /// (`casting/simulation/melt.rs`) or an energy residual within 10 × tolerance at a kink of
     /// the solute closure; 0 without flow or solutes.
     pub fn coupling_cycles(&self) -> u64 {
         self.melt.as_deref().map_or(0, Melt::cycling_steps)
