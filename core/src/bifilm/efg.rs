@@ -7,7 +7,7 @@
 //! keep their points inside the shape); the test-gradient correction
 //! [`Integration::VariationallyConsistent`] (VCI: the linear patch test to round-off);
 //! stiffness and mass ([`EfgSolid`], [`Hooke`]); Nitsche essential conditions. Particle
-//! I owns dofs (2I, 2I+1) = (u_x, u_y) [m]; Voigt order (ε_xx, ε_yy, γ_xy). The
+//! I owns dofs (2I, 2I+1) = (u_x, u_y) in m; Voigt order (ε_xx, ε_yy, γ_xy). The
 //! large-deformation solid is [`crate::bifilm::solid::ElasticSolid`].
 //!
 //! Derivation and why (VCI, Nitsche): `docs/NUMERICS.md`, "EFG solid and VCI".

@@ -2,11 +2,11 @@
 //! advanced by communication steps ([`CastingSimulation::advance`]) made of
 //! sub-steps of Δt, each halved on a Newton failure and regrown after.
 //!
-//! A sub-step is the energy step (2.3) of [`energy`] — cell-centred finite volumes,
+//! A sub-step is the energy step (2.3) of `energy` — cell-centred finite volumes,
 //! backward Euler in the enthalpy form — and, with `physics.flow`/`solutes`/
-//! `porosity`, the coupled melt step of [`melt`] (mushy flow (2.1)–(2.2), solutes
+//! `porosity`, the coupled melt step of `melt` (mushy flow (2.1)–(2.2), solutes
 //! (2.4), pores (2.5)–(2.12)). The outputs read from its fields (probe, window,
-//! totals, solutes, pores) are in [`outputs`]. The discretisation and why:
+//! totals, solutes, pores) are in `outputs`. The discretisation and why:
 //! `docs/NUMERICS.md`, "Casting energy" and "The coupled melt step".
 
 use serde::{Deserialize, Serialize};
