@@ -88,8 +88,34 @@ pub fn casting_params() -> &'static [CastingParam] {
     PARAMS.get_or_init(build_params)
 }
 
+/// The registry in TOML order (the order defines the FMU value references): one
+/// block per section, concatenated.
 fn build_params() -> Vec<CastingParam> {
-    let mut p = vec![
+    [
+        geometry_params(),
+        alloy_params(),
+        solute_params(),
+        hydrogen_params(),
+        initial_params(),
+        boundary_params(),
+        time_params(),
+        solver_params(),
+        physics_params(),
+        flow_params(),
+        pore_params(),
+        pore_model_params(),
+        inclusion_params(),
+        probe_params(),
+        window_params(),
+    ]
+    .into_iter()
+    .flatten()
+    .collect()
+}
+
+/// `preset`, `[domain]` and `[mesh]`: the speed preset, the casting's size and its grid.
+fn geometry_params() -> Vec<CastingParam> {
+    vec![
         Spec {
             key: "preset",
             unit: "",
@@ -158,6 +184,12 @@ fn build_params() -> Vec<CastingParam> {
             real_or_preset(0.01, 100.0),
             mesh.grading_y
         ),
+    ]
+}
+
+/// `[alloy]`: the solvent's properties of the energy equation (2.3) and the microsegregation model.
+fn alloy_params() -> Vec<CastingParam> {
+    vec![
         real_param!(
             "alloy.t_melt",
             "K",
@@ -223,6 +255,13 @@ fn build_params() -> Vec<CastingParam> {
                 (1, "scheil", Microsegregation::Scheil),
             ]
         ),
+    ]
+}
+
+/// `[alloy.si]`, `[alloy.mg]`: liquidus lines and partition coefficients, solutal expansion
+/// (2.2), diffusivities (2.4).
+fn solute_params() -> Vec<CastingParam> {
+    vec![
         real_param!(
             "alloy.si.c0",
             "wt%",
@@ -300,6 +339,12 @@ fn build_params() -> Vec<CastingParam> {
             real(0.0, 1e-3, false, false),
             alloy.mg.diffusivity
         ),
+    ]
+}
+
+/// `[alloy.h]`: dissolved hydrogen, its partition and Arrhenius diffusivities (2.4), (2.12).
+fn hydrogen_params() -> Vec<CastingParam> {
+    vec![
         real_param!(
             "alloy.h.c0",
             "cc/100g",
@@ -342,19 +387,36 @@ fn build_params() -> Vec<CastingParam> {
             real(0.0, 1e6, false, false),
             alloy.h.q_solid
         ),
-        real_param!(
-            "initial.temperature",
-            "K",
-            "Initial uniform temperature",
-            TEMPERATURE,
-            initial.temperature
-        ),
-    ];
-    p.extend(wall_params!(left));
-    p.extend(wall_params!(right));
-    p.extend(wall_params!(bottom));
-    p.extend(wall_params!(top));
-    p.extend([
+    ]
+}
+
+/// `[initial]`: the uniform starting temperature.
+fn initial_params() -> Vec<CastingParam> {
+    vec![real_param!(
+        "initial.temperature",
+        "K",
+        "Initial uniform temperature",
+        TEMPERATURE,
+        initial.temperature
+    )]
+}
+
+/// `[boundary.left]`, `.right`, `.bottom`, `.top`: each wall's thermal condition and opening.
+fn boundary_params() -> Vec<CastingParam> {
+    [
+        wall_params!(left),
+        wall_params!(right),
+        wall_params!(bottom),
+        wall_params!(top),
+    ]
+    .into_iter()
+    .flatten()
+    .collect()
+}
+
+/// `[time]`: end time, internal step, stop when solid.
+fn time_params() -> Vec<CastingParam> {
+    vec![
         real_param!(
             "time.end",
             "s",
@@ -381,6 +443,12 @@ fn build_params() -> Vec<CastingParam> {
                 }
             },
         },
+    ]
+}
+
+/// `[solver]`: Newton and coupling tolerances and iteration caps.
+fn solver_params() -> Vec<CastingParam> {
+    vec![
         optional_real_param!(
             "solver.tolerance",
             "K",
@@ -418,6 +486,13 @@ fn build_params() -> Vec<CastingParam> {
             1000,
             solver.coupling_iterations
         ),
+    ]
+}
+
+/// `[physics]`: the flow (2.1)-(2.2) and solute (2.4) switches (`physics.porosity` opens the
+/// porosity block).
+fn physics_params() -> Vec<CastingParam> {
+    vec![
         bool_param!(
             "physics.flow",
             "Model the liquid and mushy-zone flow (2.1)-(2.2)",
@@ -438,6 +513,12 @@ fn build_params() -> Vec<CastingParam> {
             "Transport dissolved hydrogen (2.4)",
             physics.solutes.h
         ),
+    ]
+}
+
+/// `[flow]`: viscosity, Kozeny-Carman arm spacing, Boussinesq buoyancy (2.2), open-top pressure.
+fn flow_params() -> Vec<CastingParam> {
+    vec![
         real_param!(
             "flow.viscosity",
             "Pa.s",
@@ -501,6 +582,13 @@ fn build_params() -> Vec<CastingParam> {
             real(0.0, 1e9, false, false),
             flow.ambient_pressure
         ),
+    ]
+}
+
+/// `physics.porosity` and the pores of `[porosity]`: origin (2.5), shape factor (2.10), Sievert
+/// solubility.
+fn pore_params() -> Vec<CastingParam> {
+    vec![
         bool_param!(
             "physics.porosity",
             "Hydrogen microporosity (2.5)-(2.12); needs physics.solutes.h",
@@ -541,6 +629,13 @@ fn build_params() -> Vec<CastingParam> {
             real(0.0, 10.0, true, false),
             porosity.solubility_factor
         ),
+    ]
+}
+
+/// `[porosity]` model choices: pore flux (2.9), gas pressure (2.7), liquid pressure,
+/// confinement and its arm spacing.
+fn pore_model_params() -> Vec<CastingParam> {
+    vec![
         enum_param!(
             "porosity.flux",
             "Radial hydrogen gradient at the pore (2.9)",
@@ -592,6 +687,12 @@ fn build_params() -> Vec<CastingParam> {
             real(0.0, 1.0, false, false),
             porosity.lambda2_exponent
         ),
+    ]
+}
+
+/// `[porosity]` inclusions: partition and the box holding n0 (2.5a).
+fn inclusion_params() -> Vec<CastingParam> {
+    vec![
         real_param!(
             "porosity.inclusion_partition",
             "1",
@@ -627,6 +728,12 @@ fn build_params() -> Vec<CastingParam> {
             real(0.0, 1e3, false, false),
             porosity.inclusion_y_max
         ),
+    ]
+}
+
+/// `[probe]`: the point whose history is recorded.
+fn probe_params() -> Vec<CastingParam> {
+    vec![
         real_param!(
             "probe.x",
             "m",
@@ -641,6 +748,12 @@ fn build_params() -> Vec<CastingParam> {
             real(0.0, 10.0, false, false),
             probe.y
         ),
+    ]
+}
+
+/// `[window]`: the sampling window on the exchange grid.
+fn window_params() -> Vec<CastingParam> {
+    vec![
         real_param!(
             "window.x0",
             "m",
@@ -693,8 +806,7 @@ fn build_params() -> Vec<CastingParam> {
                 }
             },
         },
-    ]);
-    p
+    ]
 }
 
 /// Looks a parameter up by key.
