@@ -1305,7 +1305,9 @@ impl MushyFlow {
         }
     }
 
-    /// The flux projection (module doc, "Face fluxes and the projection").
+    /// The flux projection (module doc, "Face fluxes and the projection") on box
+    /// `bx`: mobilities and (2.1) targets, face conductances, F*, the connected
+    /// liquid regions, closed regions made unfed, the five-point correction solve.
     #[allow(clippy::too_many_arguments)]
     fn project(
         &mut self,
@@ -1317,11 +1319,62 @@ impl MushyFlow {
         beta: f64,
         time: f64,
     ) -> Result<Projected, MushyFlowError> {
+        let index = BoxIndex {
+            bx,
+            nx: self.mesh.nx,
+        };
+        let mut cells = self.box_cells(bx, dt, g_new, g_old, active, beta);
+        let g = BoxConductances {
+            gx: self.x_face_conductances(bx, &cells.mobility),
+            gy: self.y_face_conductances(bx, &cells.mobility),
+        };
+        let f = self.masked_fluxes(index, &g);
+        let raw = &self.unprojected;
+        let unprojected_imbalance = largest_imbalance(index, raw, &cells.target);
+        let regions = liquid_regions(index, &cells.mobility, &g);
+        let (pinned, unfed) =
+            spread_closed_shrinkage(index, &regions, &f, &cells.volume, &mut cells.target);
+        let entries = five_point_entries(index, &g, &regions, &pinned);
+        let system = CorrectionSystem {
+            index,
+            g: &g,
+            regions: &regions,
+            pinned: &pinned,
+            target: &cells.target,
+            entries: &entries,
+        };
+        let (out, mut phi, imbalance) = system.solve(&mut self.projection.solver, f, time)?;
+        let correction = relative_correction(&out, raw);
+        for l in 0..index.cells() {
+            if regions.component[l] == usize::MAX {
+                phi[l] = 0.0;
+            }
+        }
+        Ok(Projected {
+            fluxes: out,
+            phi,
+            correction,
+            unprojected_imbalance,
+            imbalance,
+            unfed,
+        })
+    }
+
+    /// Per box cell: the volume, the mobility 1/(ρl/(g_l Δt) + μl/K) at the
+    /// step-mean liquid fraction (2.2) and the shrinkage target β V Δg_l/Δt (2.1).
+    fn box_cells(
+        &self,
+        bx: CellBox,
+        dt: f64,
+        g_new: &[f64],
+        g_old: &[f64],
+        active: &[bool],
+        beta: f64,
+    ) -> BoxCells {
         let m = &self.mesh;
         let (bnx, bny) = (bx.nx(), bx.ny());
         let nb = bnx * bny;
         let p = &self.props;
-        // Mobility per box cell at the step-mean liquid fraction.
         let mut mobility = vec![0.0; nb];
         let mut target = vec![0.0; nb];
         let mut volume = vec![0.0; nb];
@@ -1346,22 +1399,26 @@ impl MushyFlow {
                 }
             }
         }
-        // Face conductances G (m²/(Pa s)); x-faces a = 0..=bnx of row b, y-faces b = 0..=bny.
-        let series = |len: f64, d1: f64, m1: f64, d2: f64, m2: f64| -> f64 {
-            if m1 > 0.0 && m2 > 0.0 {
-                len / (d1 / m1 + d2 / m2)
-            } else {
-                0.0
-            }
-        };
+        BoxCells {
+            mobility,
+            target,
+            volume,
+        }
+    }
+
+    /// Conductances G (m²/(Pa s)) of the box's x-faces a = 0..=bnx of each row b:
+    /// the two half-cell mobilities in series; an open left or right wall through
+    /// its one half cell; 0 elsewhere.
+    fn x_face_conductances(&self, bx: CellBox, mobility: &[f64]) -> Vec<f64> {
+        let m = &self.mesh;
+        let (bnx, bny) = (bx.nx(), bx.ny());
         let mut gx = vec![0.0; (bnx + 1) * bny];
-        let mut gy = vec![0.0; bnx * (bny + 1)];
         for b in 0..bny {
             let j = bx.j0 + b;
             for a in 0..=bnx {
                 let i = bx.i0 + a;
                 gx[b * (bnx + 1) + a] = if a > 0 && a < bnx {
-                    series(
+                    series_conductance(
                         m.dy[j],
                         0.5 * m.dx[i - 1],
                         mobility[b * bnx + a - 1],
@@ -1387,12 +1444,21 @@ impl MushyFlow {
                 };
             }
         }
+        gx
+    }
+
+    /// Conductances G (m²/(Pa s)) of the box's y-faces b = 0..=bny of each column a:
+    /// as [`Self::x_face_conductances`], with the bottom and top walls.
+    fn y_face_conductances(&self, bx: CellBox, mobility: &[f64]) -> Vec<f64> {
+        let m = &self.mesh;
+        let (bnx, bny) = (bx.nx(), bx.ny());
+        let mut gy = vec![0.0; bnx * (bny + 1)];
         for b in 0..=bny {
             let j = bx.j0 + b;
             for a in 0..bnx {
                 let i = bx.i0 + a;
                 gy[b * bnx + a] = if b > 0 && b < bny {
-                    series(
+                    series_conductance(
                         m.dx[i],
                         0.5 * m.dy[j - 1],
                         mobility[(b - 1) * bnx + a],
@@ -1418,261 +1484,28 @@ impl MushyFlow {
                 };
             }
         }
-        // F*: the nodal fluxes, zero where no liquid can pass (G = 0).
+        gy
+    }
+
+    /// F*: the nodal fluxes, zero where no liquid can pass (G = 0).
+    fn masked_fluxes(&self, index: BoxIndex, g: &BoxConductances) -> FaceFluxes {
+        let (bnx, bny) = (index.bx.nx(), index.bx.ny());
         let mut f = self.unprojected.clone();
-        let xf = |a: usize, b: usize| (bx.j0 + b) * (m.nx + 1) + bx.i0 + a;
-        let yf = |a: usize, b: usize| (bx.j0 + b) * m.nx + bx.i0 + a;
         for b in 0..bny {
             for a in 0..=bnx {
-                if gx[b * (bnx + 1) + a] == 0.0 {
-                    f.x[xf(a, b)] = 0.0;
+                if g.gx[b * (bnx + 1) + a] == 0.0 {
+                    f.x[index.xf(a, b)] = 0.0;
                 }
             }
         }
         for b in 0..=bny {
             for a in 0..bnx {
-                if gy[b * bnx + a] == 0.0 {
-                    f.y[yf(a, b)] = 0.0;
+                if g.gy[b * bnx + a] == 0.0 {
+                    f.y[index.yf(a, b)] = 0.0;
                 }
             }
         }
-        let net = |f: &FaceFluxes, a: usize, b: usize| -> f64 {
-            f.x[xf(a + 1, b)] - f.x[xf(a, b)] + f.y[yf(a, b + 1)] - f.y[yf(a, b)]
-        };
-        let raw = &self.unprojected;
-        let mut unprojected_imbalance = 0.0f64;
-        for b in 0..bny {
-            for a in 0..bnx {
-                unprojected_imbalance =
-                    unprojected_imbalance.max((net(raw, a, b) - target[b * bnx + a]).abs());
-            }
-        }
-        // Connected liquid regions (through faces with G > 0); anchored if one has an
-        // open face.
-        let mut component = vec![usize::MAX; nb];
-        let mut anchored = Vec::new();
-        let mut stack = Vec::new();
-        for start in 0..nb {
-            if component[start] != usize::MAX || mobility[start] == 0.0 {
-                continue;
-            }
-            let id = anchored.len();
-            anchored.push(false);
-            component[start] = id;
-            stack.push(start);
-            while let Some(l) = stack.pop() {
-                let (a, b) = (l % bnx, l / bnx);
-                let open = (a == 0 && gx[b * (bnx + 1)] > 0.0)
-                    || (a + 1 == bnx && gx[b * (bnx + 1) + bnx] > 0.0)
-                    || (b == 0 && gy[a] > 0.0)
-                    || (b + 1 == bny && gy[bny * bnx + a] > 0.0);
-                if open {
-                    anchored[id] = true;
-                }
-                let mut visit = |n: usize, g: f64| {
-                    if g > 0.0 && component[n] == usize::MAX {
-                        component[n] = id;
-                        stack.push(n);
-                    }
-                };
-                if a > 0 {
-                    visit(l - 1, gx[b * (bnx + 1) + a]);
-                }
-                if a + 1 < bnx {
-                    visit(l + 1, gx[b * (bnx + 1) + a + 1]);
-                }
-                if b > 0 {
-                    visit(l - bnx, gy[b * bnx + a]);
-                }
-                if b + 1 < bny {
-                    visit(l + bnx, gy[(b + 1) * bnx + a]);
-                }
-            }
-        }
-        // Closed regions: spread their shrinkage uniformly (unfed), pin one cell each.
-        let nc = anchored.len();
-        let mut total = vec![0.0; nc];
-        let mut vol = vec![0.0; nc];
-        let mut pinned = vec![false; nb];
-        let mut first = vec![usize::MAX; nc];
-        for l in 0..nb {
-            let id = component[l];
-            if id != usize::MAX && !anchored[id] {
-                total[id] += target[l] - net(&f, l % bnx, l / bnx);
-                vol[id] += volume[l];
-                if first[id] == usize::MAX {
-                    first[id] = l;
-                    pinned[l] = true;
-                }
-            }
-        }
-        let mut unfed = 0.0;
-        for id in 0..nc {
-            if !anchored[id] {
-                unfed -= total[id];
-            }
-        }
-        for l in 0..nb {
-            let id = component[l];
-            if id != usize::MAX && !anchored[id] {
-                target[l] -= volume[l] / vol[id] * total[id];
-            }
-        }
-        // The five-point system A φ = target − net(F*), symmetric, SPD. Every entry
-        // of the pattern is written (zeros included): the sparse LU keeps old values.
-        let mut entries: Vec<(usize, usize, f64)> = Vec::with_capacity(5 * nb);
-        for l in 0..nb {
-            let (a, b) = (l % bnx, l / bnx);
-            let faces = [
-                (gx[b * (bnx + 1) + a], (a > 0).then(|| l.wrapping_sub(1))),
-                (gx[b * (bnx + 1) + a + 1], (a + 1 < bnx).then_some(l + 1)),
-                (gy[b * bnx + a], (b > 0).then(|| l.wrapping_sub(bnx))),
-                (gy[(b + 1) * bnx + a], (b + 1 < bny).then_some(l + bnx)),
-            ];
-            let identity = component[l] == usize::MAX || pinned[l];
-            let mut diag = 0.0;
-            for (g, nbr) in faces {
-                diag += g;
-                if let Some(n) = nbr {
-                    let coupled = !identity && g > 0.0 && !pinned[n];
-                    entries.push((l, n, if coupled { -g } else { 0.0 }));
-                }
-            }
-            entries.push((l, l, if identity { 1.0 } else { diag }));
-        }
-        let phi_at = |phi: &[f64], l: usize| -> f64 {
-            if component[l] == usize::MAX {
-                0.0
-            } else {
-                phi[l]
-            }
-        };
-        let apply = |f: &mut FaceFluxes, phi: &[f64]| {
-            for b in 0..bny {
-                for a in 0..=bnx {
-                    let g = gx[b * (bnx + 1) + a];
-                    if g == 0.0 {
-                        continue;
-                    }
-                    // Outward of the left cell is +x: F = F* − G (φ_right − φ_left), φ = 0 outside.
-                    let left = if a > 0 {
-                        phi_at(phi, b * bnx + a - 1)
-                    } else {
-                        0.0
-                    };
-                    let right = if a < bnx {
-                        phi_at(phi, b * bnx + a)
-                    } else {
-                        0.0
-                    };
-                    f.x[xf(a, b)] -= g * (right - left);
-                }
-            }
-            for b in 0..=bny {
-                for a in 0..bnx {
-                    let g = gy[b * bnx + a];
-                    if g == 0.0 {
-                        continue;
-                    }
-                    let below = if b > 0 {
-                        phi_at(phi, (b - 1) * bnx + a)
-                    } else {
-                        0.0
-                    };
-                    let above = if b < bny {
-                        phi_at(phi, b * bnx + a)
-                    } else {
-                        0.0
-                    };
-                    f.y[yf(a, b)] -= g * (above - below);
-                }
-            }
-        };
-        let key = (bnx, bny);
-        let mut lu = match self.projection.solver.take() {
-            Some((k, s)) if k == key => s,
-            _ => JacobianSolver::new(bnx, bny).map_err(|e| MushyFlowError::Projection {
-                time,
-                reason: format!("five-point solver on {bnx} x {bny} cells: {e}"),
-            })?,
-        };
-        let mut phi = vec![0.0; nb];
-        let mut rhs = vec![0.0; nb];
-        let mut imbalance = f64::INFINITY;
-        let scale = target
-            .iter()
-            .map(|v| v.abs())
-            .chain(f.x.iter().chain(&f.y).map(|v| v.abs()))
-            .fold(f64::MIN_POSITIVE, f64::max);
-        let projected_fluxes = f.clone();
-        let mut out = f;
-        // One solve plus up to two refinement sweeps on the residual.
-        for sweep in 0..3 {
-            for l in 0..nb {
-                rhs[l] = if component[l] == usize::MAX || pinned[l] {
-                    0.0
-                } else {
-                    target[l] - net(&out, l % bnx, l / bnx)
-                };
-            }
-            if sweep > 0 && imbalance <= 1e-14 * scale {
-                break;
-            }
-            lu.begin();
-            for &(r, c, v) in &entries {
-                lu.set(r, c, v);
-            }
-            let solved = lu.factorize_and_solve(&mut rhs);
-            if let Err(e) = solved {
-                self.projection.solver = Some((key, lu));
-                return Err(MushyFlowError::Projection {
-                    time,
-                    reason: format!("five-point LU: {e}"),
-                });
-            }
-            if let Some(l) = rhs.iter().position(|v| !v.is_finite()) {
-                self.projection.solver = Some((key, lu));
-                return Err(MushyFlowError::Projection {
-                    time,
-                    reason: format!(
-                        "non-finite correction pressure at cell (i = {}, j = {})",
-                        bx.i0 + l % bnx,
-                        bx.j0 + l / bnx
-                    ),
-                });
-            }
-            for l in 0..nb {
-                phi[l] += rhs[l];
-            }
-            out = projected_fluxes.clone();
-            apply(&mut out, &phi);
-            imbalance = 0.0;
-            for l in 0..nb {
-                if component[l] != usize::MAX {
-                    imbalance = imbalance.max((net(&out, l % bnx, l / bnx) - target[l]).abs());
-                }
-            }
-        }
-        self.projection.solver = Some((key, lu));
-        let mut dmax = 0.0f64;
-        let mut fmax = 0.0f64;
-        for (new, old) in out.x.iter().zip(&raw.x).chain(out.y.iter().zip(&raw.y)) {
-            dmax = dmax.max((new - old).abs());
-            fmax = fmax.max(new.abs());
-        }
-        for l in 0..nb {
-            if component[l] == usize::MAX {
-                phi[l] = 0.0;
-            }
-        }
-        Ok(Projected {
-            fluxes: out,
-            phi,
-            correction: if fmax > 0.0 { dmax / fmax } else { 0.0 },
-            unprojected_imbalance,
-            imbalance,
-            unfed,
-        })
+        f
     }
 }
 
@@ -1685,6 +1518,420 @@ struct Projected {
     unprojected_imbalance: f64,
     imbalance: f64,
     unfed: f64,
+}
+
+/// A projection box on the mesh: box cell `l = b bnx + a` is mesh cell
+/// (i0 + a, j0 + b); its faces index the mesh's face-flux arrays.
+#[derive(Debug, Clone, Copy)]
+struct BoxIndex {
+    bx: CellBox,
+    /// Mesh columns.
+    nx: usize,
+}
+
+impl BoxIndex {
+    /// Number of box cells.
+    fn cells(&self) -> usize {
+        self.bx.cells()
+    }
+
+    /// Mesh x-face index of the box's x-face a of row b.
+    fn xf(&self, a: usize, b: usize) -> usize {
+        (self.bx.j0 + b) * (self.nx + 1) + self.bx.i0 + a
+    }
+
+    /// Mesh y-face index of the box's y-face b of column a.
+    fn yf(&self, a: usize, b: usize) -> usize {
+        (self.bx.j0 + b) * self.nx + self.bx.i0 + a
+    }
+
+    /// Net volumetric outflow (m²/s) of box cell (a, b) under `f`, the discrete ∇·u of (2.1).
+    fn net(&self, f: &FaceFluxes, a: usize, b: usize) -> f64 {
+        f.x[self.xf(a + 1, b)] - f.x[self.xf(a, b)] + f.y[self.yf(a, b + 1)] - f.y[self.yf(a, b)]
+    }
+
+    /// [`Self::net`] of box cell `l`.
+    fn net_at(&self, f: &FaceFluxes, l: usize) -> f64 {
+        let bnx = self.bx.nx();
+        self.net(f, l % bnx, l / bnx)
+    }
+}
+
+/// Per box cell of a projection.
+struct BoxCells {
+    /// Mobility (m³ s/kg) at the step-mean liquid fraction; 0 where no liquid.
+    mobility: Vec<f64>,
+    /// (2.1) integrated over the cell: the net outflow the fluxes must have (m²/s).
+    target: Vec<f64>,
+    /// Cell volume (m², per unit depth).
+    volume: Vec<f64>,
+}
+
+/// Face conductances G (m²/(Pa s)) of a projection box: x-faces at
+/// `b (bnx + 1) + a`, a = 0..=bnx; y-faces at `b bnx + a`, b = 0..=bny.
+struct BoxConductances {
+    gx: Vec<f64>,
+    gy: Vec<f64>,
+}
+
+/// Conductance of a face of length `len` between two half cells of widths d1, d2
+/// and mobilities m1, m2 in series; 0 when either holds no liquid.
+fn series_conductance(len: f64, d1: f64, m1: f64, d2: f64, m2: f64) -> f64 {
+    if m1 > 0.0 && m2 > 0.0 {
+        len / (d1 / m1 + d2 / m2)
+    } else {
+        0.0
+    }
+}
+
+/// Largest |net(F) − target| over every box cell.
+fn largest_imbalance(index: BoxIndex, f: &FaceFluxes, target: &[f64]) -> f64 {
+    let (bnx, bny) = (index.bx.nx(), index.bx.ny());
+    let mut imbalance = 0.0f64;
+    for b in 0..bny {
+        for a in 0..bnx {
+            imbalance = imbalance.max((index.net(f, a, b) - target[b * bnx + a]).abs());
+        }
+    }
+    imbalance
+}
+
+/// Connected liquid regions of a projection box.
+struct LiquidRegions {
+    /// Region of each box cell (`usize::MAX`: no liquid).
+    component: Vec<usize>,
+    /// Per region: whether it has an open face (its pressure is anchored there).
+    anchored: Vec<bool>,
+}
+
+impl LiquidRegions {
+    /// φ of box cell `l`, 0 outside the liquid.
+    fn phi_at(&self, phi: &[f64], l: usize) -> f64 {
+        if self.component[l] == usize::MAX {
+            0.0
+        } else {
+            phi[l]
+        }
+    }
+}
+
+/// Connected liquid regions (through faces with G > 0); anchored if one has an
+/// open face.
+fn liquid_regions(index: BoxIndex, mobility: &[f64], g: &BoxConductances) -> LiquidRegions {
+    let (bnx, bny) = (index.bx.nx(), index.bx.ny());
+    let nb = bnx * bny;
+    let (gx, gy) = (&g.gx, &g.gy);
+    let mut component = vec![usize::MAX; nb];
+    let mut anchored = Vec::new();
+    let mut stack = Vec::new();
+    for start in 0..nb {
+        if component[start] != usize::MAX || mobility[start] == 0.0 {
+            continue;
+        }
+        let id = anchored.len();
+        anchored.push(false);
+        component[start] = id;
+        stack.push(start);
+        while let Some(l) = stack.pop() {
+            let (a, b) = (l % bnx, l / bnx);
+            let open = (a == 0 && gx[b * (bnx + 1)] > 0.0)
+                || (a + 1 == bnx && gx[b * (bnx + 1) + bnx] > 0.0)
+                || (b == 0 && gy[a] > 0.0)
+                || (b + 1 == bny && gy[bny * bnx + a] > 0.0);
+            if open {
+                anchored[id] = true;
+            }
+            let mut visit = |n: usize, g: f64| {
+                if g > 0.0 && component[n] == usize::MAX {
+                    component[n] = id;
+                    stack.push(n);
+                }
+            };
+            if a > 0 {
+                visit(l - 1, gx[b * (bnx + 1) + a]);
+            }
+            if a + 1 < bnx {
+                visit(l + 1, gx[b * (bnx + 1) + a + 1]);
+            }
+            if b > 0 {
+                visit(l - bnx, gy[b * bnx + a]);
+            }
+            if b + 1 < bny {
+                visit(l + bnx, gy[(b + 1) * bnx + a]);
+            }
+        }
+    }
+    LiquidRegions {
+        component,
+        anchored,
+    }
+}
+
+/// Closed regions: their shrinkage spread uniformly over their volume (unfed, so
+/// the target is what F* gives them), one cell pinned each. Returns the pinned
+/// cells and the unfed shrinkage (m²/s).
+fn spread_closed_shrinkage(
+    index: BoxIndex,
+    regions: &LiquidRegions,
+    f: &FaceFluxes,
+    volume: &[f64],
+    target: &mut [f64],
+) -> (Vec<bool>, f64) {
+    let nb = index.cells();
+    let (component, anchored) = (&regions.component, &regions.anchored);
+    let nc = anchored.len();
+    let mut total = vec![0.0; nc];
+    let mut vol = vec![0.0; nc];
+    let mut pinned = vec![false; nb];
+    let mut first = vec![usize::MAX; nc];
+    for l in 0..nb {
+        let id = component[l];
+        if id != usize::MAX && !anchored[id] {
+            total[id] += target[l] - index.net_at(f, l);
+            vol[id] += volume[l];
+            if first[id] == usize::MAX {
+                first[id] = l;
+                pinned[l] = true;
+            }
+        }
+    }
+    let mut unfed = 0.0;
+    for id in 0..nc {
+        if !anchored[id] {
+            unfed -= total[id];
+        }
+    }
+    for l in 0..nb {
+        let id = component[l];
+        if id != usize::MAX && !anchored[id] {
+            target[l] -= volume[l] / vol[id] * total[id];
+        }
+    }
+    (pinned, unfed)
+}
+
+/// The five-point system A φ = target − net(F*), symmetric, SPD: identity rows
+/// off the liquid and on the pinned cells. Every entry of the pattern is written
+/// (zeros included): the sparse LU keeps old values.
+fn five_point_entries(
+    index: BoxIndex,
+    g: &BoxConductances,
+    regions: &LiquidRegions,
+    pinned: &[bool],
+) -> Vec<(usize, usize, f64)> {
+    let (bnx, bny) = (index.bx.nx(), index.bx.ny());
+    let nb = bnx * bny;
+    let (gx, gy) = (&g.gx, &g.gy);
+    let mut entries: Vec<(usize, usize, f64)> = Vec::with_capacity(5 * nb);
+    for l in 0..nb {
+        let (a, b) = (l % bnx, l / bnx);
+        let faces = [
+            (gx[b * (bnx + 1) + a], (a > 0).then(|| l.wrapping_sub(1))),
+            (gx[b * (bnx + 1) + a + 1], (a + 1 < bnx).then_some(l + 1)),
+            (gy[b * bnx + a], (b > 0).then(|| l.wrapping_sub(bnx))),
+            (gy[(b + 1) * bnx + a], (b + 1 < bny).then_some(l + bnx)),
+        ];
+        let identity = regions.component[l] == usize::MAX || pinned[l];
+        let mut diag = 0.0;
+        for (g, nbr) in faces {
+            diag += g;
+            if let Some(n) = nbr {
+                let coupled = !identity && g > 0.0 && !pinned[n];
+                entries.push((l, n, if coupled { -g } else { 0.0 }));
+            }
+        }
+        entries.push((l, l, if identity { 1.0 } else { diag }));
+    }
+    entries
+}
+
+/// The pressure correction of the fluxes: F = F* − G (φ_right − φ_left) on every
+/// face with G > 0, φ = 0 outside the liquid and the box.
+fn apply_correction(
+    index: BoxIndex,
+    g: &BoxConductances,
+    regions: &LiquidRegions,
+    f: &mut FaceFluxes,
+    phi: &[f64],
+) {
+    let (bnx, bny) = (index.bx.nx(), index.bx.ny());
+    for b in 0..bny {
+        for a in 0..=bnx {
+            let g = g.gx[b * (bnx + 1) + a];
+            if g == 0.0 {
+                continue;
+            }
+            // Outward of the left cell is +x: F = F* − G (φ_right − φ_left), φ = 0 outside.
+            let left = if a > 0 {
+                regions.phi_at(phi, b * bnx + a - 1)
+            } else {
+                0.0
+            };
+            let right = if a < bnx {
+                regions.phi_at(phi, b * bnx + a)
+            } else {
+                0.0
+            };
+            f.x[index.xf(a, b)] -= g * (right - left);
+        }
+    }
+    for b in 0..=bny {
+        for a in 0..bnx {
+            let g = g.gy[b * bnx + a];
+            if g == 0.0 {
+                continue;
+            }
+            let below = if b > 0 {
+                regions.phi_at(phi, (b - 1) * bnx + a)
+            } else {
+                0.0
+            };
+            let above = if b < bny {
+                regions.phi_at(phi, b * bnx + a)
+            } else {
+                0.0
+            };
+            f.y[index.yf(a, b)] -= g * (above - below);
+        }
+    }
+}
+
+/// Largest flux change of the projection relative to the largest projected flux
+/// (0 when every flux is 0).
+fn relative_correction(out: &FaceFluxes, raw: &FaceFluxes) -> f64 {
+    let mut dmax = 0.0f64;
+    let mut fmax = 0.0f64;
+    for (new, old) in out.x.iter().zip(&raw.x).chain(out.y.iter().zip(&raw.y)) {
+        dmax = dmax.max((new - old).abs());
+        fmax = fmax.max(new.abs());
+    }
+    if fmax > 0.0 {
+        dmax / fmax
+    } else {
+        0.0
+    }
+}
+
+/// The correction-pressure system of a projection box, assembled.
+struct CorrectionSystem<'a> {
+    index: BoxIndex,
+    g: &'a BoxConductances,
+    regions: &'a LiquidRegions,
+    pinned: &'a [bool],
+    target: &'a [f64],
+    entries: &'a [(usize, usize, f64)],
+}
+
+impl CorrectionSystem<'_> {
+    /// Solves for φ with the LU of `solver` (rebuilt for a new box size, kept on
+    /// failure too): the projected fluxes, φ and the imbalance left.
+    fn solve(
+        &self,
+        solver: &mut Option<((usize, usize), JacobianSolver)>,
+        f: FaceFluxes,
+        time: f64,
+    ) -> Result<(FaceFluxes, Vec<f64>, f64), MushyFlowError> {
+        let (bnx, bny) = (self.index.bx.nx(), self.index.bx.ny());
+        let key = (bnx, bny);
+        let mut lu = match solver.take() {
+            Some((k, s)) if k == key => s,
+            _ => JacobianSolver::new(bnx, bny).map_err(|e| MushyFlowError::Projection {
+                time,
+                reason: format!("five-point solver on {bnx} x {bny} cells: {e}"),
+            })?,
+        };
+        let solved = self.refine(&mut lu, f, time);
+        *solver = Some((key, lu));
+        solved
+    }
+
+    /// One solve plus up to two refinement sweeps on the residual.
+    fn refine(
+        &self,
+        lu: &mut JacobianSolver,
+        f: FaceFluxes,
+        time: f64,
+    ) -> Result<(FaceFluxes, Vec<f64>, f64), MushyFlowError> {
+        let nb = self.index.cells();
+        let mut phi = vec![0.0; nb];
+        let mut rhs = vec![0.0; nb];
+        let mut imbalance = f64::INFINITY;
+        let scale = self
+            .target
+            .iter()
+            .map(|v| v.abs())
+            .chain(f.x.iter().chain(&f.y).map(|v| v.abs()))
+            .fold(f64::MIN_POSITIVE, f64::max);
+        let projected_fluxes = f.clone();
+        let mut out = f;
+        for sweep in 0..3 {
+            self.residual(&out, &mut rhs);
+            if sweep > 0 && imbalance <= 1e-14 * scale {
+                break;
+            }
+            self.solve_once(lu, &mut rhs, time)?;
+            for l in 0..nb {
+                phi[l] += rhs[l];
+            }
+            out = projected_fluxes.clone();
+            apply_correction(self.index, self.g, self.regions, &mut out, &phi);
+            imbalance = self.imbalance(&out);
+        }
+        Ok((out, phi, imbalance))
+    }
+
+    /// Right-hand side target − net(F) on the free liquid cells, 0 on the others.
+    fn residual(&self, f: &FaceFluxes, rhs: &mut [f64]) {
+        for l in 0..rhs.len() {
+            rhs[l] = if self.regions.component[l] == usize::MAX || self.pinned[l] {
+                0.0
+            } else {
+                self.target[l] - self.index.net_at(f, l)
+            };
+        }
+    }
+
+    /// Largest |net(F) − target| over the liquid cells.
+    fn imbalance(&self, f: &FaceFluxes) -> f64 {
+        let mut imbalance = 0.0f64;
+        for l in 0..self.index.cells() {
+            if self.regions.component[l] != usize::MAX {
+                imbalance = imbalance.max((self.index.net_at(f, l) - self.target[l]).abs());
+            }
+        }
+        imbalance
+    }
+
+    /// Assembles A into `lu` and solves A x = `rhs` in place; refuses a
+    /// non-finite correction.
+    fn solve_once(
+        &self,
+        lu: &mut JacobianSolver,
+        rhs: &mut [f64],
+        time: f64,
+    ) -> Result<(), MushyFlowError> {
+        lu.begin();
+        for &(r, c, v) in self.entries {
+            lu.set(r, c, v);
+        }
+        lu.factorize_and_solve(rhs)
+            .map_err(|e| MushyFlowError::Projection {
+                time,
+                reason: format!("five-point LU: {e}"),
+            })?;
+        if let Some(l) = rhs.iter().position(|v| !v.is_finite()) {
+            let bnx = self.index.bx.nx();
+            return Err(MushyFlowError::Projection {
+                time,
+                reason: format!(
+                    "non-finite correction pressure at cell (i = {}, j = {})",
+                    self.index.bx.i0 + l % bnx,
+                    self.index.bx.j0 + l / bnx
+                ),
+            });
+        }
+        Ok(())
+    }
 }
 
 /// Bounding box of the `true` cells (None when there is none).
