@@ -13,7 +13,7 @@ use super::{CastingSimulation, BOTTOM, LEFT, RIGHT, TOP};
 use crate::casting::config::{WallConfig, WallKind};
 use crate::casting::solidification::State;
 use crate::numerics::linalg::JacobianSolver;
-use crate::numerics::mesh::FaceFluxes;
+use crate::numerics::mesh::{FaceFluxes, Mesh};
 
 /// Fraction of the diagonal-dominance bound up to which a negative dT/dH enters
 /// the energy Jacobian (`solve_energy`).
@@ -272,28 +272,71 @@ impl CastingSimulation {
         Ok(e.iterations)
     }
 
-    /// Newton solve of the backward Euler energy step of `dt` s with the current
-    /// face fluxes and cell closure, and the conservative update. Changes nothing
-    /// but the solver scratch.
+    /// Newton solve of the backward Euler energy step (2.3) of `dt` s with the
+    /// current face fluxes and cell closure, and the conservative update. Changes
+    /// nothing but the solver scratch.
     pub(super) fn solve_energy(&mut self, dt: f64) -> Result<EnergySolution, String> {
-        let n = self.mesh.len();
-        let (nx, ny) = (self.mesh.nx, self.mesh.ny);
         let c = self.conductances();
         // The fluxes are fixed within a sub-step: the advection part of the
         // Jacobian is computed once.
         let adv = self.fluxes.as_ref().map(|f| self.advection_coefficients(f));
-        // The band LU needs a column diagonally dominant Jacobian. Column k's sum is
-        // V/Δt + (G_b + A_in − A_out) dT/dH_k with 0 ≤ dT/dH ≤ 1/ρc_min; the upwind
-        // advection can make A_in < A_out (a cell passing on an open wall's inflow),
-        // so the pivoting LU is used when that could break the dominance.
-        let pivoting = adv.as_ref().is_some_and(|(a_in, a_out)| {
+        self.prepare_jacobian_solver(dt, &c, adv.as_ref())?;
+        let tol = self.numerics.tolerance;
+        let max_it = self.numerics.max_iterations;
+        let (s, iterations, max_r) = self.newton(dt, &c, adv.as_ref())?;
+        let converged = max_r <= tol;
+        // With transported solutes the closure's T(H) has kinks where a cell changes
+        // branch (on/off the eutectic plateau), and Newton can stall just above the
+        // tolerance; up to RELAXED_FACTOR × tolerance the step is accepted and counted
+        // (the conservative update keeps the energy balance exact whatever the
+        // residual; the residual is the temperature mismatch it leaves, in K).
+        let relaxed = !converged
+            && max_r <= RELAXED_FACTOR * tol
+            && self.melt.as_deref().and_then(Melt::solutes).is_some();
+        if !converged && !relaxed {
+            return Err(format!(
+                "no convergence in {max_it} Newton iterations (largest residual {max_r:.3e} K > tolerance {tol:e} K)"
+            ));
+        }
+        let mut flow = s.flow;
+        let (enthalpy, boundary_heat, advected_heat) =
+            self.conservative_update(&c, dt, &s.t, &mut flow)?;
+        Ok(EnergySolution {
+            enthalpy,
+            boundary_heat,
+            advected_heat,
+            iterations,
+            relaxed,
+        })
+    }
+
+    /// The band LU needs a column diagonally dominant Jacobian. Column k's sum is
+    /// V/Δt + (G_b + A_in − A_out) dT/dH_k with 0 ≤ dT/dH ≤ 1/ρc_min; the upwind
+    /// advection can make A_in < A_out (a cell passing on an open wall's inflow),
+    /// so the pivoting LU is used when that could break the dominance.
+    fn needs_pivoting(&self, dt: f64, c: &Conductances, adv: Option<&Advection>) -> bool {
+        let n = self.mesh.len();
+        let nx = self.mesh.nx;
+        adv.is_some_and(|(a_in, a_out)| {
             (0..n).any(|k| {
                 let (i, j) = (k % nx, k / nx);
                 let out: f64 = a_out[4 * k..4 * k + 4].iter().sum();
                 let margin = (c.boundary[k] + a_in[k] - out).min(0.0) / self.rho_c_min;
                 self.mesh.volume(i, j) / dt + margin < 0.0
             })
-        });
+        })
+    }
+
+    /// Builds the Jacobian's LU scratch when missing or of the wrong kind
+    /// ([`Self::needs_pivoting`]).
+    fn prepare_jacobian_solver(
+        &mut self,
+        dt: f64,
+        c: &Conductances,
+        adv: Option<&Advection>,
+    ) -> Result<(), String> {
+        let (nx, ny) = (self.mesh.nx, self.mesh.ny);
+        let pivoting = self.needs_pivoting(dt, c, adv);
         if self
             .scratch
             .0
@@ -308,161 +351,121 @@ impl CastingSimulation {
             .map_err(|e| e.to_string())?;
             self.scratch.0 = Some(Box::new(lu));
         }
+        Ok(())
+    }
+
+    /// Newton iterations on the (2.3) residual from the predicted enthalpy until
+    /// the largest scaled residual is within the tolerance or the iteration cap:
+    /// the final iterate, the iteration count and its largest residual (K).
+    fn newton(
+        &mut self,
+        dt: f64,
+        c: &Conductances,
+        adv: Option<&Advection>,
+    ) -> Result<(NewtonState, usize, f64), String> {
         let tol = self.numerics.tolerance;
         let max_it = self.numerics.max_iterations;
-        // Predictor: the last sub-step's rate ∂H/∂t extrapolated (a starting guess
-        // only; the converged solution does not depend on it beyond the tolerance).
-        let mut h: Vec<f64> = self
-            .enthalpy
-            .iter()
-            .zip(&self.enthalpy_rate)
-            .map(|(h, r)| h + dt * r)
-            .collect();
-        let mut t = vec![0.0; n];
-        let mut dtdh = vec![0.0; n];
-        let mut flow = vec![0.0; n];
-        let mut res = vec![0.0; n];
-        let mut trial = vec![0.0; n];
-        let mut delta = vec![0.0; n];
-        // The previous Newton iterate: secant slopes where T(H) decreases (below).
+        let mut s = NewtonState::new(self.predicted_enthalpy(dt));
+        // The previous Newton iterate: secant slopes where T(H) decreases.
         let transported = self.melt.as_deref().and_then(Melt::solutes).is_some();
-        let mut h_prev = vec![0.0; n];
-        let mut t_prev = vec![0.0; n];
         let (mut max_r, mut sq) =
-            self.residual(&c, dt, &h, &mut t, &mut dtdh, &mut flow, &mut res)?;
+            self.residual(c, dt, &s.h, &mut s.t, &mut s.dtdh, &mut s.flow, &mut s.res)?;
         let mut iterations = 0;
         let mut converged = max_r <= tol;
-        let (a_in, a_out) = match &adv {
-            Some((a_in, a_out)) => (Some(a_in), Some(a_out)),
-            None => (None, None),
-        };
         while !converged && iterations < max_it {
             iterations += 1;
             // The scratch was built above and is only dropped by clone/deserialize.
             let Some(lu) = self.scratch.0.as_deref_mut() else {
                 return Err("solver scratch missing".into());
             };
-            // J_ik = ∂R_i/∂H_k = V_i/Δt δ_ik + (S_i δ_ik − G_ik) dT/dH_k, plus the
-            // upwind advection ρl cl (A_in,i δ_ik − F_{k→i}) dT/dH_k.
-            // Advective coupling of column k into its neighbour in direction `dir`.
-            let out_to = |k: usize, dir: usize| a_out.map_or(0.0, |a| a[4 * k + dir]);
-            lu.begin();
-            for j in 0..ny {
-                for i in 0..nx {
-                    let k = self.mesh.index(i, j);
-                    let inflow = a_in.map_or(0.0, |a| a[k]);
-                    // A negative slope (below) only as far as column k stays
-                    // diagonally dominant, which the band LU needs: the diagonal
-                    // V/Δt − (sum + inflow)|d| must exceed the off-diagonal
-                    // (sum − G_b + Σ_f F_out,f)|d|; with margin,
-                    // |d| (2 sum + inflow + Σ_f F_out,f) ≤ NEGATIVE_SLOPE_MARGIN V/Δt.
-                    let d = if dtdh[k] < 0.0 {
-                        let out: f64 = (0..4).map(|dir| out_to(k, dir)).sum();
-                        let bound = NEGATIVE_SLOPE_MARGIN * self.mesh.volume(i, j)
-                            / (dt * (2.0 * c.sum[k] + inflow + out));
-                        dtdh[k].max(-bound)
-                    } else {
-                        dtdh[k]
-                    };
-                    lu.set(k, k, self.mesh.volume(i, j) / dt + (c.sum[k] + inflow) * d);
-                    if i > 0 {
-                        lu.set(
-                            k - 1,
-                            k,
-                            -(c.gx[j * (nx - 1) + i - 1] + out_to(k, WEST)) * d,
-                        );
-                    }
-                    if i + 1 < nx {
-                        lu.set(k + 1, k, -(c.gx[j * (nx - 1) + i] + out_to(k, EAST)) * d);
-                    }
-                    if j > 0 {
-                        lu.set(k - nx, k, -(c.gy[(j - 1) * nx + i] + out_to(k, SOUTH)) * d);
-                    }
-                    if j + 1 < ny {
-                        lu.set(k + nx, k, -(c.gy[j * nx + i] + out_to(k, NORTH)) * d);
-                    }
-                }
+            assemble_jacobian(lu, &self.mesh, c, dt, &s.dtdh, adv);
+            for k in 0..s.h.len() {
+                s.delta[k] = -s.res[k];
             }
-            for k in 0..n {
-                delta[k] = -res[k];
-            }
-            lu.factorize_and_solve(&mut delta)
+            lu.factorize_and_solve(&mut s.delta)
                 .map_err(|e| e.to_string())?;
-            if delta.iter().any(|d| !d.is_finite()) {
+            if s.delta.iter().any(|d| !d.is_finite()) {
                 return Err("non-finite Newton update".into());
             }
-            h_prev.copy_from_slice(&h);
-            t_prev.copy_from_slice(&t);
-            // Backtracking line search on Σ r².
-            let mut alpha = 1.0;
-            let mut accepted = false;
-            for _ in 0..LINE_SEARCH_STEPS {
-                for k in 0..n {
-                    trial[k] = h[k] + alpha * delta[k];
-                }
-                let (m2, s2) =
-                    self.residual(&c, dt, &trial, &mut t, &mut dtdh, &mut flow, &mut res)?;
-                if s2 < sq || m2 <= tol {
-                    std::mem::swap(&mut h, &mut trial);
-                    max_r = m2;
-                    sq = s2;
-                    accepted = true;
-                    break;
-                }
-                alpha *= 0.5;
-            }
-            if !accepted {
-                // No decrease: take the full step anyway (piecewise-linear kinks can
-                // need it); the iteration cap bounds the cost.
-                for k in 0..n {
-                    h[k] += delta[k];
-                }
-                let (m2, s2) = self.residual(&c, dt, &h, &mut t, &mut dtdh, &mut flow, &mut res)?;
-                max_r = m2;
-                sq = s2;
-            }
+            s.h_prev.copy_from_slice(&s.h);
+            s.t_prev.copy_from_slice(&s.t);
+            (max_r, sq) = self.line_search(c, dt, sq, &mut s)?;
             if !sq.is_finite() {
                 return Err("non-finite residual".into());
             }
             converged = max_r <= tol;
-            // The closure reports dT/dH clamped at 0 (an M-matrix Jacobian), but
-            // with transported solutes T(H) can decrease: a cell freezing the last
-            // of a hypereutectic liquid at fixed solute contents (the lumped
-            // eutectic-and-primary branch of crate::casting::solute) dilutes its Mg as the
-            // denser solid forms, and its eutectic temperature rises. With the
-            // slope taken as 0 Newton contracts only linearly there (measured on
-            // the accurate plate: side-wall cells at g_l ≈ 0.01, factor 0.77 per
-            // iteration, 30 iterations leaving 2e-4 K of a 1e-5 K tolerance). Such
-            // cells use the secant slope of the last Newton step in the next
-            // Jacobian, limited for the band LU (above). Only the Jacobian
-            // changes: the converged solution is the same.
-            for k in 0..n {
-                let dh = h[k] - h_prev[k];
-                if transported && dtdh[k] == 0.0 && dh != 0.0 {
-                    dtdh[k] = ((t[k] - t_prev[k]) / dh).min(0.0);
-                }
+            if transported {
+                s.secant_slopes();
             }
         }
-        // With transported solutes the closure's T(H) has kinks where a cell changes
-        // branch (on/off the eutectic plateau), and Newton can stall just above the
-        // tolerance; up to RELAXED_FACTOR × tolerance the step is accepted and counted
-        // (the conservative update keeps the energy balance exact whatever the
-        // residual; the residual is the temperature mismatch it leaves, in K).
-        let relaxed = !converged
-            && max_r <= RELAXED_FACTOR * tol
-            && self.melt.as_deref().and_then(Melt::solutes).is_some();
-        if !converged && !relaxed {
-            return Err(format!(
-                "no convergence in {max_it} Newton iterations (largest residual {max_r:.3e} K > tolerance {tol:e} K)"
-            ));
+        Ok((s, iterations, max_r))
+    }
+
+    /// Predictor: the last sub-step's rate ∂H/∂t extrapolated (a starting guess
+    /// only; the converged solution does not depend on it beyond the tolerance).
+    fn predicted_enthalpy(&self, dt: f64) -> Vec<f64> {
+        self.enthalpy
+            .iter()
+            .zip(&self.enthalpy_rate)
+            .map(|(h, r)| h + dt * r)
+            .collect()
+    }
+
+    /// Backtracking line search on Σ r² along the Newton update `s.delta`; the
+    /// iterate's new (max |r|, Σ r²).
+    fn line_search(
+        &self,
+        c: &Conductances,
+        dt: f64,
+        sq: f64,
+        s: &mut NewtonState,
+    ) -> Result<(f64, f64), String> {
+        let tol = self.numerics.tolerance;
+        let n = s.h.len();
+        let mut alpha = 1.0;
+        for _ in 0..LINE_SEARCH_STEPS {
+            for k in 0..n {
+                s.trial[k] = s.h[k] + alpha * s.delta[k];
+            }
+            let (m2, s2) = self.residual(
+                c,
+                dt,
+                &s.trial,
+                &mut s.t,
+                &mut s.dtdh,
+                &mut s.flow,
+                &mut s.res,
+            )?;
+            if s2 < sq || m2 <= tol {
+                std::mem::swap(&mut s.h, &mut s.trial);
+                return Ok((m2, s2));
+            }
+            alpha *= 0.5;
         }
-        // Conservative update with the converged temperatures: ΣV ΔH = Δt Σ_b Q_b
-        // (+ the advected heat, recorded from the same fluxes).
-        self.heat_flow(&c, &t, &mut flow);
+        // No decrease: take the full step anyway (piecewise-linear kinks can
+        // need it); the iteration cap bounds the cost.
+        for k in 0..n {
+            s.h[k] += s.delta[k];
+        }
+        self.residual(c, dt, &s.h, &mut s.t, &mut s.dtdh, &mut s.flow, &mut s.res)
+    }
+
+    /// Conservative update with the converged temperatures `t`: ΣV ΔH = Δt Σ_b Q_b
+    /// (+ the advected heat, recorded from the same fluxes). Returns the new
+    /// enthalpy, the boundary heat rate and the advected heat rate (W/m).
+    fn conservative_update(
+        &self,
+        c: &Conductances,
+        dt: f64,
+        t: &[f64],
+        flow: &mut [f64],
+    ) -> Result<(Vec<f64>, f64, f64), String> {
+        let n = self.mesh.len();
+        self.heat_flow(c, t, flow);
         let mut q_adv = 0.0;
         if let Some(f) = &self.fluxes {
             let mut adv = vec![0.0; n];
-            self.advective_heat(f, &t, &mut adv);
+            self.advective_heat(f, t, &mut adv);
             for k in 0..n {
                 flow[k] += adv[k];
                 q_adv += adv[k];
@@ -470,8 +473,8 @@ impl CastingSimulation {
         }
         let m = &self.mesh;
         let mut new_h = vec![0.0; n];
-        for j in 0..ny {
-            for i in 0..nx {
+        for j in 0..m.ny {
+            for i in 0..m.nx {
                 let k = m.index(i, j);
                 new_h[k] = self.enthalpy[k] + dt * flow[k] / m.volume(i, j);
             }
@@ -483,13 +486,7 @@ impl CastingSimulation {
         if new_h.iter().any(|v| !v.is_finite()) || !q_in.is_finite() || !q_adv.is_finite() {
             return Err("non-finite enthalpy".into());
         }
-        Ok(EnergySolution {
-            enthalpy: new_h,
-            boundary_heat: q_in,
-            advected_heat: q_adv,
-            iterations,
-            relaxed,
-        })
+        Ok((new_h, q_in, q_adv))
     }
 
     /// Temperature, liquid fraction and dT/dH of cell `k` at enthalpy `h`: the
@@ -742,6 +739,118 @@ impl CastingSimulation {
                 let gx = (te - tw) / m.dx[i];
                 let gy = (tn - ts) / m.dy[j];
                 self.gradient[p] = (gx * gx + gy * gy).sqrt();
+            }
+        }
+    }
+}
+
+/// Jacobian coefficients of the advection (W/(m K)): per cell the inflow, per cell
+/// and direction the outflow ([`CastingSimulation::advection_coefficients`]).
+type Advection = (Vec<f64>, Vec<f64>);
+
+/// The iterate and scratch of the energy Newton solve, per cell.
+struct NewtonState {
+    /// Enthalpy iterate (J/m³).
+    h: Vec<f64>,
+    /// Temperature (K) and dT/dH at the last residual evaluation.
+    t: Vec<f64>,
+    dtdh: Vec<f64>,
+    /// Heat flow into the cell (W/m) and the residual (W/m).
+    flow: Vec<f64>,
+    res: Vec<f64>,
+    /// Line-search trial enthalpy and the Newton update.
+    trial: Vec<f64>,
+    delta: Vec<f64>,
+    /// The previous Newton iterate, for the secant slopes.
+    h_prev: Vec<f64>,
+    t_prev: Vec<f64>,
+}
+
+impl NewtonState {
+    /// Starting at enthalpy `h`, every other field 0.
+    fn new(h: Vec<f64>) -> Self {
+        let n = h.len();
+        Self {
+            h,
+            t: vec![0.0; n],
+            dtdh: vec![0.0; n],
+            flow: vec![0.0; n],
+            res: vec![0.0; n],
+            trial: vec![0.0; n],
+            delta: vec![0.0; n],
+            h_prev: vec![0.0; n],
+            t_prev: vec![0.0; n],
+        }
+    }
+
+    /// The closure reports dT/dH clamped at 0 (an M-matrix Jacobian), but
+    /// with transported solutes T(H) can decrease: a cell freezing the last
+    /// of a hypereutectic liquid at fixed solute contents (the lumped
+    /// eutectic-and-primary branch of crate::casting::solute) dilutes its Mg as the
+    /// denser solid forms, and its eutectic temperature rises. With the
+    /// slope taken as 0 Newton contracts only linearly there (measured on
+    /// the accurate plate: side-wall cells at g_l ≈ 0.01, factor 0.77 per
+    /// iteration, 30 iterations leaving 2e-4 K of a 1e-5 K tolerance). Such
+    /// cells use the secant slope of the last Newton step in the next
+    /// Jacobian, limited for the band LU ([`assemble_jacobian`]). Only the
+    /// Jacobian changes: the converged solution is the same.
+    fn secant_slopes(&mut self) {
+        for k in 0..self.h.len() {
+            let dh = self.h[k] - self.h_prev[k];
+            if self.dtdh[k] == 0.0 && dh != 0.0 {
+                self.dtdh[k] = ((self.t[k] - self.t_prev[k]) / dh).min(0.0);
+            }
+        }
+    }
+}
+
+/// J_ik = ∂R_i/∂H_k = V_i/Δt δ_ik + (S_i δ_ik − G_ik) dT/dH_k, plus the upwind
+/// advection ρl cl (A_in,i δ_ik − F_{k→i}) dT/dH_k, of the (2.3) residual, into `lu`.
+fn assemble_jacobian(
+    lu: &mut JacobianSolver,
+    mesh: &Mesh,
+    c: &Conductances,
+    dt: f64,
+    dtdh: &[f64],
+    adv: Option<&Advection>,
+) {
+    let (nx, ny) = (mesh.nx, mesh.ny);
+    // Advective coupling of column k into its neighbour in direction `dir`.
+    let out_to = |k: usize, dir: usize| adv.map_or(0.0, |(_, a)| a[4 * k + dir]);
+    lu.begin();
+    for j in 0..ny {
+        for i in 0..nx {
+            let k = mesh.index(i, j);
+            let inflow = adv.map_or(0.0, |(a, _)| a[k]);
+            // A negative slope (NewtonState::secant_slopes) only as far as column k
+            // stays diagonally dominant, which the band LU needs: the diagonal
+            // V/Δt − (sum + inflow)|d| must exceed the off-diagonal
+            // (sum − G_b + Σ_f F_out,f)|d|; with margin,
+            // |d| (2 sum + inflow + Σ_f F_out,f) ≤ NEGATIVE_SLOPE_MARGIN V/Δt.
+            let d = if dtdh[k] < 0.0 {
+                let out: f64 = (0..4).map(|dir| out_to(k, dir)).sum();
+                let bound = NEGATIVE_SLOPE_MARGIN * mesh.volume(i, j)
+                    / (dt * (2.0 * c.sum[k] + inflow + out));
+                dtdh[k].max(-bound)
+            } else {
+                dtdh[k]
+            };
+            lu.set(k, k, mesh.volume(i, j) / dt + (c.sum[k] + inflow) * d);
+            if i > 0 {
+                lu.set(
+                    k - 1,
+                    k,
+                    -(c.gx[j * (nx - 1) + i - 1] + out_to(k, WEST)) * d,
+                );
+            }
+            if i + 1 < nx {
+                lu.set(k + 1, k, -(c.gx[j * (nx - 1) + i] + out_to(k, EAST)) * d);
+            }
+            if j > 0 {
+                lu.set(k - nx, k, -(c.gy[(j - 1) * nx + i] + out_to(k, SOUTH)) * d);
+            }
+            if j + 1 < ny {
+                lu.set(k + nx, k, -(c.gy[j * nx + i] + out_to(k, NORTH)) * d);
             }
         }
     }
