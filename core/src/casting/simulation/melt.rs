@@ -399,6 +399,9 @@ impl CastingSimulation {
         result
     }
 
+    /// The energy-solute-flow coupling of one sub-step (module doc): per iteration
+    /// the flow (2.1)-(2.2), the energy (2.3), the closure's g_l, the solutes (2.4),
+    /// then the convergence test and the Aitken-relaxed g_l estimate.
     fn coupled_iterations(&mut self, dt: f64) -> Result<usize, String> {
         let n = self.mesh.len();
         let g_old = self.liquid_fraction.clone();
@@ -417,88 +420,17 @@ impl CastingSimulation {
         let mut newton = 0;
         let mut cell_states: Vec<CellState> = Vec::with_capacity(n);
         let mut history = String::new();
-        // Aitken's dynamic relaxation of the liquid-fraction estimate (Irons & Tuck
-        // 1969; Küttler & Wall 2008 for partitioned coupling): ω_{k+1} =
-        // −ω_k r_k·(r_{k+1} − r_k)/|r_{k+1} − r_k|², r = g_new − g_iter, clamped to
-        // [1/20, 1]; the first iteration is a plain fixed-point step.
-        let mut relaxation = 1.0f64;
-        let mut last_residual: Option<Vec<f64>> = None;
+        let mut relaxation = AitkenRelaxation::new();
         for iteration in 1..=max_iterations {
             // 1. Flow with the current estimate of g^{n+1}.
-            let arm_spacing = (iteration == 1)
-                .then(|| self.arm_spacing_from_cooling())
-                .flatten();
-            let melt = self.melt.as_deref_mut().ok_or("no melt physics")?;
-            if let Some(flow) = melt.flow.as_mut() {
-                if let Some(l2) = &arm_spacing {
-                    flow.set_arm_spacing(l2).map_err(|e| format!("flow: {e}"))?;
-                }
-                let inputs = MushyInputs {
-                    liquid_fraction: &g_iter,
-                    liquid_fraction_old: &g_old,
-                    temperature: &t_old,
-                    liquid_concentration: melt
-                        .solutes
-                        .as_ref()
-                        .map(|s| s.field.liquid_concentrations()),
-                };
-                // The momentum once per sub-step; later iterations only re-project
-                // onto the updated shrinkage target (MushyFlow::reproject).
-                if iteration == 1 {
-                    flow.solve(dt, &inputs)
-                } else {
-                    flow.reproject(dt, &inputs)
-                }
-                .map_err(|e| format!("flow: {e}"))?;
-                self.fluxes = Some(flow.face_fluxes().clone());
-            }
+            self.coupled_flow(dt, iteration, &g_iter, &g_old, &t_old)?;
             // 2. Energy with those fluxes and the current solute iterate.
             let energy = self.solve_energy(dt)?;
             newton += energy.iterations;
             // 3. The closure at the new enthalpy.
-            let melt = self.melt.as_deref_mut().ok_or("no melt physics")?;
-            let g_new: Vec<f64> = match melt.solutes.as_ref() {
-                Some(sol) => {
-                    sol.closure
-                        .states(&sol.field, &energy.enthalpy, &mut cell_states)
-                        .map_err(|e| e.to_string())?;
-                    cell_states.iter().map(|c| c.liquid_fraction).collect()
-                }
-                None => energy
-                    .enthalpy
-                    .iter()
-                    .map(|&h| self.table.state(h).liquid_fraction)
-                    .collect(),
-            };
+            let g_new = self.closure_liquid_fraction(&energy.enthalpy, &mut cell_states)?;
             // 4. Solutes with the same fluxes.
-            let mut solute_change = 0.0f64;
-            if let Some(sol) = melt.solutes.as_mut() {
-                let zero;
-                let fluxes = match &self.fluxes {
-                    Some(f) => f,
-                    None => {
-                        zero = FaceFluxes::zeros(&self.mesh);
-                        &zero
-                    }
-                };
-                let step = TransportStep {
-                    mesh: &self.mesh,
-                    fluxes,
-                    states: &cell_states,
-                    dt,
-                    inflow: &sol.inflow,
-                };
-                let report = sol
-                    .transport
-                    .solve(&sol.closure, &mut sol.field, &step)
-                    .map_err(|e| format!("solutes: {e}"))?;
-                solute_change = report
-                    .max_relative_change
-                    .iter()
-                    .copied()
-                    .fold(0.0, f64::max);
-                sol.pending_inflow = report.boundary_inflow;
-            }
+            let solute_change = self.coupled_solutes(dt, &cell_states)?;
             // 5. Convergence of the liquid fraction and the solute contents.
             let change = g_new
                 .iter()
@@ -516,21 +448,8 @@ impl CastingSimulation {
             // counted ([`CastingSimulation::coupling_cycles`]); conservation is
             // unaffected: every update is conservative whatever the iterate.
             let cycling = iteration == max_iterations && change <= CYCLE_FACTOR * tol;
-            let residual: Vec<f64> = g_new.iter().zip(&g_iter).map(|(a, b)| a - b).collect();
-            if let Some(last) = &last_residual {
-                let (mut num, mut den) = (0.0, 0.0);
-                for (r1, r0) in residual.iter().zip(last) {
-                    num += r0 * (r1 - r0);
-                    den += (r1 - r0) * (r1 - r0);
-                }
-                if den > 0.0 {
-                    relaxation = (-relaxation * num / den).clamp(0.05, 1.0);
-                }
-            }
-            for (g, r) in g_iter.iter_mut().zip(&residual) {
-                *g = (*g + relaxation * r).clamp(0.0, 1.0);
-            }
-            last_residual = Some(residual);
+            relaxation.update(&mut g_iter, &g_new);
+            let melt = self.melt.as_deref_mut().ok_or("no melt physics")?;
             if converged || cycling || (melt.flow.is_none() && melt.solutes.is_none()) {
                 if cycling || energy.relaxed {
                     melt.cycling_steps += 1;
@@ -543,6 +462,105 @@ impl CastingSimulation {
             "energy-solute-flow coupling not converged in {max_iterations} iterations \
              (largest liquid-fraction change per iteration:{history}; tolerance {tol:e})"
         ))
+    }
+
+    /// Coupling stage 1: the flow (2.1)-(2.2) with the liquid-fraction estimate
+    /// `g_iter` (the momentum at the first iteration, with λ2 from the cooling rate;
+    /// later only the re-projection), and its face fluxes installed.
+    fn coupled_flow(
+        &mut self,
+        dt: f64,
+        iteration: usize,
+        g_iter: &[f64],
+        g_old: &[f64],
+        t_old: &[f64],
+    ) -> Result<(), String> {
+        let arm_spacing = (iteration == 1)
+            .then(|| self.arm_spacing_from_cooling())
+            .flatten();
+        let melt = self.melt.as_deref_mut().ok_or("no melt physics")?;
+        if let Some(flow) = melt.flow.as_mut() {
+            if let Some(l2) = &arm_spacing {
+                flow.set_arm_spacing(l2).map_err(|e| format!("flow: {e}"))?;
+            }
+            let inputs = MushyInputs {
+                liquid_fraction: g_iter,
+                liquid_fraction_old: g_old,
+                temperature: t_old,
+                liquid_concentration: melt
+                    .solutes
+                    .as_ref()
+                    .map(|s| s.field.liquid_concentrations()),
+            };
+            // The momentum once per sub-step; later iterations only re-project
+            // onto the updated shrinkage target (MushyFlow::reproject).
+            if iteration == 1 {
+                flow.solve(dt, &inputs)
+            } else {
+                flow.reproject(dt, &inputs)
+            }
+            .map_err(|e| format!("flow: {e}"))?;
+            self.fluxes = Some(flow.face_fluxes().clone());
+        }
+        Ok(())
+    }
+
+    /// Coupling stage 3: the liquid fraction at enthalpy `enthalpy`, from the
+    /// cells' local-equilibrium closure (states into `cell_states`) with
+    /// transported solutes, else from the alloy's table.
+    fn closure_liquid_fraction(
+        &self,
+        enthalpy: &[f64],
+        cell_states: &mut Vec<CellState>,
+    ) -> Result<Vec<f64>, String> {
+        let melt = self.melt.as_deref().ok_or("no melt physics")?;
+        Ok(match melt.solutes.as_ref() {
+            Some(sol) => {
+                sol.closure
+                    .states(&sol.field, enthalpy, cell_states)
+                    .map_err(|e| e.to_string())?;
+                cell_states.iter().map(|c| c.liquid_fraction).collect()
+            }
+            None => enthalpy
+                .iter()
+                .map(|&h| self.table.state(h).liquid_fraction)
+                .collect(),
+        })
+    }
+
+    /// Coupling stage 4: the solute transport (2.4) with the same fluxes at the
+    /// closure `cell_states`; the largest relative change of any solute (0 without).
+    fn coupled_solutes(&mut self, dt: f64, cell_states: &[CellState]) -> Result<f64, String> {
+        let melt = self.melt.as_deref_mut().ok_or("no melt physics")?;
+        let mut solute_change = 0.0f64;
+        if let Some(sol) = melt.solutes.as_mut() {
+            let zero;
+            let fluxes = match &self.fluxes {
+                Some(f) => f,
+                None => {
+                    zero = FaceFluxes::zeros(&self.mesh);
+                    &zero
+                }
+            };
+            let step = TransportStep {
+                mesh: &self.mesh,
+                fluxes,
+                states: cell_states,
+                dt,
+                inflow: &sol.inflow,
+            };
+            let report = sol
+                .transport
+                .solve(&sol.closure, &mut sol.field, &step)
+                .map_err(|e| format!("solutes: {e}"))?;
+            solute_change = report
+                .max_relative_change
+                .iter()
+                .copied()
+                .fold(0.0, f64::max);
+            sol.pending_inflow = report.boundary_inflow;
+        }
+        Ok(solute_change)
     }
 
     /// λ2 per cell from the local cooling rate, `a max(Ṫ, Ṫ_min)^(−n)` with the
@@ -687,5 +705,44 @@ impl CastingSimulation {
         pores.conditions = conditions;
         pores.exchange = exchange;
         Ok(())
+    }
+}
+
+/// Aitken's dynamic relaxation of the liquid-fraction estimate (Irons & Tuck
+/// 1969; Küttler & Wall 2008 for partitioned coupling): ω_{k+1} =
+/// −ω_k r_k·(r_{k+1} − r_k)/|r_{k+1} − r_k|², r = g_new − g_iter, clamped to
+/// [1/20, 1]; the first iteration is a plain fixed-point step.
+struct AitkenRelaxation {
+    omega: f64,
+    last_residual: Option<Vec<f64>>,
+}
+
+impl AitkenRelaxation {
+    /// ω = 1, no residual yet.
+    fn new() -> Self {
+        Self {
+            omega: 1.0,
+            last_residual: None,
+        }
+    }
+
+    /// g_iter ← clamp(g_iter + ω r, 0, 1) with r = g_new − g_iter and ω updated
+    /// from the last two residuals.
+    fn update(&mut self, g_iter: &mut [f64], g_new: &[f64]) {
+        let residual: Vec<f64> = g_new.iter().zip(&*g_iter).map(|(a, b)| a - b).collect();
+        if let Some(last) = &self.last_residual {
+            let (mut num, mut den) = (0.0, 0.0);
+            for (r1, r0) in residual.iter().zip(last) {
+                num += r0 * (r1 - r0);
+                den += (r1 - r0) * (r1 - r0);
+            }
+            if den > 0.0 {
+                self.omega = (-self.omega * num / den).clamp(0.05, 1.0);
+            }
+        }
+        for (g, r) in g_iter.iter_mut().zip(&residual) {
+            *g = (*g + self.omega * r).clamp(0.0, 1.0);
+        }
+        self.last_residual = Some(residual);
     }
 }
