@@ -387,6 +387,15 @@ struct Trial {
     pinned: [bool; MAX_SOLUTES],
 }
 
+/// Balance of one solute in a cell, Q = a C_l + b (kg/m³), and its g-derivatives.
+#[derive(Clone, Copy, Debug)]
+struct Balance {
+    a: f64,
+    da: f64,
+    b: f64,
+    db: f64,
+}
+
 impl Closure {
     /// Builds the closure of `alloy` (densities, heats, T_m; its own solute list is
     /// not used — solutes not given here do not move the liquidus) for `solutes`.
@@ -541,47 +550,17 @@ impl Closure {
         Ok(c)
     }
 
-    /// Liquid concentrations, temperature and the balances at liquid fraction `g`.
+    /// Liquid concentrations, temperature and the balances at liquid fraction `g`:
+    /// the eutectic boundary, then per solute its balance Q = a C_l + b, C_l and its
+    /// liquidus contribution T = T_m + Σ_j m_j C_l,j (Part A, mushy zone).
     fn trial(&self, x: &CellInputs, g: f64) -> Trial {
-        let (rl, rs) = (self.alloy.rho_l, self.alloy.rho_s);
-        let (gn, en) = (x.g_old, x.e_old);
-        let solidifying = g < gn;
+        let solidifying = g < x.g_old;
         // Eutectic boundary g_p ∈ [g, g^n] and dg_p/dg; `interior` = Si pinned at C_E.
-        let (mut g_p, mut dgp, mut pinned_e) = (gn, 0.0, false);
-        if solidifying {
-            let (raw, draw) = match self.eutectic {
-                Some(e) => {
-                    let sp = &self.solutes[e];
-                    let ce = sp.c_eutectic.unwrap_or(1.0); // `eutectic` implies Some
-                    let p0 = match sp.model {
-                        Microsegregation::Scheil => gn,
-                        Microsegregation::Lever => 1.0 - en,
-                    };
-                    let den = rs * (1.0 - sp.k);
-                    (
-                        ((x.q[e] - x.s[e]) / ce - rs * sp.k * p0 - (rl - rs) * g) / den,
-                        -(rl - rs) / den,
-                    )
-                }
-                None => (f64::NEG_INFINITY, 0.0),
-            };
-            let (lower, dlower, from_eutectic) = if raw >= self.floor {
-                (raw, draw, true)
-            } else {
-                (self.floor, 0.0, false)
-            };
-            if lower <= g {
-                g_p = g;
-                dgp = 1.0;
-            } else if lower >= gn {
-                g_p = gn;
-                dgp = 0.0;
-            } else {
-                g_p = lower;
-                dgp = dlower;
-                pinned_e = from_eutectic;
-            }
-        }
+        let (g_p, dgp, pinned_e) = if solidifying {
+            self.eutectic_boundary(x, g)
+        } else {
+            (x.g_old, 0.0, false)
+        };
         let mut tr = Trial {
             t: self.alloy.t_melt,
             dt_dg: 0.0,
@@ -592,90 +571,181 @@ impl Closure {
             pinned: [false; MAX_SOLUTES],
         };
         for (j, sp) in self.solutes.iter().enumerate() {
-            let k = sp.k;
-            let s = x.s[j];
-            let (a, da, b, db);
-            if !sp.eutectic_member && sp.model == Microsegregation::Lever {
-                // Hydrogen: equilibrium with all solid, no eutectic.
-                a = rl * g + rs * k * (1.0 - g);
-                da = rl - rs * k;
-                b = 0.0;
-                db = 0.0;
+            let balance = if !sp.eutectic_member && sp.model == Microsegregation::Lever {
+                self.equilibrium_balance(sp, g)
             } else if solidifying {
                 let (gpj, dgpj) = if sp.eutectic_member {
                     (g_p, dgp)
                 } else {
                     (g, 1.0)
                 };
-                let p0 = match sp.model {
-                    Microsegregation::Scheil => gn,
-                    Microsegregation::Lever => 1.0 - en,
-                };
-                a = rs * k * (p0 - gpj) + rs * (gpj - g) + rl * g;
-                da = rs * (1.0 - k) * dgpj + rl - rs;
-                b = s;
-                db = 0.0;
+                self.solidifying_balance(sp, x, x.s[j], g, gpj, dgpj)
             } else {
-                match sp.model {
-                    Microsegregation::Scheil => {
-                        // Remelting at the mean solid composition S/(ρs (1 − g^n)).
-                        if gn < 1.0 {
-                            b = s * (1.0 - g) / (1.0 - gn);
-                            db = -s / (1.0 - gn);
-                        } else {
-                            b = s;
-                            db = 0.0;
-                        }
-                        a = rl * g;
-                        da = rl;
-                    }
-                    Microsegregation::Lever => {
-                        // Eutectic solid melts first, then the primary solid.
-                        let e1 = (en - (g - gn)).max(0.0);
-                        let de1 = if e1 > 0.0 { -1.0 } else { 0.0 };
-                        if en > 0.0 {
-                            b = s * e1 / en;
-                            db = s * de1 / en;
-                        } else {
-                            b = s;
-                            db = 0.0;
-                        }
-                        a = rs * k * (1.0 - g - e1) + rl * g;
-                        da = rl - rs * k * (1.0 + de1);
-                    }
-                }
-            }
-            let (c, dc, pinned) = if sp.eutectic_member && Some(j) == self.eutectic && pinned_e {
-                (sp.c_eutectic.unwrap_or(0.0), 0.0, true)
-            } else if a > A_MIN_REL * rl {
-                let c = (x.q[j] - b) / a;
-                if c >= 0.0 {
-                    (c, (-db - c * da) / a, false)
-                } else {
-                    (0.0, 0.0, false)
-                }
-            } else {
-                (x.c_old[j], 0.0, true)
+                self.remelting_balance(sp, x, x.s[j], g)
             };
+            let (c, dc, pinned) = self.liquid_concentration(j, sp, x, &balance, pinned_e);
             tr.c[j] = c;
-            tr.a[j] = a;
-            tr.b[j] = b;
+            tr.a[j] = balance.a;
+            tr.b[j] = balance.b;
             tr.pinned[j] = pinned;
-            // A liquid richer than C_E (only reachable by transport) is below its
-            // eutectic: the eutectic solute's liquidus contribution is capped at
-            // m C_E, so the cell sits on the eutectic plateau and freezes there
-            // (the solid it forms takes the liquid's composition, lumping eutectic
-            // and primary Si). Without the cap the extrapolated liquidus below T_E
-            // is a second branch the coupling alternates with (measured: a cell at
-            // g 0.22 flipping between 0.002 on the plateau and 0.224 at 843 K).
-            let (c_liquidus, dc_liquidus) = match sp.c_eutectic {
-                Some(ce) if Some(j) == self.eutectic && c > ce => (ce, 0.0),
-                _ => (c, dc),
-            };
+            let (c_liquidus, dc_liquidus) = self.liquidus_concentration(j, sp, c, dc);
             tr.t += sp.m * c_liquidus;
             tr.dt_dg += sp.m * dc_liquidus;
         }
         tr
+    }
+
+    /// The eutectic boundary of a solidifying cell: g_p ∈ [g, g^n], dg_p/dg and
+    /// whether the eutectic solute is pinned at C_E (g_p strictly inside).
+    fn eutectic_boundary(&self, x: &CellInputs, g: f64) -> (f64, f64, bool) {
+        let (rl, rs) = (self.alloy.rho_l, self.alloy.rho_s);
+        let (gn, en) = (x.g_old, x.e_old);
+        let (raw, draw) = match self.eutectic {
+            Some(e) => {
+                let sp = &self.solutes[e];
+                let ce = sp.c_eutectic.unwrap_or(1.0); // `eutectic` implies Some
+                let p0 = match sp.model {
+                    Microsegregation::Scheil => gn,
+                    Microsegregation::Lever => 1.0 - en,
+                };
+                let den = rs * (1.0 - sp.k);
+                (
+                    ((x.q[e] - x.s[e]) / ce - rs * sp.k * p0 - (rl - rs) * g) / den,
+                    -(rl - rs) / den,
+                )
+            }
+            None => (f64::NEG_INFINITY, 0.0),
+        };
+        let (lower, dlower, from_eutectic) = if raw >= self.floor {
+            (raw, draw, true)
+        } else {
+            (self.floor, 0.0, false)
+        };
+        if lower <= g {
+            (g, 1.0, false)
+        } else if lower >= gn {
+            (gn, 0.0, false)
+        } else {
+            (lower, dlower, from_eutectic)
+        }
+    }
+
+    /// Hydrogen: equilibrium with all solid (lever rule), no eutectic.
+    fn equilibrium_balance(&self, sp: &SoluteSpec, g: f64) -> Balance {
+        let (rl, rs) = (self.alloy.rho_l, self.alloy.rho_s);
+        let k = sp.k;
+        Balance {
+            a: rl * g + rs * k * (1.0 - g),
+            da: rl - rs * k,
+            b: 0.0,
+            db: 0.0,
+        }
+    }
+
+    /// A solidifying cell: solid k C_l forms from the start p0 of this step's
+    /// primary solid down to the boundary `gpj` (dgpj = d gpj/dg), the liquid's
+    /// composition below it; the old solid holds `s`.
+    fn solidifying_balance(
+        &self,
+        sp: &SoluteSpec,
+        x: &CellInputs,
+        s: f64,
+        g: f64,
+        gpj: f64,
+        dgpj: f64,
+    ) -> Balance {
+        let (rl, rs) = (self.alloy.rho_l, self.alloy.rho_s);
+        let (gn, en) = (x.g_old, x.e_old);
+        let k = sp.k;
+        let p0 = match sp.model {
+            Microsegregation::Scheil => gn,
+            Microsegregation::Lever => 1.0 - en,
+        };
+        Balance {
+            a: rs * k * (p0 - gpj) + rs * (gpj - g) + rl * g,
+            da: rs * (1.0 - k) * dgpj + rl - rs,
+            b: s,
+            db: 0.0,
+        }
+    }
+
+    /// A remelting cell: Scheil remelts at the mean solid composition
+    /// S/(ρs (1 − g^n)); lever melts the eutectic solid first, then the primary.
+    fn remelting_balance(&self, sp: &SoluteSpec, x: &CellInputs, s: f64, g: f64) -> Balance {
+        let (rl, rs) = (self.alloy.rho_l, self.alloy.rho_s);
+        let (gn, en) = (x.g_old, x.e_old);
+        let k = sp.k;
+        let (a, da, b, db);
+        match sp.model {
+            Microsegregation::Scheil => {
+                // Remelting at the mean solid composition S/(ρs (1 − g^n)).
+                if gn < 1.0 {
+                    b = s * (1.0 - g) / (1.0 - gn);
+                    db = -s / (1.0 - gn);
+                } else {
+                    b = s;
+                    db = 0.0;
+                }
+                a = rl * g;
+                da = rl;
+            }
+            Microsegregation::Lever => {
+                // Eutectic solid melts first, then the primary solid.
+                let e1 = (en - (g - gn)).max(0.0);
+                let de1 = if e1 > 0.0 { -1.0 } else { 0.0 };
+                if en > 0.0 {
+                    b = s * e1 / en;
+                    db = s * de1 / en;
+                } else {
+                    b = s;
+                    db = 0.0;
+                }
+                a = rs * k * (1.0 - g - e1) + rl * g;
+                da = rl - rs * k * (1.0 + de1);
+            }
+        }
+        Balance { a, da, b, db }
+    }
+
+    /// C_l = (Q − b)/a of solute `j`, dC_l/dg and whether it is pinned: at C_E on
+    /// the eutectic plateau, at its old value where the balance degenerates (a → 0).
+    fn liquid_concentration(
+        &self,
+        j: usize,
+        sp: &SoluteSpec,
+        x: &CellInputs,
+        balance: &Balance,
+        pinned_e: bool,
+    ) -> (f64, f64, bool) {
+        let Balance { a, da, b, db } = *balance;
+        let rl = self.alloy.rho_l;
+        if sp.eutectic_member && Some(j) == self.eutectic && pinned_e {
+            (sp.c_eutectic.unwrap_or(0.0), 0.0, true)
+        } else if a > A_MIN_REL * rl {
+            let c = (x.q[j] - b) / a;
+            if c >= 0.0 {
+                (c, (-db - c * da) / a, false)
+            } else {
+                (0.0, 0.0, false)
+            }
+        } else {
+            (x.c_old[j], 0.0, true)
+        }
+    }
+
+    /// The concentration of solute `j` in the liquidus and its g-derivative. A
+    /// liquid richer than C_E (only reachable by transport) is below its
+    /// eutectic: the eutectic solute's liquidus contribution is capped at
+    /// m C_E, so the cell sits on the eutectic plateau and freezes there
+    /// (the solid it forms takes the liquid's composition, lumping eutectic
+    /// and primary Si). Without the cap the extrapolated liquidus below T_E
+    /// is a second branch the coupling alternates with (measured: a cell at
+    /// g 0.22 flipping between 0.002 on the plateau and 0.224 at 843 K).
+    fn liquidus_concentration(&self, j: usize, sp: &SoluteSpec, c: f64, dc: f64) -> (f64, f64) {
+        match sp.c_eutectic {
+            Some(ce) if Some(j) == self.eutectic && c > ce => (ce, 0.0),
+            _ => (c, dc),
+        }
     }
 
     fn cell_state(&self, tr: &Trial, t: f64, g: f64, dt_dh: f64) -> CellState {
