@@ -83,7 +83,27 @@ pub fn bifilm_params() -> &'static [BifilmParam] {
     PARAMS.get_or_init(build_params)
 }
 
+/// The registry, one block per TOML section in TOML order (the order is the
+/// FMU's value references).
 fn build_params() -> Vec<BifilmParam> {
+    [
+        domain_params(),
+        mesh_params(),
+        fluid_params(),
+        solid_params(),
+        coupling_params(),
+        gravity_params(),
+        numerics_params(),
+        run_params(),
+        farfield_params(),
+    ]
+    .into_iter()
+    .flatten()
+    .collect()
+}
+
+/// `[domain]`: the fluid domain.
+fn domain_params() -> Vec<BifilmParam> {
     vec![
         real_param!(
             "domain.width",
@@ -99,6 +119,12 @@ fn build_params() -> Vec<BifilmParam> {
             positive(1.0),
             domain.height
         ),
+    ]
+}
+
+/// `[mesh]`: the fluid Q4 mesh.
+fn mesh_params() -> Vec<BifilmParam> {
+    vec![
         optional_count_param!(
             "mesh.nx",
             "Fluid Q4 elements along x (0 = from preset)",
@@ -125,6 +151,12 @@ fn build_params() -> Vec<BifilmParam> {
             real_or_preset(0.01, 100.0),
             mesh.grading_y
         ),
+    ]
+}
+
+/// `[fluid]`: the liquid (PHYSICS.md part B (3.4)–(3.5), penalty (3.10)–(3.11)).
+fn fluid_params() -> Vec<BifilmParam> {
+    vec![
         real_param!(
             "fluid.density",
             "kg/m3",
@@ -146,6 +178,12 @@ fn build_params() -> Vec<BifilmParam> {
             real_or_preset(1e-3, 1e15),
             fluid.penalty
         ),
+    ]
+}
+
+/// `[solid]`: the EFG body (shape, particles, MLS support (3.12)–(3.16), material).
+fn solid_params() -> Vec<BifilmParam> {
+    vec![
         enum_param!("solid.shape", "Solid shape", SHAPES, ShapeKind, solid.shape),
         real_param!(
             "solid.size",
@@ -215,6 +253,12 @@ fn build_params() -> Vec<BifilmParam> {
             MaterialKind,
             solid.material
         ),
+    ]
+}
+
+/// `[coupling]`: the IEFGM coupling (mode, scheme, step, fluid MLS support (3.17)–(3.21)).
+fn coupling_params() -> Vec<BifilmParam> {
+    vec![
         enum_param!(
             "coupling.mode",
             "What the solid is: passive tracer, rigid body or elastic",
@@ -250,6 +294,12 @@ fn build_params() -> Vec<BifilmParam> {
             real_or_preset(1.5, 6.0),
             coupling.fluid_support
         ),
+    ]
+}
+
+/// `[gravity]`: the gravity vector.
+fn gravity_params() -> Vec<BifilmParam> {
+    vec![
         real_param!(
             "gravity.x",
             "m/s2",
@@ -264,6 +314,12 @@ fn build_params() -> Vec<BifilmParam> {
             real(-1e4, 1e4, false, false),
             gravity.y
         ),
+    ]
+}
+
+/// `[numerics]`: preset and fluid nonlinear iteration.
+fn numerics_params() -> Vec<BifilmParam> {
+    vec![
         Spec {
             key: "numerics.preset",
             unit: "",
@@ -301,13 +357,23 @@ fn build_params() -> Vec<BifilmParam> {
             1000,
             numerics.fluid_max_iterations
         ),
-        real_param!(
-            "run.end",
-            "s",
-            "End time of a native run",
-            positive(1e3),
-            run.end
-        ),
+    ]
+}
+
+/// `[run]`: a native run.
+fn run_params() -> Vec<BifilmParam> {
+    vec![real_param!(
+        "run.end",
+        "s",
+        "End time of a native run",
+        positive(1e3),
+        run.end
+    )]
+}
+
+/// `[farfield]`: the far-field wall velocities of Bifilm.fmu.
+fn farfield_params() -> Vec<BifilmParam> {
+    vec![
         Spec {
             key: "farfield.enabled",
             unit: "",
