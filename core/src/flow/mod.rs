@@ -1002,142 +1002,78 @@ impl FluidSolver {
     /// Assembles the linearised system (3.10) with the Picard advection velocity
     /// a = current `velocity` and the old-time velocity `previous`.
     fn assemble(&mut self, dt: Option<f64>) {
+        self.system.values.fill(0.0);
+        self.rhs.fill(0.0);
+        for e in 0..self.mesh.n_elements() {
+            let fields = self.element_fields(e);
+            let (ke, fe) = element_system(&fields, self.numerics, dt);
+            self.scatter_element(e, &ke, &fe);
+        }
+        self.scatter_block();
+        self.impose_dirichlet_rows();
+    }
+
+    /// Coefficients and nodal fields of element `e` in (3.10) (module doc,
+    /// "Porous, variable-density media").
+    fn element_fields(&self, e: usize) -> ElementFields {
         let FluidProperties {
             density: rho,
             viscosity: mu,
         } = self.props;
-        let lambda = self.numerics.penalty;
-        self.system.values.fill(0.0);
-        self.rhs.fill(0.0);
-        let inv_dt = dt.map_or(0.0, |dt| 1.0 / dt);
-        let gauss = GAUSS;
         let terms = &self.terms;
-        for e in 0..self.mesh.n_elements() {
-            let nodes = self.mesh.element_nodes(e);
-            let (_, _, hx, hy) = self.mesh.element_box(e);
-            let mut ke = [[0.0f64; ELEMENT_DOFS]; ELEMENT_DOFS];
-            let mut fe = [0.0f64; ELEMENT_DOFS];
-            // Element coefficients (module doc, "Porous, variable-density media").
-            let rho = terms.density.get(e).copied().unwrap_or(rho);
-            let mu = terms.viscosity.get(e).copied().unwrap_or(mu);
-            let drag = terms.drag.get(e).copied();
-            let dilatation = terms.dilatation.get(e).copied();
-            let force = terms.force.get(e).copied();
-            let mut va: [[f64; 2]; 4] = std::array::from_fn(|a| {
-                let k = nodes[a];
-                [self.velocity[2 * k], self.velocity[2 * k + 1]]
-            });
-            if let Some(&s) = terms.advection_factor.get(e) {
-                // a = s_e v (the interstitial velocity u/g_l of a mushy zone).
-                for v in &mut va {
-                    v[0] *= s;
-                    v[1] *= s;
-                }
+        let nodes = self.mesh.element_nodes(e);
+        let (_, _, hx, hy) = self.mesh.element_box(e);
+        let mut advection: [[f64; 2]; 4] = std::array::from_fn(|a| {
+            let k = nodes[a];
+            [self.velocity[2 * k], self.velocity[2 * k + 1]]
+        });
+        if let Some(&s) = terms.advection_factor.get(e) {
+            // a = s_e v (the interstitial velocity u/g_l of a mushy zone).
+            for v in &mut advection {
+                v[0] *= s;
+                v[1] *= s;
             }
-            let vo: [[f64; 2]; 4] = std::array::from_fn(|a| {
+        }
+        ElementFields {
+            hx,
+            hy,
+            rho: terms.density.get(e).copied().unwrap_or(rho),
+            mu: terms.viscosity.get(e).copied().unwrap_or(mu),
+            drag: terms.drag.get(e).copied(),
+            dilatation: terms.dilatation.get(e).copied(),
+            force: terms.force.get(e).copied(),
+            advection,
+            previous: std::array::from_fn(|a| {
                 [self.previous[2 * nodes[a]], self.previous[2 * nodes[a] + 1]]
-            });
-            let fa: [[f64; 2]; 4] = std::array::from_fn(|a| self.body_force[nodes[a]]);
+            }),
+            body_force: std::array::from_fn(|a| self.body_force[nodes[a]]),
+        }
+    }
 
-            // SUPG τ at the element centre.
-            let (nc, dxc, dyc) = shape(0.0, 0.0, hx, hy);
-            let tau = if self.numerics.supg {
-                let ac = [0, 1].map(|c| (0..4).map(|a| nc[a] * va[a][c]).sum::<f64>());
-                let tau = supg_tau(ac, &dxc, &dyc, rho, mu, dt);
-                match drag {
-                    // Reaction limit: τ ≤ ρ_e/D_e, the drag relaxation time.
-                    Some(d) if d > 0.0 => tau.min(rho / d),
-                    _ => tau,
-                }
-            } else {
-                0.0
-            };
-
-            // Full 2 × 2 Gauss: inertia, advection, viscosity, force.
-            let w = 0.25 * hx * hy;
-            for &[xi, eta] in &gauss {
-                let (n, dx, dy) = shape(xi, eta, hx, hy);
-                let mut adv = [0.0; 2];
-                let mut fg = [0.0; 2];
-                let mut vold = [0.0; 2];
-                for a in 0..4 {
-                    for c in 0..2 {
-                        adv[c] += n[a] * va[a][c];
-                        fg[c] += n[a] * fa[a][c];
-                        vold[c] += n[a] * vo[a][c];
-                    }
-                }
-                if let Some(f) = force {
-                    fg[0] += f[0];
-                    fg[1] += f[1];
-                }
-                let a_grad: [f64; 4] = std::array::from_fn(|b| adv[0] * dx[b] + adv[1] * dy[b]);
-                let weight: [f64; 4] = std::array::from_fn(|a| n[a] + tau * a_grad[a]);
-                let grads = [dx, dy];
-                for a in 0..4 {
-                    for c in 0..2 {
-                        // (3.10) right-hand side: W_a (ρ vⁿ/Δt + f).
-                        fe[2 * a + c] += weight[a] * (rho * inv_dt * vold[c] + fg[c]) * w;
-                    }
-                    for b in 0..4 {
-                        // (3.10) inertia and advection, Petrov–Galerkin weighted.
-                        let mut conv = weight[a] * rho * (inv_dt * n[b] + a_grad[b]) * w;
-                        if let Some(d) = drag {
-                            // Darcy drag D_e v, weighted like the inertia.
-                            conv += weight[a] * d * n[b] * w;
-                        }
-                        // (3.10) viscous: μ ∇N_a·∇N_b δ_cd + μ ∂_d N_a ∂_c N_b.
-                        let lap = mu * (dx[a] * dx[b] + dy[a] * dy[b]) * w;
-                        for c in 0..2 {
-                            ke[2 * a + c][2 * b + c] += conv + lap;
-                            for d in 0..2 {
-                                ke[2 * a + c][2 * b + d] += mu * grads[d][a] * grads[c][b] * w;
-                            }
-                        }
-                    }
-                }
+    /// Scatters an element system into the global one with symmetric
+    /// elimination of the Dirichlet dofs (their columns move to the right-hand side).
+    fn scatter_element(&mut self, e: usize, ke: &ElementMatrix, fe: &[f64; ELEMENT_DOFS]) {
+        let nodes = self.mesh.element_nodes(e);
+        let dofs: [usize; ELEMENT_DOFS] = std::array::from_fn(|r| 2 * nodes[r / 2] + r % 2);
+        let base = 64 * e;
+        for r in 0..ELEMENT_DOFS {
+            let row = dofs[r];
+            if self.dirichlet[row].is_some() {
+                continue;
             }
-            // (3.10)–(3.11) penalty term λ (∇·N_a)(∇·N_b), one-point rule (weight = area).
-            let grads = [dxc, dyc];
-            let area = hx * hy;
-            for a in 0..4 {
-                for b in 0..4 {
-                    for c in 0..2 {
-                        for d in 0..2 {
-                            ke[2 * a + c][2 * b + d] += lambda * grads[c][a] * grads[d][b] * area;
-                        }
-                    }
-                }
-            }
-            if let Some(s) = dilatation {
-                // Prescribed dilatation: λ (∇·N_a) s_e′ on the right-hand side.
-                for a in 0..4 {
-                    for c in 0..2 {
-                        fe[2 * a + c] += lambda * grads[c][a] * s * area;
-                    }
-                }
-            }
-
-            // Scatter with symmetric elimination of the Dirichlet dofs.
-            let dofs: [usize; ELEMENT_DOFS] = std::array::from_fn(|r| 2 * nodes[r / 2] + r % 2);
-            let base = 64 * e;
-            for r in 0..ELEMENT_DOFS {
-                let row = dofs[r];
-                if self.dirichlet[row].is_some() {
-                    continue;
-                }
-                self.rhs[row] += fe[r];
-                for s in 0..ELEMENT_DOFS {
-                    match self.dirichlet[dofs[s]] {
-                        Some(g) => self.rhs[row] -= ke[r][s] * g,
-                        None => {
-                            self.system.values[self.system.scatter[base + 8 * s + r]] += ke[r][s]
-                        }
-                    }
+            self.rhs[row] += fe[r];
+            for s in 0..ELEMENT_DOFS {
+                match self.dirichlet[dofs[s]] {
+                    Some(g) => self.rhs[row] -= ke[r][s] * g,
+                    None => self.system.values[self.system.scatter[base + 8 * s + r]] += ke[r][s],
                 }
             }
         }
-        // Augmentation block B over the footprint dofs, same elimination.
+    }
+
+    /// Adds the augmentation block B over the footprint dofs (the IEFGM
+    /// coupling, PHYSICS.md (3.17)–(3.21)), with the same Dirichlet elimination.
+    fn scatter_block(&mut self) {
         let dofs = self.system.block_dofs().to_vec();
         let nb = dofs.len();
         for (a, &row) in dofs.iter().enumerate() {
@@ -1152,6 +1088,11 @@ impl FluidSolver {
                 }
             }
         }
+    }
+
+    /// Dirichlet rows (unit diagonal, the prescribed value on the right-hand
+    /// side) and the nodal loads (the IEFGM interaction force (3.21)) on the others.
+    fn impose_dirichlet_rows(&mut self) {
         for (dof, g) in self.dirichlet.iter().enumerate() {
             match g {
                 Some(g) => {
@@ -1159,6 +1100,152 @@ impl FluidSolver {
                     self.rhs[dof] = *g;
                 }
                 None => self.rhs[dof] += self.nodal_load[dof / 2][dof % 2],
+            }
+        }
+    }
+}
+
+/// Element matrix of the 8 velocity dofs (row-major, dof 2a + c).
+type ElementMatrix = [[f64; ELEMENT_DOFS]; ELEMENT_DOFS];
+
+/// Coefficients and nodal fields of one Q4 element in the linearised (3.10).
+struct ElementFields {
+    /// Element sides (m).
+    hx: f64,
+    hy: f64,
+    /// Density ρ_e (kg/m³) and viscosity μ_e (Pa s).
+    rho: f64,
+    mu: f64,
+    /// Darcy drag D_e (N s/m⁴), prescribed dilatation (1/s), force density
+    /// (N/m³), when set.
+    drag: Option<f64>,
+    dilatation: Option<f64>,
+    force: Option<[f64; 2]>,
+    /// Advection velocity a = s_e v at the nodes (m/s).
+    advection: [[f64; 2]; 4],
+    /// Old-time velocity vⁿ at the nodes (m/s).
+    previous: [[f64; 2]; 4],
+    /// Body force at the nodes (N/m³).
+    body_force: [[f64; 2]; 4],
+}
+
+/// The element system (K_e, f_e) of (3.10)–(3.11): the Petrov–Galerkin terms
+/// at 2 × 2 Gauss points, then the penalty at the centre.
+fn element_system(
+    f: &ElementFields,
+    numerics: FluidNumerics,
+    dt: Option<f64>,
+) -> (ElementMatrix, [f64; ELEMENT_DOFS]) {
+    let mut ke = [[0.0f64; ELEMENT_DOFS]; ELEMENT_DOFS];
+    let mut fe = [0.0f64; ELEMENT_DOFS];
+    let (nc, dxc, dyc) = shape(0.0, 0.0, f.hx, f.hy);
+    let tau = if numerics.supg {
+        element_tau(f, &nc, &dxc, &dyc, dt)
+    } else {
+        0.0
+    };
+    add_galerkin_terms(f, tau, dt.map_or(0.0, |dt| 1.0 / dt), &mut ke, &mut fe);
+    add_penalty(f, numerics.penalty, [dxc, dyc], &mut ke, &mut fe);
+    (ke, fe)
+}
+
+/// (3.11) SUPG τ at the element centre (shape functions `nc`, derivatives
+/// `dxc`, `dyc` there), limited by the drag relaxation time ρ_e/D_e.
+fn element_tau(
+    f: &ElementFields,
+    nc: &[f64; 4],
+    dxc: &[f64; 4],
+    dyc: &[f64; 4],
+    dt: Option<f64>,
+) -> f64 {
+    let ac = [0, 1].map(|c| (0..4).map(|a| nc[a] * f.advection[a][c]).sum::<f64>());
+    let tau = supg_tau(ac, dxc, dyc, f.rho, f.mu, dt);
+    match f.drag {
+        // Reaction limit: τ ≤ ρ_e/D_e, the drag relaxation time.
+        Some(d) if d > 0.0 => tau.min(f.rho / d),
+        _ => tau,
+    }
+}
+
+/// (3.10) inertia, advection (Petrov–Galerkin weighted with `tau`), drag,
+/// viscosity and force at the 2 × 2 Gauss points; `inv_dt` 1/Δt (0 steady).
+fn add_galerkin_terms(
+    f: &ElementFields,
+    tau: f64,
+    inv_dt: f64,
+    ke: &mut ElementMatrix,
+    fe: &mut [f64; ELEMENT_DOFS],
+) {
+    let (rho, mu) = (f.rho, f.mu);
+    let w = 0.25 * f.hx * f.hy;
+    for &[xi, eta] in &GAUSS {
+        let (n, dx, dy) = shape(xi, eta, f.hx, f.hy);
+        let mut adv = [0.0; 2];
+        let mut fg = [0.0; 2];
+        let mut vold = [0.0; 2];
+        for a in 0..4 {
+            for c in 0..2 {
+                adv[c] += n[a] * f.advection[a][c];
+                fg[c] += n[a] * f.body_force[a][c];
+                vold[c] += n[a] * f.previous[a][c];
+            }
+        }
+        if let Some(force) = f.force {
+            fg[0] += force[0];
+            fg[1] += force[1];
+        }
+        let a_grad: [f64; 4] = std::array::from_fn(|b| adv[0] * dx[b] + adv[1] * dy[b]);
+        let weight: [f64; 4] = std::array::from_fn(|a| n[a] + tau * a_grad[a]);
+        let grads = [dx, dy];
+        for a in 0..4 {
+            for c in 0..2 {
+                // (3.10) right-hand side: W_a (ρ vⁿ/Δt + f).
+                fe[2 * a + c] += weight[a] * (rho * inv_dt * vold[c] + fg[c]) * w;
+            }
+            for b in 0..4 {
+                // (3.10) inertia and advection, Petrov–Galerkin weighted.
+                let mut conv = weight[a] * rho * (inv_dt * n[b] + a_grad[b]) * w;
+                if let Some(d) = f.drag {
+                    // Darcy drag D_e v, weighted like the inertia.
+                    conv += weight[a] * d * n[b] * w;
+                }
+                // (3.10) viscous: μ ∇N_a·∇N_b δ_cd + μ ∂_d N_a ∂_c N_b.
+                let lap = mu * (dx[a] * dx[b] + dy[a] * dy[b]) * w;
+                for c in 0..2 {
+                    ke[2 * a + c][2 * b + c] += conv + lap;
+                    for d in 0..2 {
+                        ke[2 * a + c][2 * b + d] += mu * grads[d][a] * grads[c][b] * w;
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// (3.10)–(3.11) penalty term λ (∇·N_a)(∇·N_b), one-point rule (weight = area,
+/// `grads` the centre derivatives), and a prescribed dilatation λ (∇·N_a) s_e′
+/// on the right-hand side.
+fn add_penalty(
+    f: &ElementFields,
+    lambda: f64,
+    grads: [[f64; 4]; 2],
+    ke: &mut ElementMatrix,
+    fe: &mut [f64; ELEMENT_DOFS],
+) {
+    let area = f.hx * f.hy;
+    for a in 0..4 {
+        for b in 0..4 {
+            for c in 0..2 {
+                for d in 0..2 {
+                    ke[2 * a + c][2 * b + d] += lambda * grads[c][a] * grads[d][b] * area;
+                }
+            }
+        }
+    }
+    if let Some(s) = f.dilatation {
+        for a in 0..4 {
+            for c in 0..2 {
+                fe[2 * a + c] += lambda * grads[c][a] * s * area;
             }
         }
     }
