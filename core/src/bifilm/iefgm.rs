@@ -75,7 +75,7 @@ use crate::flow::{
 use crate::numerics::mls::{MlsError, MlsScratch};
 use crate::numerics::neighbours::CellList;
 use crate::numerics::node_mesh::NodeMesh;
-use coupling::{CouplingMap, Footprint, RigidMotion};
+use coupling::{CouplingMap, Footprint, MovedParticles, RigidMotion};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
@@ -256,6 +256,21 @@ pub struct StepReport {
     /// Non-rigid fraction of the interpolated velocity (rigid mode):
     /// ‖(I − P)Φv‖ / ‖Φv‖ (mass-weighted RMS), 0 otherwise.
     pub non_rigid: f64,
+}
+
+impl StepReport {
+    /// A step of length `dt` (s) with nothing measured yet.
+    fn empty(dt: f64) -> Self {
+        Self {
+            dt,
+            fluid: None,
+            action_reaction_residual: 0.0,
+            total_force: [0.0; 2],
+            energy: 0.0,
+            energy_budget: 0.0,
+            non_rigid: 0.0,
+        }
+    }
 }
 
 /// What an [`IefgmSimulation::advance`] did.
@@ -450,6 +465,32 @@ impl ParticleOperator {
             }
         }
         out
+    }
+
+    /// B = Φᵀ X Φ over the footprint dofs (row-major): X pulled back to the
+    /// fluid nodes by the MLS map of (3.18)/(3.21).
+    fn pull_back(
+        &self,
+        map: &CouplingMap,
+        fp: &Footprint,
+        mass: &[f64],
+        x: &[[f64; 2]],
+    ) -> Vec<f64> {
+        let mut block = vec![0.0; fp.len() * fp.len()];
+        coupling::pull_back_diagonal(map, fp, &self.diagonal, &mut block);
+        coupling::pull_back_triplets(map, fp, &self.triplets, &mut block);
+        if let Some((k, about)) = &self.rigid {
+            coupling::pull_back_rigid_penalty(map, fp, mass, x, about, *k, &mut block);
+        }
+        block
+    }
+}
+
+/// Lagged particle accelerations (v^{n+1} − vⁿ)/Δt (m/s²), the aⁿ of the
+/// explicit (3.3) at the next step.
+fn lagged_acceleration(accel: &mut [[f64; 2]], new: &[[f64; 2]], old: &[[f64; 2]], dt: f64) {
+    for (a, (un, uo)) in accel.iter_mut().zip(new.iter().zip(old)) {
+        *a = [(un[0] - uo[0]) / dt, (un[1] - uo[1]) / dt];
     }
 }
 
@@ -737,69 +778,114 @@ impl IefgmSimulation {
         result
     }
 
+    /// One coupled step (b)–(f) (PHYSICS.md part B, (3.17)–(3.22)) as its
+    /// stages; the caller restores the fluid on error.
     fn try_step(&mut self, dt: f64, t_new: f64) -> Result<StepReport, IefgmError> {
-        let n = self.x.len();
         let x = self.x.clone();
         let map = self.map(&x, self.time)?;
-        let mut solve = None;
-        let mut report = StepReport {
-            dt,
-            fluid: None,
-            action_reaction_residual: 0.0,
-            total_force: [0.0; 2],
-            energy: 0.0,
-            energy_budget: 0.0,
-            non_rigid: 0.0,
-        };
+        let mut report = StepReport::empty(dt);
         if self.mode == CouplingMode::Tracer {
-            if self.fluid.is_quiescent() {
-                self.fluid.set_time(self.fluid.time() + dt);
-            } else {
-                solve = Some(self.fluid.step(dt)?);
-            }
-            let mut u = vec![[0.0; 2]; n];
-            coupling::interpolate_velocity(&map, self.fluid.velocity(), &mut u);
-            let mut xn = x;
-            coupling::move_particles(&mut xn, &u, dt);
-            self.check_velocities(&u, t_new)?;
-            self.check_domain(&xn, t_new)?;
-            for (a, (un, uo)) in self.accel.iter_mut().zip(u.iter().zip(&self.v)) {
-                *a = [(un[0] - uo[0]) / dt, (un[1] - uo[1]) / dt];
-            }
-            self.x = xn;
-            self.v = u;
-            report.fluid = solve;
-            return Ok(self.finish(report, dt));
+            return self.tracer_step(&map, x, dt, t_new, report);
         }
-
         // (b) interaction force at the particles, from the state at tⁿ.
-        let mut fint = vec![0.0; 2 * n];
-        let elastic = self.mode == CouplingMode::Elastic;
-        if elastic {
-            self.solid.internal_force(&x, &mut fint)?;
-            if let Some(k) = fint.iter().position(|f| !f.is_finite()) {
-                return Err(IefgmError::NonFinite {
-                    what: "internal force",
-                    location: format!(
-                        "particle {} ({:e}, {:e}) m",
-                        k / 2,
-                        x[k / 2][0],
-                        x[k / 2][1]
-                    ),
-                    time: t_new,
-                });
-            }
+        let fint = self.internal_force(&x, t_new)?;
+        let forces = self.interaction_force(&x, fint.as_deref(), dt, t_new)?;
+        // (c) distribute to the fluid nodes.
+        let loads = self.distribute_force(&map, &forces);
+        // The implicit part X of the particle equations, pulled back to the fluid.
+        let op = self.particle_operator(&x, dt)?;
+        let block = self.assemble_block(&map, &op, &x)?;
+        // (f) fluid solve.
+        let solve = self.fluid.step(dt)?;
+        let vf = self.fluid.velocity().to_vec();
+        // (d) interpolate the solid velocity.
+        let u = self.interpolate_velocity(&map, &vf, t_new)?;
+        // Action–reaction: Σ_k (F_k − (B v)_k) against Σ_I (F_I − (X u)_I).
+        let xu = op.apply(&self.mass, &x, &u);
+        let block = block.as_ref().map(|(fp, b)| (&fp.dofs[..], &b[..]));
+        let (total_force, residual) = coupling::action_reaction(&forces, &xu, &loads, block, &vf);
+        report.action_reaction_residual = residual;
+        report.total_force = total_force;
+        // (e) move the particles.
+        let moved = self.move_particles(&x, &u, dt);
+        report.non_rigid = moved.non_rigid;
+        self.check_domain(&moved.positions, t_new)?;
+        report.fluid = Some(solve);
+        self.commit(moved, dt, t_new, report)
+    }
+
+    /// Tracer step ((3.18), (3.22)): the fluid alone (not solved while at
+    /// rest), the particles interpolate its velocity and move, no force back.
+    fn tracer_step(
+        &mut self,
+        map: &CouplingMap,
+        x: Vec<[f64; 2]>,
+        dt: f64,
+        t_new: f64,
+        mut report: StepReport,
+    ) -> Result<StepReport, IefgmError> {
+        let solve = if self.fluid.is_quiescent() {
+            self.fluid.set_time(self.fluid.time() + dt);
+            None
+        } else {
+            Some(self.fluid.step(dt)?)
+        };
+        let u = self.interpolate_velocity(map, self.fluid.velocity(), t_new)?;
+        let mut xn = x;
+        coupling::move_particles(&mut xn, &u, dt);
+        self.check_domain(&xn, t_new)?;
+        lagged_acceleration(&mut self.accel, &u, &self.v, dt);
+        self.x = xn;
+        self.v = u;
+        report.fluid = solve;
+        Ok(self.finish(report, dt))
+    }
+
+    /// (3.3)/(3.7) internal force f_int(xⁿ) of the elastic solid (dofs 2I,
+    /// 2I+1, N/m), checked finite; `None` for a rigid body.
+    fn internal_force(
+        &mut self,
+        x: &[[f64; 2]],
+        t_new: f64,
+    ) -> Result<Option<Vec<f64>>, IefgmError> {
+        if self.mode != CouplingMode::Elastic {
+            return Ok(None);
         }
-        let implicit = self.scheme == CouplingScheme::Implicit;
-        let mut forces = vec![[0.0; 2]; n];
-        if implicit {
+        let mut fint = vec![0.0; 2 * x.len()];
+        self.solid.internal_force(x, &mut fint)?;
+        if let Some(k) = fint.iter().position(|f| !f.is_finite()) {
+            return Err(IefgmError::NonFinite {
+                what: "internal force",
+                location: format!(
+                    "particle {} ({:e}, {:e}) m",
+                    k / 2,
+                    x[k / 2][0],
+                    x[k / 2][1]
+                ),
+                time: t_new,
+            });
+        }
+        Ok(Some(fint))
+    }
+
+    /// (b) (3.3)/(3.7) interaction force F_I (N/m) from the state at tⁿ:
+    /// explicit −m̃ aⁿ − f_int + m̃ g, implicit its load part m̃ v_sⁿ/Δt − f_int + m̃ g.
+    fn interaction_force(
+        &self,
+        x: &[[f64; 2]],
+        fint: Option<&[f64]>,
+        dt: f64,
+        t_new: f64,
+    ) -> Result<Vec<[f64; 2]>, IefgmError> {
+        let mut forces = vec![[0.0; 2]; x.len()];
+        if self.scheme == CouplingScheme::Implicit {
             // Load part: F_I = m̃ v_sⁿ/Δt − f_int(xⁿ) + m̃ g (the −m̃ v^{n+1}/Δt
             // and −Δt K v^{n+1} parts go into the matrix).
             let minus_a: Vec<[f64; 2]> = self.v.iter().map(|u| [-u[0] / dt, -u[1] / dt]).collect();
             coupling::interaction_force(
                 &self.excess_mass,
                 &minus_a,
-                elastic.then_some(&fint[..]),
+                fint,
                 self.gravity,
                 &mut forces,
             );
@@ -807,7 +893,7 @@ impl IefgmSimulation {
             coupling::interaction_force(
                 &self.excess_mass,
                 &self.accel,
-                elastic.then_some(&fint[..]),
+                fint,
                 self.gravity,
                 &mut forces,
             );
@@ -822,35 +908,52 @@ impl IefgmSimulation {
                 time: t_new,
             });
         }
-        // (c) distribute to the fluid nodes.
-        let mut loads = vec![[0.0; 2]; self.node_xy.len()];
-        coupling::distribute_force(&map, &forces, &mut loads);
-        self.fluid.nodal_load.copy_from_slice(&loads);
+        Ok(forces)
+    }
 
-        // Matrix part: X = M̃/Δt + Δt K_t (implicit) + κ M_s/Δt (I − P) (rigid).
-        let rigid_now = RigidMotion::project(&self.mass, &x, &self.v);
+    /// (c) (3.19)–(3.21) nodal loads F_k = Σ_I Φ_k(x_I) F_I (N/m), handed to
+    /// the fluid as its nodal load.
+    fn distribute_force(&mut self, map: &CouplingMap, forces: &[[f64; 2]]) -> Vec<[f64; 2]> {
+        let mut loads = vec![[0.0; 2]; self.node_xy.len()];
+        coupling::distribute_force(map, forces, &mut loads);
+        self.fluid.nodal_load.copy_from_slice(&loads);
+        loads
+    }
+
+    /// Particle operator X = M̃/Δt + Δt K_t (implicit) + κ M_s/Δt (I − P)
+    /// (rigid): the part of (3.7) taken into the fluid matrix.
+    fn particle_operator(
+        &mut self,
+        x: &[[f64; 2]],
+        dt: f64,
+    ) -> Result<ParticleOperator, IefgmError> {
         let mut op = ParticleOperator {
-            diagonal: vec![0.0; n],
+            diagonal: vec![0.0; x.len()],
             triplets: Vec::new(),
             rigid: None,
         };
-        if implicit {
+        if self.scheme == CouplingScheme::Implicit {
             for (d, m) in op.diagonal.iter_mut().zip(&self.excess_mass) {
                 *d = m / dt;
             }
-            if elastic {
+            if self.mode == CouplingMode::Elastic {
                 let mut k = Vec::new();
-                self.solid.tangent(&x, &mut k)?;
+                self.solid.tangent(x, &mut k)?;
                 op.triplets = k.into_iter().map(|(r, c, v)| (r, c, dt * v)).collect();
             }
         }
         if self.mode == CouplingMode::Rigid {
+            let rigid_now = RigidMotion::project(&self.mass, x, &self.v);
             op.rigid = Some((RIGID_PENALTY / dt, rigid_now));
         }
-        let uses_block = implicit || self.mode == CouplingMode::Rigid;
-        // Block nodes: the current set while it still covers the footprint,
-        // else the footprint padded by FOOTPRINT_PAD node rings, so that the
-        // pattern and its symbolic LU change only every few steps.
+        Ok(op)
+    }
+
+    /// Nodes of the augmentation block: the current set while it still covers
+    /// the footprint of Φ, else the footprint padded by [`FOOTPRINT_PAD`]
+    /// node rings, so that the pattern and its symbolic LU change only every
+    /// few steps.
+    fn block_footprint(&self, map: &CouplingMap) -> Footprint {
         let needed = map.footprint();
         let current: Vec<usize> = self
             .fluid
@@ -865,88 +968,74 @@ impl IefgmSimulation {
             } else {
                 coupling::pad_nodes(self.fluid.mesh(), &needed, FOOTPRINT_PAD)
             };
-        let fp = Footprint::from_nodes(nodes, self.node_xy.len());
-        let mut block = Vec::new();
-        if uses_block {
-            block = vec![0.0; fp.len() * fp.len()];
-            coupling::pull_back_diagonal(&map, &fp, &op.diagonal, &mut block);
-            coupling::pull_back_triplets(&map, &fp, &op.triplets, &mut block);
-            if let Some((k, about)) = &op.rigid {
-                coupling::pull_back_rigid_penalty(&map, &fp, &self.mass, &x, about, *k, &mut block);
-            }
+        Footprint::from_nodes(nodes, self.node_xy.len())
+    }
+
+    /// Block assembly: B = Φᵀ X Φ ((3.18), (3.21)) set as the fluid's
+    /// augmentation when X is used (implicit or rigid), else cleared.
+    fn assemble_block(
+        &mut self,
+        map: &CouplingMap,
+        op: &ParticleOperator,
+        x: &[[f64; 2]],
+    ) -> Result<Option<(Footprint, Vec<f64>)>, IefgmError> {
+        if self.scheme == CouplingScheme::Implicit || self.mode == CouplingMode::Rigid {
+            let fp = self.block_footprint(map);
+            let block = op.pull_back(map, &fp, &self.mass, x);
             self.fluid.set_augmentation(&fp.dofs, &block)?;
-        } else if !self.fluid.augmentation_dofs().is_empty() {
-            self.fluid.set_augmentation(&[], &[])?;
-        }
-
-        // (f) fluid solve.
-        solve = Some(self.fluid.step(dt)?);
-        let vf = self.fluid.velocity().to_vec();
-
-        // (d) interpolate the solid velocity.
-        let mut u = vec![[0.0; 2]; n];
-        coupling::interpolate_velocity(&map, &vf, &mut u);
-        self.check_velocities(&u, t_new)?;
-
-        // Action–reaction: Σ_k (F_k − (B v)_k) against Σ_I (F_I − (X u)_I).
-        let xu = op.apply(&self.mass, &x, &u);
-        let mut particle_total = [0.0; 2];
-        let mut scale = 0.0;
-        for (f, g) in forces.iter().zip(&xu) {
-            for c in 0..2 {
-                particle_total[c] += f[c] - g[c];
-                scale += f[c].abs() + g[c].abs();
-            }
-        }
-        let mut nodal_total = [0.0; 2];
-        for f in &loads {
-            nodal_total[0] += f[0];
-            nodal_total[1] += f[1];
-        }
-        if uses_block {
-            let nb = fp.len();
-            for a in 0..nb {
-                let bv: f64 = (0..nb).map(|b| block[a * nb + b] * vf[fp.dofs[b]]).sum();
-                nodal_total[fp.dofs[a] % 2] -= bv;
-            }
-        }
-        let diff = (nodal_total[0] - particle_total[0])
-            .abs()
-            .max((nodal_total[1] - particle_total[1]).abs());
-        report.action_reaction_residual = if scale > 0.0 { diff / scale } else { 0.0 };
-        report.total_force = particle_total;
-
-        // (e) move the particles.
-        let mut xn = x.clone();
-        let mut vn = u.clone();
-        let mut omega_dt = 0.0;
-        if self.mode == CouplingMode::Rigid {
-            let rigid = RigidMotion::project(&self.mass, &x, &u);
-            let (mut num, mut den) = (0.0, 0.0);
-            for (i, ui) in u.iter().enumerate() {
-                let r = rigid.velocity_at(x[i]);
-                let d = [ui[0] - r[0], ui[1] - r[1]];
-                num += self.mass[i] * (d[0] * d[0] + d[1] * d[1]);
-                den += self.mass[i] * (ui[0] * ui[0] + ui[1] * ui[1]);
-            }
-            report.non_rigid = if den > 0.0 { (num / den).sqrt() } else { 0.0 };
-            let cn = rigid.advance(&mut xn, dt);
-            let moved = RigidMotion {
-                centroid: cn,
-                ..rigid
-            };
-            for (v, p) in vn.iter_mut().zip(&xn) {
-                *v = moved.velocity_at(*p);
-            }
-            omega_dt = rigid.angular_velocity * dt;
+            Ok(Some((fp, block)))
         } else {
-            coupling::move_particles(&mut xn, &u, dt);
+            if !self.fluid.augmentation_dofs().is_empty() {
+                self.fluid.set_augmentation(&[], &[])?;
+            }
+            Ok(None)
         }
-        self.check_domain(&xn, t_new)?;
+    }
+
+    /// (d) (3.18) particle velocities v_I = Σ_k Φ_k(x_I) v_k^{n+1} (m/s),
+    /// checked finite.
+    fn interpolate_velocity(
+        &self,
+        map: &CouplingMap,
+        fluid_velocity: &[f64],
+        t_new: f64,
+    ) -> Result<Vec<[f64; 2]>, IefgmError> {
+        let mut u = vec![[0.0; 2]; self.x.len()];
+        coupling::interpolate_velocity(map, fluid_velocity, &mut u);
+        self.check_velocities(&u, t_new)?;
+        Ok(u)
+    }
+
+    /// (e) (3.22) x^{n+1} = xⁿ + Δt v_I; rigid: the rigid projection of the
+    /// interpolated velocities and its exact motion ([`coupling::rigid_step`]).
+    fn move_particles(&self, x: &[[f64; 2]], u: &[[f64; 2]], dt: f64) -> MovedParticles {
+        if self.mode == CouplingMode::Rigid {
+            return coupling::rigid_step(&self.mass, x, u, dt);
+        }
+        let mut positions = x.to_vec();
+        coupling::move_particles(&mut positions, u, dt);
+        MovedParticles {
+            positions,
+            velocities: u.to_vec(),
+            rotation: 0.0,
+            non_rigid: 0.0,
+        }
+    }
+
+    /// Commits a step: the elastic solid at x^{n+1}, the energy check against
+    /// E(0) + W (module doc), then the particle state; unchanged on error.
+    fn commit(
+        &mut self,
+        moved: MovedParticles,
+        dt: f64,
+        t_new: f64,
+        mut report: StepReport,
+    ) -> Result<StepReport, IefgmError> {
+        let elastic = self.mode == CouplingMode::Elastic;
         // Committing changes the solid; on a later failure restore a copy.
         let saved = elastic.then(|| self.solid.clone());
         if elastic {
-            if let Err(e) = self.solid.commit(&xn) {
+            if let Err(e) = self.solid.commit(&moved.positions) {
                 if let Some(solid) = saved {
                     self.solid = solid;
                 }
@@ -954,7 +1043,7 @@ impl IefgmSimulation {
             }
         }
         // Energy of the new state (its excess kinetic part uses v^{n+1}).
-        let old_v = std::mem::replace(&mut self.v, vn);
+        let old_v = std::mem::replace(&mut self.v, moved.velocities);
         let work = self.work(&self.v, dt);
         let energy = self.energy();
         let budget = self.energy0 + (self.gravity_work + work).max(0.0);
@@ -965,14 +1054,10 @@ impl IefgmSimulation {
             }
             return Err(e);
         }
-        // Commit.
         self.gravity_work += work;
-        for (a, (un, uo)) in self.accel.iter_mut().zip(self.v.iter().zip(&old_v)) {
-            *a = [(un[0] - uo[0]) / dt, (un[1] - uo[1]) / dt];
-        }
-        self.x = xn;
-        self.angle += omega_dt;
-        report.fluid = solve;
+        lagged_acceleration(&mut self.accel, &self.v, &old_v, dt);
+        self.x = moved.positions;
+        self.angle += moved.rotation;
         report.energy = energy;
         report.energy_budget = self.energy0 + self.gravity_work.max(0.0);
         Ok(self.finish(report, dt))

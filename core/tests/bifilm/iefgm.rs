@@ -3,6 +3,9 @@
 //! against explicit, divergence errors.
 
 use castfmu_core::bifilm::efg::{Disk, EfgOptions};
+use castfmu_core::bifilm::iefgm::coupling::{
+    action_reaction, distribute_force, non_rigid_fraction, rigid_step, CouplingMap, RigidMotion,
+};
 use castfmu_core::bifilm::iefgm::{
     CouplingMode, CouplingScheme, IefgmError, IefgmSetup, IefgmSimulation,
 };
@@ -760,4 +763,122 @@ fn a_wall_driven_after_construction_is_not_energy_growth() {
         sim.advance(2e-3)
             .unwrap_or_else(|e| panic!("{mode:?} after the lid stopped: {e}"));
     }
+}
+
+// ---- The step's stages over plain data (coupling::action_reaction, rigid_step) ----
+
+/// A hand-built map over 3 fluid nodes: particle 0 on nodes 0, 1 (Φ = ½, ½),
+/// particle 1 on nodes 0, 1, 2 (¼, ¼, ½); dyadic weights, so that the
+/// distribution and the sums below are exact in floating point.
+fn dyadic_map() -> CouplingMap {
+    CouplingMap {
+        start: vec![0, 2, 5],
+        node: vec![0, 1, 0, 1, 2],
+        phi: vec![0.5, 0.5, 0.25, 0.25, 0.5],
+    }
+}
+
+#[test]
+fn action_and_reaction_sum_to_zero() {
+    // (3.19)–(3.21) with a partition of unity: Σ_k F_k = Σ_I F_I. Dyadic
+    // numbers make every product and sum exact, so the residual is exactly 0.
+    let map = dyadic_map();
+    let forces = [[1.0, -2.0], [0.5, 4.0]];
+    let mut loads = [[0.0; 2]; 3];
+    distribute_force(&map, &forces, &mut loads);
+    let none = [[0.0; 2]; 2];
+    let (total, residual) = action_reaction(&forces, &none, &loads, None, &[0.0; 6]);
+    assert_eq!(total, [1.5, 2.0]);
+    assert_eq!(residual, 0.0);
+
+    // The implicit part: X u on the particles against B v on the fluid. B =
+    // identity on node 0's dofs and v = (Σ X u, 0, …) balances it exactly.
+    let xu = [[1.0, 2.0], [0.5, -1.0]];
+    let dofs = [0, 1, 2, 3];
+    let mut block = [0.0; 16];
+    for a in 0..4 {
+        block[a * 4 + a] = 1.0;
+    }
+    let v = [1.5, 1.0, 0.0, 0.0, 0.0, 0.0];
+    let (total, residual) = action_reaction(&forces, &xu, &loads, Some((&dofs, &block)), &v);
+    assert_eq!(total, [0.0, 1.0]);
+    assert_eq!(residual, 0.0);
+    // Without the reaction on the fluid side the imbalance is Σ X u = (1.5, 1),
+    // its ∞-norm 1.5 over the scale Σ |F| + |X u| = 7.5 + 4.5.
+    let (_, residual) = action_reaction(&forces, &xu, &loads, None, &v);
+    assert_eq!(residual, 1.5 / 12.0);
+}
+
+/// Particles of a 3 × 3 patch (m) with unequal masses (kg/m).
+fn patch() -> (Vec<f64>, Vec<[f64; 2]>) {
+    let mut x = Vec::new();
+    let mut m = Vec::new();
+    for j in 0..3 {
+        for i in 0..3 {
+            x.push([0.004 + 1e-4 * i as f64, 0.012 + 1.5e-4 * j as f64]);
+            m.push(1.0 + (i + 2 * j) as f64);
+        }
+    }
+    (m, x)
+}
+
+#[test]
+fn rigid_projection_of_a_translation_is_itself() {
+    // Exact: dyadic masses (total 8) and velocity make V = Σ m u / Σ m exact,
+    // u − V = 0 exactly, so ω = 0 and the moved field is u itself.
+    let mass = [1.0, 2.0, 1.0, 4.0];
+    let x = [
+        [0.001, 0.002],
+        [0.0013, 0.0021],
+        [0.0011, 0.0027],
+        [0.0017, 0.0019],
+    ];
+    let u = [[0.125, -0.25]; 4];
+    let moved = rigid_step(&mass, &x, &u, 1e-3);
+    assert_eq!(moved.velocities, u.to_vec());
+    assert_eq!(moved.rotation, 0.0);
+    assert_eq!(moved.non_rigid, 0.0);
+}
+
+#[test]
+fn rigid_projection_of_a_rigid_field_is_itself() {
+    let (mass, x) = patch();
+    let motion = RigidMotion::project(&mass, &x, &vec![[0.0; 2]; x.len()]);
+    let motion = RigidMotion {
+        velocity: [0.03, -0.1],
+        angular_velocity: 40.0,
+        ..motion
+    };
+    let u: Vec<[f64; 2]> = x.iter().map(|&p| motion.velocity_at(p)).collect();
+    // Exact: the field about its own motion has no non-rigid part.
+    assert_eq!(non_rigid_fraction(&mass, &x, &u, &motion), 0.0);
+    // The projection recovers the motion: V and ω to round-off (|u| ≈ 0.1 m/s,
+    // sums of 9 terms: 1e-15 m/s and 1e-12 rad/s, |ω r| ≈ 1e-2 m/s over
+    // r ≈ 2e-4 m).
+    let p = RigidMotion::project(&mass, &x, &u);
+    for c in 0..2 {
+        assert!((p.velocity[c] - motion.velocity[c]).abs() < 1e-15, "{p:?}");
+    }
+    assert!(
+        (p.angular_velocity - motion.angular_velocity).abs() < 1e-10,
+        "{p:?}"
+    );
+    // Moved by the exact rigid motion: no stretch, rotation ωΔt, and the new
+    // velocities are again that rigid motion (projecting them changes nothing).
+    let dt = 1e-3;
+    let moved = rigid_step(&mass, &x, &u, dt);
+    assert!(moved.non_rigid < 1e-12, "{}", moved.non_rigid);
+    assert!((moved.rotation - 40.0 * dt).abs() < 1e-13);
+    for i in 0..x.len() {
+        for j in 0..x.len() {
+            let d0 = (x[i][0] - x[j][0]).hypot(x[i][1] - x[j][1]);
+            let q = &moved.positions;
+            let d1 = (q[i][0] - q[j][0]).hypot(q[i][1] - q[j][1]);
+            // Round-off of the ≈ 1e-2 m coordinates is ≈ 2e-18 m; 1e-16 m
+            // (1e-12 of the ≈ 3e-4 m distances) leaves a margin of 50 ulp.
+            assert!((d1 - d0).abs() < 1e-16, "{i} {j}: {d0} {d1}");
+        }
+    }
+    let again = rigid_step(&mass, &moved.positions, &moved.velocities, dt);
+    assert!(again.non_rigid < 1e-12, "{}", again.non_rigid);
 }

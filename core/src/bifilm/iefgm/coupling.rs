@@ -243,6 +243,107 @@ impl RigidMotion {
     }
 }
 
+/// Particles after the move (e) of a step: positions x^{n+1} (m), velocities
+/// v^{n+1} (m/s), rotation ωΔt (rad, rigid; 0 otherwise) and the non-rigid
+/// fraction of the interpolated velocities (rigid; 0 otherwise).
+#[derive(Debug, Clone, PartialEq)]
+pub struct MovedParticles {
+    /// Positions x^{n+1} (m).
+    pub positions: Vec<[f64; 2]>,
+    /// Velocities v^{n+1} (m/s).
+    pub velocities: Vec<[f64; 2]>,
+    /// Rotation ωΔt over the step (rad, counter-clockwise).
+    pub rotation: f64,
+    /// ‖(I − P)u‖ / ‖u‖ (mass-weighted RMS, [`non_rigid_fraction`]).
+    pub non_rigid: f64,
+}
+
+/// Non-rigid fraction ‖u − r‖ / ‖u‖ (mass-weighted RMS, 0 for u = 0) of the
+/// velocities `u` at `x` about the rigid motion `rigid` (the (I − P)u of (3.24)).
+pub fn non_rigid_fraction(
+    mass: &[f64],
+    x: &[[f64; 2]],
+    u: &[[f64; 2]],
+    rigid: &RigidMotion,
+) -> f64 {
+    let (mut num, mut den) = (0.0, 0.0);
+    for (i, ui) in u.iter().enumerate() {
+        let r = rigid.velocity_at(x[i]);
+        let d = [ui[0] - r[0], ui[1] - r[1]];
+        num += mass[i] * (d[0] * d[0] + d[1] * d[1]);
+        den += mass[i] * (ui[0] * ui[0] + ui[1] * ui[1]);
+    }
+    if den > 0.0 {
+        (num / den).sqrt()
+    } else {
+        0.0
+    }
+}
+
+/// Rigid projection and move ((3.24) generalised, (3.22)): P u, the
+/// mass-weighted rigid motion of the interpolated velocities `u` at `x`; the
+/// particles moved by its exact rotation and translation over `dt`, their
+/// velocities that motion at the new positions.
+pub fn rigid_step(mass: &[f64], x: &[[f64; 2]], u: &[[f64; 2]], dt: f64) -> MovedParticles {
+    let rigid = RigidMotion::project(mass, x, u);
+    let non_rigid = non_rigid_fraction(mass, x, u, &rigid);
+    let mut positions = x.to_vec();
+    let cn = rigid.advance(&mut positions, dt);
+    let moved = RigidMotion {
+        centroid: cn,
+        ..rigid
+    };
+    let velocities = positions.iter().map(|p| moved.velocity_at(*p)).collect();
+    MovedParticles {
+        positions,
+        velocities,
+        rotation: rigid.angular_velocity * dt,
+        non_rigid,
+    }
+}
+
+/// Action–reaction balance (3.19)–(3.21): the total Σ_I (F_I − (X u)_I) the
+/// particles apply (`forces` F, `xu` the implicit part X u) against the total
+/// Σ_k (F_k − (B v)_k) the fluid receives (`loads` F_k, `block` the dofs and
+/// row-major B of the augmentation, `fluid_velocity` v interleaved). Returns
+/// the particle total (N/m) and |difference|∞ / Σ_I (|F_I| + |(X u)_I|)
+/// (0 when that sum is 0).
+pub fn action_reaction(
+    forces: &[[f64; 2]],
+    xu: &[[f64; 2]],
+    loads: &[[f64; 2]],
+    block: Option<(&[usize], &[f64])>,
+    fluid_velocity: &[f64],
+) -> ([f64; 2], f64) {
+    let mut particle_total = [0.0; 2];
+    let mut scale = 0.0;
+    for (f, g) in forces.iter().zip(xu) {
+        for c in 0..2 {
+            particle_total[c] += f[c] - g[c];
+            scale += f[c].abs() + g[c].abs();
+        }
+    }
+    let mut nodal_total = [0.0; 2];
+    for f in loads {
+        nodal_total[0] += f[0];
+        nodal_total[1] += f[1];
+    }
+    if let Some((dofs, block)) = block {
+        let nb = dofs.len();
+        for a in 0..nb {
+            let bv: f64 = (0..nb)
+                .map(|b| block[a * nb + b] * fluid_velocity[dofs[b]])
+                .sum();
+            nodal_total[dofs[a] % 2] -= bv;
+        }
+    }
+    let diff = (nodal_total[0] - particle_total[0])
+        .abs()
+        .max((nodal_total[1] - particle_total[1]).abs());
+    let residual = if scale > 0.0 { diff / scale } else { 0.0 };
+    (particle_total, residual)
+}
+
 /// Best-fit rotation angle (rad) of the current positions `x` against the
 /// reference `x0`, mass weights `m`: the polar-decomposition angle of
 /// Σ m (x − c)(X − C)ᵀ.
