@@ -417,6 +417,75 @@ fn walls_driven(walls: &WallConditions) -> bool {
     })
 }
 
+/// Checks the scalars of a setup: ρs, the step bound, the safety factor, the
+/// fluid MLS support d_max (3.17) and gravity; a solid with particles.
+fn check_setup(setup: &IefgmSetup) -> Result<(), IefgmError> {
+    let IefgmSetup {
+        solid_density,
+        max_step,
+        safety,
+        fluid_support,
+        gravity,
+        ..
+    } = *setup;
+    if !(solid_density.is_finite() && solid_density > 0.0) {
+        return Err(invalid(
+            "solid_density",
+            solid_density,
+            "kg/m3",
+            "finite, > 0",
+        ));
+    }
+    if !(max_step.is_finite() && max_step > 0.0) {
+        return Err(invalid("max_step", max_step, "s", "finite, > 0"));
+    }
+    if !(safety.is_finite() && safety > 0.0 && safety <= 1.0) {
+        return Err(invalid("safety", safety, "1", "0 < safety <= 1"));
+    }
+    if !(fluid_support.is_finite() && (1.5..=6.0).contains(&fluid_support)) {
+        return Err(invalid("fluid_support", fluid_support, "1", "1.5 to 6"));
+    }
+    for g in gravity {
+        if !g.is_finite() {
+            return Err(invalid("gravity", g, "m/s2", "finite"));
+        }
+    }
+    if setup.solid.is_empty() {
+        return Err(invalid("solid particles", 0.0, "1", "at least 3"));
+    }
+    Ok(())
+}
+
+/// Cell list over the fluid nodes for the MLS neighbours of (3.17), cells of
+/// the support radius `fluid_support`·h_max (h_max the largest fluid spacing).
+fn fluid_node_cells(
+    mesh: &NodeMesh,
+    node_xy: &[[f64; 2]],
+    fluid_support: f64,
+) -> Result<CellList, IefgmError> {
+    let h_max = mesh
+        .xs()
+        .windows(2)
+        .chain(mesh.ys().windows(2))
+        .map(|w| w[1] - w[0])
+        .fold(0.0, f64::max);
+    CellList::new(node_xy, fluid_support * h_max)
+        .map_err(|e| FluidError::Mesh(format!("cell list over the fluid nodes: {e}")).into())
+}
+
+/// Bounding box (min, max corners, m) of the particles.
+fn bounding_box(x: &[[f64; 2]]) -> ([f64; 2], [f64; 2]) {
+    x.iter().fold(
+        ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]),
+        |(lo, hi), p| {
+            (
+                [lo[0].min(p[0]), lo[1].min(p[1])],
+                [hi[0].max(p[0]), hi[1].max(p[1])],
+            )
+        },
+    )
+}
+
 /// Lumped nodal areas ∫N_k dA (m²) of a Q4 mesh.
 fn nodal_areas(mesh: &NodeMesh) -> Vec<f64> {
     let mut a = vec![0.0; mesh.n_nodes()];
@@ -497,6 +566,7 @@ fn lagged_acceleration(accel: &mut [[f64; 2]], new: &[[f64; 2]], old: &[[f64; 2]
 impl IefgmSimulation {
     /// Validates the setup, builds the fluid and the MLS neighbour structure.
     pub fn new(setup: IefgmSetup) -> Result<Self, IefgmError> {
+        check_setup(&setup)?;
         let IefgmSetup {
             fluid_mesh,
             fluid,
@@ -511,43 +581,11 @@ impl IefgmSimulation {
             safety,
             fluid_support,
         } = setup;
-        if !(solid_density.is_finite() && solid_density > 0.0) {
-            return Err(invalid(
-                "solid_density",
-                solid_density,
-                "kg/m3",
-                "finite, > 0",
-            ));
-        }
-        if !(max_step.is_finite() && max_step > 0.0) {
-            return Err(invalid("max_step", max_step, "s", "finite, > 0"));
-        }
-        if !(safety.is_finite() && safety > 0.0 && safety <= 1.0) {
-            return Err(invalid("safety", safety, "1", "0 < safety <= 1"));
-        }
-        if !(fluid_support.is_finite() && (1.5..=6.0).contains(&fluid_support)) {
-            return Err(invalid("fluid_support", fluid_support, "1", "1.5 to 6"));
-        }
-        for g in gravity {
-            if !g.is_finite() {
-                return Err(invalid("gravity", g, "m/s2", "finite"));
-            }
-        }
-        if solid.is_empty() {
-            return Err(invalid("solid particles", 0.0, "1", "at least 3"));
-        }
         let driven_walls = walls_driven(&walls);
         let fluid_solver = FluidSolver::new(fluid_mesh, fluid, fluid_numerics, walls)?;
         let mesh = fluid_solver.mesh();
         let node_xy: Vec<[f64; 2]> = (0..mesh.n_nodes()).map(|k| mesh.node_xy(k)).collect();
-        let h_max = mesh
-            .xs()
-            .windows(2)
-            .chain(mesh.ys().windows(2))
-            .map(|w| w[1] - w[0])
-            .fold(0.0, f64::max);
-        let node_cells = CellList::new(&node_xy, fluid_support * h_max)
-            .map_err(|e| FluidError::Mesh(format!("cell list over the fluid nodes: {e}")))?;
+        let node_cells = fluid_node_cells(mesh, &node_xy, fluid_support)?;
         let node_area = nodal_areas(mesh);
         let (xs, ys) = (mesh.xs(), mesh.ys());
         let domain = ([xs[0], ys[0]], [xs[xs.len() - 1], ys[ys.len() - 1]]);
@@ -557,16 +595,8 @@ impl IefgmSimulation {
         let excess_mass: Vec<f64> = areas.iter().map(|a| (solid_density - rho_f) * a).collect();
         let mass: Vec<f64> = areas.iter().map(|a| solid_density * a).collect();
         let n = x.len();
-        let (lo, hi) = x.iter().fold(
-            ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]),
-            |(lo, hi), p| {
-                (
-                    [lo[0].min(p[0]), lo[1].min(p[1])],
-                    [hi[0].max(p[0]), hi[1].max(p[1])],
-                )
-            },
-        );
-        let mut sim = Self {
+        let (lo, hi) = bounding_box(&x);
+        let sim = Self {
             fluid: fluid_solver,
             area0: solid.area(),
             width0: hi[0] - lo[0],
@@ -599,15 +629,23 @@ impl IefgmSimulation {
             neighbours: Vec::new(),
             mls: MlsScratch::default(),
         };
-        sim.check_domain(&sim.x.clone(), 0.0)?;
-        sim.map(&sim.x.clone(), 0.0)?;
-        if mode == CouplingMode::Elastic {
-            sim.elastic_limit = sim.elastic_step_limit()?;
+        sim.start()
+    }
+
+    /// The start: particles inside the domain with a regular MLS map (3.17),
+    /// the elastic step limit, E(0) and the energy scale M_s |g| L.
+    fn start(mut self) -> Result<Self, IefgmError> {
+        self.check_domain(&self.x.clone(), 0.0)?;
+        self.map(&self.x.clone(), 0.0)?;
+        if self.mode == CouplingMode::Elastic {
+            self.elastic_limit = self.elastic_step_limit()?;
         }
-        sim.energy0 = sim.energy();
-        let diagonal = (domain.1[0] - domain.0[0]).hypot(domain.1[1] - domain.0[1]);
-        sim.energy_scale = sim.mass.iter().sum::<f64>() * gravity[0].hypot(gravity[1]) * diagonal;
-        Ok(sim)
+        self.energy0 = self.energy();
+        let (lo, hi) = self.domain;
+        let diagonal = (hi[0] - lo[0]).hypot(hi[1] - lo[1]);
+        self.energy_scale =
+            self.mass.iter().sum::<f64>() * self.gravity[0].hypot(self.gravity[1]) * diagonal;
+        Ok(self)
     }
 
     /// Explicit elastic step limit (s): Δt_e = h / c with the plane-strain
