@@ -22,7 +22,7 @@ use castfmu_core::verification::porosity_config;
 
 use crate::bench::{BenchRow, BenchTable};
 use crate::output::table::{sci, sig, Table};
-use crate::porosity::{run_casting, write_cooling_rate_figure, CastingRun};
+use crate::run::pores::{run_casting, write_cooling_rate_figure, CastingRun};
 
 /// Runs of each of porosity off and on for the cost ratio (medians; the balanced
 /// plate takes ~25 s a run on this machine).
@@ -299,7 +299,7 @@ pub fn porosity(accurate: bool) -> anyhow::Result<BenchTable> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::porosity::PoreStats;
+    use crate::run::pores::PoreStats;
     use castfmu_core::verification::PowerFit;
 
     /// A run whose fits are f = 1e-3 · rate^-0.5 and d = 20 µm · rate^-0.1.

@@ -11,6 +11,5 @@ pub mod bench_porosity;
 pub mod cli;
 pub mod output;
 pub mod pack;
-pub mod porosity;
 pub mod run;
 pub mod sweep;

@@ -12,7 +12,7 @@ use anyhow::{anyhow, bail, Context as _};
 use castfmu_core::casting::CastingConfig;
 
 use crate::output::table::{sci, sig, Table};
-use crate::porosity::{run_casting, CastingRun};
+use crate::run::pores::{run_casting, CastingRun};
 
 /// What `castfmu sweep` was asked to do (lists as typed on the command line).
 #[derive(Debug, Clone, Default)]
@@ -288,7 +288,7 @@ pub fn sweep(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::porosity::PoreStats;
+    use crate::run::pores::PoreStats;
 
     #[test]
     fn lists_parse_and_bad_input_names_the_flag_and_the_remedy() {

@@ -1,25 +1,16 @@
-//! `castfmu run SCENE.toml`: load the scene, run it natively with a progress bar, write
-//! the time series, fields and pictures, and return the summary.
-//!
-//! The pipeline, each stage a function the solver wiring fills in:
-//! 1. `load_scene` — parse and validate the TOML (errors name file, key, value, range);
-//! 2. the solver loop — advance, feed [`crate::output::progress::Progress`], and at the
-//!    output times write probes ([`crate::output::csv::TimeSeriesWriter`]) and fields
-//!    ([`crate::output::vtk::FieldSeries`], [`crate::output::png::write_field_map`]);
-//! 3. the end — probe curves ([`crate::output::png::write_curves`]) and the
-//!    [`Summary`] (printed by `main`, and written as summary.json).
-
-mod bifilm;
+//! A casting scene (no `model` key): [`CastingSimulation`] on the scene's
+//! communication grid ([`OutputPlan`]); [`RunWriter`] writes probes.csv (the FMU's
+//! output names as columns), the VTK series, PNG maps at the asked times and, at
+//! the end, the foundry maps, the probe curves and the summary.
 
 use std::path::{Path, PathBuf};
-
 use std::time::Instant;
 
 use anyhow::{anyhow, bail, Context as _};
 use castfmu_core::casting::{CastingConfig, CastingSimulation};
-use castfmu_core::config::Preset;
-use castfmu_core::config::{scene_model, SceneModel};
 
+use super::pores::{write_cooling_rate_figure, PoreFields, PoreStats};
+use super::{parse_preset, RunOptions};
 use crate::output::csv::TimeSeriesWriter;
 use crate::output::field::StructuredField;
 use crate::output::png::{
@@ -28,46 +19,9 @@ use crate::output::png::{
 use crate::output::progress::Progress;
 use crate::output::summary::Summary;
 use crate::output::vtk::{FieldSeries, VtkEncoding};
-use crate::porosity::{write_cooling_rate_figure, PoreFields, PoreStats};
 
-/// What `castfmu run` was asked to do.
-#[derive(Debug, Clone)]
-pub struct RunOptions {
-    pub scene: PathBuf,
-    /// Output directory; `None` means `out/<scene file stem>`.
-    pub out: Option<PathBuf>,
-    /// Preset name overriding the scene's (`fast`, `balanced`, `accurate`).
-    pub preset: Option<String>,
-}
-
-impl RunOptions {
-    /// The output directory this run writes to.
-    pub fn out_dir(&self) -> PathBuf {
-        self.out.clone().unwrap_or_else(|| {
-            let stem = self
-                .scene
-                .file_stem()
-                .map(|s| s.to_string_lossy().into_owned())
-                .unwrap_or_else(|| "run".into());
-            Path::new("out").join(stem)
-        })
-    }
-}
-
-/// Runs a scene and returns its summary. The scene's top-level `model` key says
-/// which model it is for: `model = "bifilm"` runs the IEFGM bifilm model
-/// ([`bifilm`]); a scene without the key is a casting scene.
-pub fn run(opts: &RunOptions) -> anyhow::Result<Summary> {
-    let text = std::fs::read_to_string(&opts.scene)
-        .with_context(|| format!("cannot read scene file `{}`", opts.scene.display()))?;
-    match scene_model(&text).map_err(|e| anyhow!("scene file `{}`: {e}", opts.scene.display()))? {
-        SceneModel::Casting => run_scene(opts, &text),
-        SceneModel::Bifilm => bifilm::run_bifilm(opts, &text),
-    }
-}
-
-/// Runs a scene whose TOML text has been read from `opts.scene`.
-fn run_scene(opts: &RunOptions, scene_toml: &str) -> anyhow::Result<Summary> {
+/// Runs a casting scene whose TOML text has been read from `opts.scene`.
+pub(super) fn run_casting_scene(opts: &RunOptions, scene_toml: &str) -> anyhow::Result<Summary> {
     let scene = opts.scene.display().to_string();
     let mut config = CastingConfig::from_toml_str(scene_toml)
         .map_err(|e| anyhow!("scene file `{scene}`: {e}"))?;
@@ -114,13 +68,6 @@ fn run_scene(opts: &RunOptions, scene_toml: &str) -> anyhow::Result<Summary> {
         );
     }
     Ok(summary)
-}
-
-pub(crate) fn parse_preset(name: &str) -> anyhow::Result<Preset> {
-    Preset::ALL
-        .into_iter()
-        .find(|p| p.name() == name)
-        .ok_or_else(|| anyhow!("unknown preset `{name}`: use fast, balanced or accurate"))
 }
 
 /// When to stop and when to write: the communication grid of the run.
@@ -778,18 +725,8 @@ impl FieldArrays<'_> {
 
 #[cfg(test)]
 mod tests {
+    use super::super::{run, RunOptions};
     use super::*;
-
-    #[test]
-    fn missing_scene_names_the_file() {
-        let opts = RunOptions {
-            scene: "no/such/scene.toml".into(),
-            out: None,
-            preset: None,
-        };
-        let err = run(&opts).unwrap_err();
-        assert!(format!("{err:#}").contains("no/such/scene.toml"), "{err:#}");
-    }
 
     #[test]
     fn a_porosity_run_writes_pore_columns_arrays_maps_figure_and_summary() {
@@ -855,15 +792,5 @@ mod tests {
         }
         // The inclusions are a pseudo-solute, never a segregation map.
         assert!(!out.join("segregation_inclusions_final.png").exists());
-    }
-
-    #[test]
-    fn default_out_dir_is_named_after_the_scene() {
-        let opts = RunOptions {
-            scene: "scenes/stefan.toml".into(),
-            out: None,
-            preset: None,
-        };
-        assert_eq!(opts.out_dir(), PathBuf::from("out/stefan"));
     }
 }

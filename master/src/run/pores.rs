@@ -1,4 +1,4 @@
-//! The hydrogen pores of a casting run as a person reads them (issue 5): the casting
+//! The hydrogen pores of a casting run as a person reads them: the casting
 //! porosity f_P (2.11), the largest local porosity, the mean and largest pore
 //! diameter, the liquid fraction at which pores activated, the hydrogen balance of
 //! (2.12), and the least-squares power laws of porosity and pore diameter against
@@ -265,7 +265,7 @@ pub struct CastingRun {
 /// 2 s communication grid, the grid of the plate scenes' output interval.
 pub fn run_casting(cfg: &CastingConfig) -> anyhow::Result<CastingRun> {
     let start = Instant::now();
-    let cpu_start = crate::bench::process_cpu_time();
+    let cpu_start = super::cost::process_cpu_time();
     let mut sim = CastingSimulation::new(cfg)?;
     let initial_h = sim.solute_mass("H").unwrap_or(0.0);
     sim.run_to_end(2.0, |_| {}).map_err(|e| {
@@ -277,7 +277,7 @@ pub fn run_casting(cfg: &CastingConfig) -> anyhow::Result<CastingRun> {
     })?;
     let wall_time = start.elapsed().as_secs_f64();
     let cpu_time = cpu_start
-        .zip(crate::bench::process_cpu_time())
+        .zip(super::cost::process_cpu_time())
         .map(|(a, b)| b - a);
     Ok(CastingRun {
         wall_time,
