@@ -5,10 +5,16 @@
 use std::fmt;
 
 use anyhow::bail;
-use castfmu_core::config::Preset;
+use castfmu_core::casting::{casting_params, CastingConfig};
+use castfmu_core::config::{ParamValue, Preset};
 use castfmu_core::verification::{
-    observed_order, run_plate, run_stefan, run_stefan_preset, stefan_config, StefanResult,
+    observed_order, plate_config, run_plate, run_stefan, run_stefan_preset, stefan_config,
+    StefanResult,
 };
+use fmi::fmi2::instance::{CoSimulation, Common};
+use fmi::fmi2::Fmi2Error;
+
+use crate::fmu::Fmu;
 
 /// One row of a benchmark table.
 #[derive(Debug, Clone, PartialEq)]
@@ -241,12 +247,7 @@ fn plate() -> anyhow::Result<BenchTable> {
 /// native solver: the FMU loaded by the `fmi` crate's importer (no Python in the
 /// loop), the same parameters and the same 2 s communication grid, every Real output
 /// read after every step as a master recording all outputs would.
-fn fmu_overhead() -> anyhow::Result<BenchTable> {
-    use castfmu_core::casting::casting_params;
-    use castfmu_core::config::ParamValue;
-    use fmi::fmi2::instance::{CoSimulation, Common};
-    use fmi::traits::FmiImport;
-
+pub fn fmu_overhead() -> anyhow::Result<BenchTable> {
     let h = 2.0;
     let repeats = 5;
     let path = crate::pack::default_out_dir(&crate::pack::workspace_root()?).join("Casting.fmu");
@@ -256,20 +257,12 @@ fn fmu_overhead() -> anyhow::Result<BenchTable> {
             path.display()
         );
     }
-    let import: fmi::fmi2::import::Fmi2Import = fmi::import::from_path(&path)
-        .map_err(|e| anyhow::anyhow!("cannot import {}: {e}", path.display()))?;
-    let variables = &import.model_description().model_variables.variables;
-    let vr = |name: &str| {
-        variables
-            .iter()
-            .find(|v| v.name == name)
-            .map(|v| v.value_reference)
-    };
+    let fmu = Fmu::load(&path)?;
     let outputs: Vec<u32> = casting::outputs::Output::all()
         .filter(|o| o.is_real())
         .map(|o| o.value_reference())
         .collect();
-    let config = castfmu_core::verification::plate_config()?;
+    let config = plate_config()?;
 
     let (native, native_wall) = median_run(
         repeats,
@@ -278,43 +271,12 @@ fn fmu_overhead() -> anyhow::Result<BenchTable> {
     )?;
     let steps = (native.totals.solidification_end_time / h).ceil() as usize;
 
-    let fmu_err = |what: &str| {
-        let what = what.to_string();
-        move |e: fmi::fmi2::Fmi2Error| anyhow::anyhow!("Casting.fmu {what}: {e:?}")
-    };
     let mut loop_walls = Vec::new();
     let mut total_walls = Vec::new();
     for _ in 0..repeats {
-        let total = std::time::Instant::now();
-        let mut inst = import
-            .instantiate_cs("bench", false, false)
-            .map_err(|e| anyhow::anyhow!("instantiate: {e}"))?;
-        for spec in casting_params() {
-            let Some(r) = vr(spec.key) else { continue };
-            match (spec.get)(&config) {
-                ParamValue::Real(x) => inst.set_real(&[r], &[x]).map(|_| ()),
-                ParamValue::Integer(i) => inst.set_integer(&[r], &[i]).map(|_| ()),
-                ParamValue::Boolean(b) => inst.set_boolean(&[r], &[i32::from(b)]).map(|_| ()),
-            }
-            .map_err(fmu_err(spec.key))?;
-        }
-        inst.setup_experiment(None, 0.0, None)
-            .map_err(fmu_err("setup"))?;
-        inst.enter_initialization_mode()
-            .map_err(fmu_err("enter init"))?;
-        inst.exit_initialization_mode()
-            .map_err(fmu_err("exit init"))?;
-        let mut values = vec![0.0; outputs.len()];
-        let stepping = std::time::Instant::now();
-        for k in 0..steps {
-            inst.do_step(k as f64 * h, h, true)
-                .map_err(fmu_err("doStep"))?;
-            inst.get_real(&outputs, &mut values)
-                .map_err(fmu_err("getReal"))?;
-        }
-        loop_walls.push(stepping.elapsed().as_secs_f64());
-        drop(inst);
-        total_walls.push(total.elapsed().as_secs_f64());
+        let (loop_wall, total_wall) = step_through(&fmu, &config, &outputs, steps, h)?;
+        loop_walls.push(loop_wall);
+        total_walls.push(total_wall);
     }
     let median = |mut v: Vec<f64>| {
         v.sort_by(f64::total_cmp);
@@ -346,6 +308,52 @@ fn fmu_overhead() -> anyhow::Result<BenchTable> {
             casting_params().len()
         )],
     })
+}
+
+/// One run through the FMU: instantiate, set every parameter of `config` the FMU
+/// declares, initialise, `steps` steps of `h` reading `outputs` after each, free.
+/// Returns the wall time of the stepping loop and of the whole (s).
+fn step_through(
+    fmu: &Fmu,
+    config: &CastingConfig,
+    outputs: &[u32],
+    steps: usize,
+    h: f64,
+) -> anyhow::Result<(f64, f64)> {
+    let fmu_err = |what: &str| {
+        let what = what.to_string();
+        move |e: Fmi2Error| anyhow::anyhow!("Casting.fmu {what}: {e:?}")
+    };
+    let total = std::time::Instant::now();
+    let mut inst = fmu.instantiate("bench", false)?;
+    for spec in casting_params() {
+        let Ok(r) = fmu.value_reference(spec.key) else {
+            continue;
+        };
+        match (spec.get)(config) {
+            ParamValue::Real(x) => inst.set_real(&[r], &[x]).map(|_| ()),
+            ParamValue::Integer(i) => inst.set_integer(&[r], &[i]).map(|_| ()),
+            ParamValue::Boolean(b) => inst.set_boolean(&[r], &[i32::from(b)]).map(|_| ()),
+        }
+        .map_err(fmu_err(spec.key))?;
+    }
+    inst.setup_experiment(None, 0.0, None)
+        .map_err(fmu_err("setup"))?;
+    inst.enter_initialization_mode()
+        .map_err(fmu_err("enter init"))?;
+    inst.exit_initialization_mode()
+        .map_err(fmu_err("exit init"))?;
+    let mut values = vec![0.0; outputs.len()];
+    let stepping = std::time::Instant::now();
+    for k in 0..steps {
+        inst.do_step(k as f64 * h, h, true)
+            .map_err(fmu_err("doStep"))?;
+        inst.get_real(outputs, &mut values)
+            .map_err(fmu_err("getReal"))?;
+    }
+    let loop_wall = stepping.elapsed().as_secs_f64();
+    drop(inst);
+    Ok((loop_wall, total.elapsed().as_secs_f64()))
 }
 
 #[cfg(test)]

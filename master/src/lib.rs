@@ -1,6 +1,6 @@
 //! The `castfmu` command line as a library: the commands (`run`, `sweep`, `pack`,
-//! `bench`) and the output writers they share. `main.rs` only parses arguments and
-//! prints errors.
+//! `bench`), the output writers they share and the FMU importer handle ([`fmu`]).
+//! `main.rs` only parses arguments and prints errors.
 
 pub mod bench;
 pub mod bench_bifilm;
@@ -9,6 +9,7 @@ pub mod bench_cavity;
 pub mod bench_disk;
 pub mod bench_porosity;
 pub mod cli;
+pub mod fmu;
 pub mod output;
 pub mod pack;
 pub mod run;

@@ -3,6 +3,8 @@
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
+use castfmu::fmu::Fmu;
+
 /// The workspace root (this crate is one level below it).
 pub fn workspace_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -40,4 +42,16 @@ pub fn ensure_fmu(id: &str) -> PathBuf {
         }
     }
     path
+}
+
+/// The packed FMU `id` (`Casting`, `Bifilm`) imported through castfmu's importer
+/// handle, packed first when missing ([`ensure_fmu`]).
+pub fn load_fmu(id: &str) -> Fmu {
+    Fmu::load(ensure_fmu(id)).unwrap_or_else(|e| panic!("{id}.fmu does not import: {e}"))
+}
+
+/// The value reference of the variable `name` of `fmu`; panics naming the FMU and
+/// the variable when it does not declare it.
+pub fn vr(fmu: &Fmu, name: &str) -> u32 {
+    fmu.value_reference(name).unwrap_or_else(|e| panic!("{e}"))
 }

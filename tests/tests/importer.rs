@@ -2,16 +2,13 @@
 //! FMI master written by someone else — and compared bit for bit with the native
 //! solver; FMU states through the C ABI; two instances on two threads.
 
+use castfmu::fmu::Fmu;
 use castfmu_core::casting::CastingSimulation;
-use castfmu_tests::ensure_fmu;
+use castfmu_tests::{load_fmu, vr};
 use casting::start_config;
-use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, Instance};
 use fmi::traits::FmiStatus;
 use fmi::CS;
-
-mod common;
-use common::vr;
 
 /// The coarse plate every test runs: 6 × 40 cells, the defaults otherwise.
 const NX: i32 = 6;
@@ -19,15 +16,13 @@ const NY: i32 = 40;
 const STEP: f64 = 2.0;
 const STEPS: usize = 6;
 
-fn import() -> Fmi2Import {
-    fmi::import::from_path(ensure_fmu("Casting")).expect("Casting.fmu imports")
+fn import() -> Fmu {
+    load_fmu("Casting")
 }
 
 /// Instantiates, sets the coarse mesh and initialises at t = 0.
-fn initialised(import: &Fmi2Import, name: &str) -> Instance<CS> {
-    let mut inst = import
-        .instantiate_cs(name, false, true)
-        .expect("instantiate");
+fn initialised(import: &Fmu, name: &str) -> Instance<CS> {
+    let mut inst = import.instantiate(name, true).expect("instantiate");
     let mesh = [vr(import, "mesh.nx"), vr(import, "mesh.ny")];
     inst.set_integer(&mesh, &[NX, NY]).expect("set mesh");
     inst.setup_experiment(None, 0.0, None).expect("setup");
@@ -37,7 +32,7 @@ fn initialised(import: &Fmi2Import, name: &str) -> Instance<CS> {
 }
 
 /// Steps `steps` times from `t0` and returns probe.T after each step.
-fn probe_history(import: &Fmi2Import, inst: &mut Instance<CS>, t0: f64, steps: usize) -> Vec<f64> {
+fn probe_history(import: &Fmu, inst: &mut Instance<CS>, t0: f64, steps: usize) -> Vec<f64> {
     let probe = [vr(import, "probe.T")];
     let mut out = Vec::with_capacity(steps);
     for k in 0..steps {
@@ -149,9 +144,7 @@ fn two_instances_on_two_threads_equal_sequential_runs() {
 #[test]
 fn an_impossible_parameter_is_refused_and_the_instance_survives() {
     let import = import();
-    let mut inst = import
-        .instantiate_cs("bad", false, true)
-        .expect("instantiate");
+    let mut inst = import.instantiate("bad", true).expect("instantiate");
     let k_l = [vr(&import, "alloy.k_l")];
     assert!(inst.set_real(&k_l, &[f64::NAN]).is_err());
     // after fmi2Error the instance may only be freed or reset (FMI 2.0 §4.2.4); reset works

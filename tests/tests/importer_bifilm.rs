@@ -3,28 +3,23 @@
 //! states through the C ABI.
 
 use bifilm::start_config;
+use castfmu::fmu::Fmu;
 use castfmu_core::bifilm::iefgm::IefgmSimulation;
 use castfmu_core::config::Preset;
-use castfmu_tests::ensure_fmu;
-use fmi::fmi2::import::Fmi2Import;
+use castfmu_tests::{load_fmu, vr};
 use fmi::fmi2::instance::{CoSimulation, Common, Instance};
 use fmi::traits::FmiStatus;
 use fmi::CS;
 
-mod common;
-use common::vr;
-
 const STEP: f64 = 2e-3;
 
-fn import() -> Fmi2Import {
-    fmi::import::from_path(ensure_fmu("Bifilm")).expect("Bifilm.fmu imports")
+fn import() -> Fmu {
+    load_fmu("Bifilm")
 }
 
 /// The quick case: fast preset, 11 × 21 elements, a 37-particle disk.
-fn initialised(import: &Fmi2Import, name: &str) -> Instance<CS> {
-    let mut inst = import
-        .instantiate_cs(name, false, true)
-        .expect("instantiate");
+fn initialised(import: &Fmu, name: &str) -> Instance<CS> {
+    let mut inst = import.instantiate(name, true).expect("instantiate");
     let names = ["numerics.preset", "mesh.nx", "mesh.ny", "solid.rings"];
     let vrs: Vec<u32> = names.iter().map(|n| vr(import, n)).collect();
     inst.set_integer(&vrs, &[0, 11, 21, 3])
@@ -35,7 +30,7 @@ fn initialised(import: &Fmi2Import, name: &str) -> Instance<CS> {
     inst
 }
 
-fn history(import: &Fmi2Import, inst: &mut Instance<CS>, t0: f64, steps: usize) -> Vec<f64> {
+fn history(import: &Fmu, inst: &mut Instance<CS>, t0: f64, steps: usize) -> Vec<f64> {
     let outs = [
         vr(import, "solid.centroid_y"),
         vr(import, "solid.velocity_y"),
@@ -109,9 +104,7 @@ fn get_and_set_fmu_state_continue_bit_for_bit_and_a_serialized_one_restores() {
 #[test]
 fn a_nan_far_field_input_is_refused_and_the_instance_survives() {
     let import = import();
-    let mut inst = import
-        .instantiate_cs("bad", false, true)
-        .expect("instantiate");
+    let mut inst = import.instantiate("bad", true).expect("instantiate");
     let u = [vr(&import, "farfield.u[6,11]")];
     assert!(inst.set_real(&u, &[f64::NAN]).is_err());
     assert!(inst.reset().is_ok());
@@ -131,9 +124,7 @@ fn a_nan_far_field_input_is_refused_and_the_instance_survives() {
 #[test]
 fn a_step_that_cannot_be_completed_is_discarded_with_the_last_successful_time() {
     let import = import();
-    let mut inst = import
-        .instantiate_cs("discard", false, true)
-        .expect("instantiate");
+    let mut inst = import.instantiate("discard", true).expect("instantiate");
     let names = [
         "numerics.preset",
         "mesh.nx",

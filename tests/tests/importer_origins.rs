@@ -4,26 +4,21 @@
 //! state that fmi2SetFMUstate brings back, after which the instance goes on as if
 //! nothing had been refused (fmus/casting/src/origins.rs documents the semantics).
 
+use castfmu::fmu::Fmu;
 use castfmu_core::casting::CastingSimulation;
-use castfmu_tests::ensure_fmu;
+use castfmu_tests::{load_fmu, vr};
 use casting::start_config;
-use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, Instance};
 use fmi::traits::FmiStatus;
 use fmi::CS;
-
-mod common;
-use common::vr;
 
 const STEP: f64 = 4.0;
 /// A cell of the coarse plate where pores originate (fmus/casting/tests/model.rs).
 const POINT: (f64, f64) = (0.011, 0.056);
 
 /// The coarse porous plate without inclusions (n0 = 0), initialised at t = 0.
-fn porous(import: &Fmi2Import) -> Instance<CS> {
-    let mut inst = import
-        .instantiate_cs("origins", false, true)
-        .expect("instantiate");
+fn porous(import: &Fmu) -> Instance<CS> {
+    let mut inst = import.instantiate("origins", true).expect("instantiate");
     let mesh = [vr(import, "mesh.nx"), vr(import, "mesh.ny")];
     inst.set_integer(&mesh, &[6, 40]).expect("set mesh");
     let physics = ["physics.flow", "physics.solutes.h", "physics.porosity"].map(|n| vr(import, n));
@@ -36,22 +31,21 @@ fn porous(import: &Fmi2Import) -> Instance<CS> {
     inst
 }
 
-fn get(import: &Fmi2Import, inst: &mut Instance<CS>, name: &str) -> f64 {
+fn get(import: &Fmu, inst: &mut Instance<CS>, name: &str) -> f64 {
     let mut v = [0.0];
     inst.get_real(&[vr(import, name)], &mut v)
         .unwrap_or_else(|e| panic!("get {name}: {e:?}"));
     v[0]
 }
 
-fn send(import: &Fmi2Import, inst: &mut Instance<CS>, x: f64, y: f64, density: f64) -> bool {
+fn send(import: &Fmu, inst: &mut Instance<CS>, x: f64, y: f64, density: f64) -> bool {
     let refs = ["origin.x", "origin.y", "origin.density"].map(|n| vr(import, n));
     inst.set_real(&refs, &[x, y, density]).is_ok()
 }
 
 #[test]
 fn origins_through_the_c_abi_equal_the_native_run_and_a_refusal_is_undone_by_a_state() {
-    let import: Fmi2Import =
-        fmi::import::from_path(ensure_fmu("Casting")).expect("Casting.fmu imports");
+    let import = load_fmu("Casting");
     let mut inst = porous(&import);
     let mut config = start_config();
     config.mesh.nx = Some(6);

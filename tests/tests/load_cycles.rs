@@ -2,10 +2,9 @@
 //! (fmpy unloads the library in fmi2FreeInstance). Alone in its test binary so that
 //! no other test's allocations move the resident-set size it measures.
 
-use castfmu_tests::ensure_fmu;
-use fmi::fmi2::import::Fmi2Import;
+use castfmu::fmu::Fmu;
+use castfmu_tests::{load_fmu, vr};
 use fmi::fmi2::instance::{CoSimulation, Common};
-use fmi::traits::FmiImport;
 
 /// Resident set size of this process in bytes, from /proc/self/statm.
 fn resident_bytes() -> u64 {
@@ -19,22 +18,13 @@ fn resident_bytes() -> u64 {
 }
 
 /// One cycle: dlopen, instantiate, a tiny run, free, dlclose.
-fn cycle(import: &Fmi2Import, nx: u32, ny: u32) {
-    let mut inst = import
-        .instantiate_cs("cycle", false, false)
-        .expect("instantiate");
-    let find = |name: &str| {
-        import
-            .model_description()
-            .model_variables
-            .variables
-            .iter()
-            .find(|v| v.name == name)
-            .map(|v| v.value_reference)
-            .expect("mesh variables declared")
-    };
-    inst.set_integer(&[find("mesh.nx"), find("mesh.ny")], &[nx as i32, ny as i32])
-        .expect("set mesh");
+fn cycle(import: &Fmu, nx: u32, ny: u32) {
+    let mut inst = import.instantiate("cycle", false).expect("instantiate");
+    inst.set_integer(
+        &[vr(import, "mesh.nx"), vr(import, "mesh.ny")],
+        &[nx as i32, ny as i32],
+    )
+    .expect("set mesh");
     inst.setup_experiment(None, 0.0, None).expect("setup");
     inst.enter_initialization_mode().expect("enter init");
     inst.exit_initialization_mode().expect("exit init");
@@ -45,8 +35,7 @@ fn cycle(import: &Fmi2Import, nx: u32, ny: u32) {
 
 #[test]
 fn two_hundred_load_cycles_do_not_grow_memory() {
-    let import: Fmi2Import =
-        fmi::import::from_path(ensure_fmu("Casting")).expect("Casting.fmu imports");
+    let import = load_fmu("Casting");
     // Warm-up: allocator arenas, the importer's own caches, lazily mapped pages.
     for _ in 0..20 {
         cycle(&import, 4, 40);

@@ -2,10 +2,9 @@
 //! (fmpy unloads the library in fmi2FreeInstance; build.rs marks it NODELETE). Alone
 //! in its test binary so that no other test's allocations move the resident-set size.
 
-use castfmu_tests::ensure_fmu;
-use fmi::fmi2::import::Fmi2Import;
+use castfmu::fmu::Fmu;
+use castfmu_tests::{load_fmu, vr};
 use fmi::fmi2::instance::{CoSimulation, Common};
-use fmi::traits::FmiImport;
 
 /// Resident set size of this process in bytes, from /proc/self/statm.
 fn resident_bytes() -> u64 {
@@ -20,25 +19,13 @@ fn resident_bytes() -> u64 {
 
 /// One cycle: dlopen, instantiate the quick case (fast preset, 11 × 21 elements, 37
 /// particles), one step, free, dlclose.
-fn cycle(import: &Fmi2Import) {
-    let mut inst = import
-        .instantiate_cs("cycle", false, false)
-        .expect("instantiate");
-    let find = |name: &str| {
-        import
-            .model_description()
-            .model_variables
-            .variables
-            .iter()
-            .find(|v| v.name == name)
-            .map(|v| v.value_reference)
-            .expect("variable declared")
-    };
+fn cycle(import: &Fmu) {
+    let mut inst = import.instantiate("cycle", false).expect("instantiate");
     let vrs = [
-        find("numerics.preset"),
-        find("mesh.nx"),
-        find("mesh.ny"),
-        find("solid.rings"),
+        vr(import, "numerics.preset"),
+        vr(import, "mesh.nx"),
+        vr(import, "mesh.ny"),
+        vr(import, "solid.rings"),
     ];
     inst.set_integer(&vrs, &[0, 11, 21, 3])
         .expect("set quick case");
@@ -51,8 +38,7 @@ fn cycle(import: &Fmi2Import) {
 
 #[test]
 fn two_hundred_load_cycles_do_not_grow_memory() {
-    let import: Fmi2Import =
-        fmi::import::from_path(ensure_fmu("Bifilm")).expect("Bifilm.fmu imports");
+    let import = load_fmu("Bifilm");
     for _ in 0..20 {
         cycle(&import);
     }

@@ -4,14 +4,11 @@
 //! to the fluid tolerance (its LU cache is not part of the state, so a restored
 //! instance refactorises: the importer_bifilm bound, 1e-6 relative).
 
-use castfmu_tests::{ensure_fmu, workspace_root};
-use fmi::fmi2::import::Fmi2Import;
+use castfmu::fmu::Fmu;
+use castfmu_tests::{load_fmu, vr, workspace_root};
 use fmi::fmi2::instance::{CoSimulation, Common, Instance};
 use fmi::traits::FmiStatus;
 use fmi::CS;
-
-mod common;
-use common::vr;
 
 /// The case a fixture was written with (the generator's CASES).
 struct Case {
@@ -60,10 +57,8 @@ fn expected(model: &str) -> Vec<(usize, String, f64)> {
         .collect()
 }
 
-fn initialised(import: &Fmi2Import, case: &Case) -> Instance<CS> {
-    let mut inst = import
-        .instantiate_cs("old-layout", false, true)
-        .expect("instantiate");
+fn initialised(import: &Fmu, case: &Case) -> Instance<CS> {
+    let mut inst = import.instantiate("old-layout", true).expect("instantiate");
     let (names, values): (Vec<u32>, Vec<i32>) = case
         .integers
         .iter()
@@ -77,8 +72,7 @@ fn initialised(import: &Fmi2Import, case: &Case) -> Instance<CS> {
 }
 
 fn continues_like_the_old_build(case: &Case) {
-    let import: Fmi2Import =
-        fmi::import::from_path(ensure_fmu(case.model)).expect("the FMU imports");
+    let import = load_fmu(case.model);
     let mut inst = initialised(&import, case);
     let path = workspace_root()
         .join("tests/fixtures")
