@@ -3,11 +3,6 @@
 //! `main.rs` only parses arguments and prints errors.
 
 pub mod bench;
-pub mod bench_bifilm;
-pub mod bench_casting;
-pub mod bench_cavity;
-pub mod bench_disk;
-pub mod bench_porosity;
 pub mod cli;
 pub mod fmu;
 pub mod output;

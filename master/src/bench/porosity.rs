@@ -20,7 +20,8 @@ use castfmu_core::casting::CastingConfig;
 use castfmu_core::config::Preset;
 use castfmu_core::verification::porosity_config;
 
-use crate::bench::{BenchRow, BenchTable};
+use super::table::{BenchRow, BenchTable};
+use super::timing::median;
 use crate::output::table::{sci, sig, Table};
 use crate::run::pores::{run_casting, write_cooling_rate_figure, CastingRun};
 
@@ -37,7 +38,7 @@ pub const RATES: [f64; 3] = [0.1, 1.0, 10.0];
 
 /// The balanced plate of scenes/a356-plate.toml (flow, Si, Mg, H).
 pub fn plate() -> anyhow::Result<CastingConfig> {
-    let mut cfg = CastingConfig::from_toml_str(include_str!("../../scenes/a356-plate.toml"))?;
+    let mut cfg = CastingConfig::from_toml_str(include_str!("../../../scenes/a356-plate.toml"))?;
     cfg.preset = Preset::Balanced;
     Ok(cfg)
 }
@@ -49,11 +50,6 @@ fn casting(h0: f64, preset: Preset) -> anyhow::Result<CastingConfig> {
     cfg.preset = preset;
     cfg.validate()?;
     Ok(cfg)
-}
-
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
 }
 
 /// The table of the three castings' runs, numbers to 3 significant digits.

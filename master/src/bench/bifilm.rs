@@ -20,10 +20,11 @@ use castfmu_core::bifilm::iefgm::{Diagnostics, IefgmSimulation};
 use castfmu_core::bifilm::{BifilmConfig, MaterialKind, ModeKind, SchemeKind};
 use castfmu_core::config::Preset;
 
-use crate::bench::{median_run, BenchRow, BenchTable};
+use super::table::{BenchRow, BenchTable};
+use super::timing::median_run;
 
-const SOFT_DISK: &str = include_str!("../../scenes/bifilm-soft-disk.toml");
-const SOFT_SQUARE: &str = include_str!("../../scenes/bifilm-soft-square.toml");
+const SOFT_DISK: &str = include_str!("../../../scenes/bifilm-soft-disk.toml");
+const SOFT_SQUARE: &str = include_str!("../../../scenes/bifilm-soft-square.toml");
 
 /// Thesis ch. III figures (PHYSICS.md part B, Cases).
 const THESIS_WIDTH: f64 = 4.46e-3;

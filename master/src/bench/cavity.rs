@@ -2,9 +2,11 @@
 //! (natural convection, PHYSICS.md part A "Verification references") at three
 //! meshes per Rayleigh number, against the published benchmark values.
 
-use crate::bench::{median_run, BenchRow, BenchTable};
 use castfmu_core::config::Preset;
 use castfmu_core::verification::cavity::{reference_for, solve_cavity, CavitySetup};
+
+use super::table::{BenchRow, BenchTable};
+use super::timing::median_run;
 
 /// Meshes of the cavity presets per Rayleigh number: (elements per side, tanh β).
 const CAVITY_PRESETS: [(f64, [(usize, f64); 3]); 4] = [

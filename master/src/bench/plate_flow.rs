@@ -6,7 +6,8 @@ use castfmu_core::casting::{CastingConfig, CastingSimulation};
 use castfmu_core::config::Preset;
 use castfmu_core::verification::{plate_config, run_plate_config, PlateResult};
 
-use crate::bench::{median_run, BenchRow, BenchTable};
+use super::table::{BenchRow, BenchTable};
+use super::timing::median_run;
 
 /// The plate scene at `preset` with the given physics.
 fn plate(preset: Preset, flow: bool, solutes: bool) -> anyhow::Result<CastingConfig> {

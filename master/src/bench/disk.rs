@@ -2,10 +2,11 @@
 //! studies of issue 3 (PHYSICS.md part B "Verification references"), built on
 //! `castfmu_core::verification::disk` (the setup is built directly, not from a preset).
 
-use crate::bench::{BenchRow, BenchTable};
 use castfmu_core::verification::disk::{
     drag_ode, faxen_settling_velocity, fit_tanh, run_disk, DiskCase, DiskRun, DragLaw, Settling,
 };
+
+use super::table::{BenchRow, BenchTable};
 
 /// End time of the Table 3.1 runs (s) and the history sampling (s).
 const T_END: f64 = 0.125;
