@@ -36,6 +36,31 @@ pub struct Summary {
 }
 
 impl Summary {
+    /// A summary with no metrics and no files yet; `preset` is the preset's name.
+    pub fn new(scene: PathBuf, preset: &str, end_time: f64, steps: u64, wall_time: f64) -> Self {
+        Self {
+            scene,
+            preset: preset.to_string(),
+            end_time,
+            steps,
+            wall_time,
+            metrics: Vec::new(),
+            files: Vec::new(),
+        }
+    }
+
+    /// Sets the files written, each relative to `out_dir` where it lies below it.
+    pub fn set_files(&mut self, out_dir: &Path, files: &[PathBuf]) {
+        self.files = files
+            .iter()
+            .map(|p| {
+                p.strip_prefix(out_dir)
+                    .map(Path::to_path_buf)
+                    .unwrap_or_else(|_| p.clone())
+            })
+            .collect();
+    }
+
     pub fn metric(&mut self, name: &str, value: f64, unit: &str, description: &str) {
         self.metrics.push(Metric {
             name: name.into(),

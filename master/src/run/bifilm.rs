@@ -17,7 +17,7 @@ use bifilm::outputs::{output_values, Output, OUTPUTS};
 use castfmu_core::bifilm::iefgm::IefgmSimulation;
 use castfmu_core::bifilm::{BifilmConfig, FarField};
 
-use super::{parse_preset, RunOptions};
+use super::options::{parse_preset, RunOptions};
 use crate::output::csv::TimeSeriesWriter;
 use crate::output::frame::{write_fsi_frame, FsiFrame};
 use crate::output::png::{write_curves, Curve, CurveStyle};
@@ -219,6 +219,8 @@ impl BifilmWriter {
         self.history.iter().map(|(_, v)| v[o.index()]).collect()
     }
 
+    /// The end of the run, in stages: the last frame and picture, the curves, then the
+    /// summary (also written as summary.json).
     fn finish(
         mut self,
         sim: &IefgmSimulation,
@@ -230,20 +232,23 @@ impl BifilmWriter {
             self.write_fields(sim)?;
         }
         self.write_picture(sim, "final")?;
+        let ode = CylinderFall::of(config);
+        self.write_curves(&ode)?;
+        let mut summary = self.summary(sim, opts, config, wall_time, &ode);
+        self.files.push(self.csv.finish()?);
+        self.files.push(self.fluid_vtk.pvd_path());
+        self.files.push(self.solid_vtk.pvd_path());
+        summary.set_files(&self.out_dir, &self.files);
+        summary.write_json(&self.out_dir.join("summary.json"))?;
+        Ok(summary)
+    }
+
+    /// The fall speed beside the rigid-cylinder ODE, and the area change, against
+    /// time.
+    fn write_curves(&mut self, ode: &CylinderFall) -> anyhow::Result<()> {
         let time: Vec<f64> = self.history.iter().map(|(t, _)| *t).collect();
-        // Fall speed beside the rigid-cylinder ODE with C_D = 1 (PHYSICS.md part B,
-        // "Verification references"): v(t) = v_t tanh(t sqrt(a b)), a = (1 − ρf/ρs)|g|,
-        // b = 2 ρf C_D / (π ρs d), v_t = sqrt(a/b); no wall effects.
         let fall: Vec<f64> = self.column(Output::VelocityY).iter().map(|v| -v).collect();
-        let (rf, rs) = (config.fluid.density, config.solid.density);
-        let g = config.gravity.x.hypot(config.gravity.y);
-        let a = (1.0 - rf / rs) * g;
-        let b = 2.0 * rf / (std::f64::consts::PI * rs * config.solid.size);
-        let v_t = (a / b).abs().sqrt() * a.signum();
-        let ode: Vec<f64> = time
-            .iter()
-            .map(|t| v_t * (t * (a * b).abs().sqrt()).tanh())
-            .collect();
+        let ode_speed: Vec<f64> = time.iter().map(|&t| ode.speed(t)).collect();
         let speed_path = self.out_dir.join("fall_speed.png");
         write_curves(
             &speed_path,
@@ -255,7 +260,7 @@ impl BifilmWriter {
                 },
                 Curve {
                     label: "rigid cylinder ODE, C_D = 1, no walls",
-                    y: &ode,
+                    y: &ode_speed,
                 },
             ],
             &CurveStyle {
@@ -279,30 +284,36 @@ impl BifilmWriter {
                 ..Default::default()
             },
         )?;
-        let max_abs = |o: Output| self.column(o).iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        let extremes = [
-            max_abs(Output::AreaChange),
-            max_abs(Output::Reynolds),
-            max_abs(Output::ActionReaction),
-        ];
         self.files.push(speed_path);
         self.files.push(area_path);
-        self.files.push(self.csv.finish()?);
-        self.files.push(self.fluid_vtk.pvd_path());
-        self.files.push(self.solid_vtk.pvd_path());
+        Ok(())
+    }
 
+    /// Largest |value| of output `o` over the communication points.
+    fn max_abs(&self, o: Output) -> f64 {
+        self.column(o).iter().fold(0.0f64, |m, v| m.max(v.abs()))
+    }
+
+    /// The summary's metrics: the sizes and cost, where the solid ended, and the
+    /// extremes over the run.
+    fn summary(
+        &self,
+        sim: &IefgmSimulation,
+        opts: &RunOptions,
+        config: &BifilmConfig,
+        wall_time: f64,
+        ode: &CylinderFall,
+    ) -> Summary {
         let d = sim.diagnostics();
         let n = config.numerics();
         let steps = d.substeps;
-        let mut summary = Summary {
-            scene: opts.scene.clone(),
-            preset: config.numerics.preset.name().to_string(),
-            end_time: sim.time(),
+        let mut summary = Summary::new(
+            opts.scene.clone(),
+            config.numerics.preset.name(),
+            sim.time(),
             steps,
             wall_time,
-            metrics: Vec::new(),
-            files: Vec::new(),
-        };
+        );
         summary.metric(
             "fluid_elements",
             (n.nx * n.ny) as f64,
@@ -333,7 +344,7 @@ impl BifilmWriter {
         );
         summary.metric(
             "ode_terminal_speed",
-            v_t,
+            ode.terminal_speed,
             "m/s",
             "terminal speed of the C_D = 1 rigid-cylinder ODE (no walls)",
         );
@@ -351,7 +362,7 @@ impl BifilmWriter {
         );
         summary.metric(
             "max_area_change",
-            extremes[0],
+            self.max_abs(Output::AreaChange),
             "1",
             "largest |A - A0|/A0 over the communication points",
         );
@@ -363,27 +374,51 @@ impl BifilmWriter {
         );
         summary.metric(
             "max_reynolds",
-            extremes[1],
+            self.max_abs(Output::Reynolds),
             "1",
             "largest Reynolds number rho_f |v| d / mu seen",
         );
         summary.metric(
             "max_action_reaction_residual",
-            extremes[2],
+            self.max_abs(Output::ActionReaction),
             "1",
             "largest relative force-balance residual seen at a communication point",
         );
-        summary.files = self
-            .files
-            .iter()
-            .map(|p| {
-                p.strip_prefix(&self.out_dir)
-                    .map(Path::to_path_buf)
-                    .unwrap_or_else(|_| p.clone())
-            })
-            .collect();
-        summary.write_json(&self.out_dir.join("summary.json"))?;
-        Ok(summary)
+        summary
+    }
+}
+
+/// The fall of a rigid cylinder with C_D = 1 and no walls (PHYSICS.md part B,
+/// "Verification references"), the curve beside the solid's fall speed:
+/// v(t) = v_t tanh(t sqrt(a b)), a = (1 − ρf/ρs)|g|, b = 2 ρf C_D / (π ρs d),
+/// v_t = sqrt(a/b).
+struct CylinderFall {
+    /// a (m/s²).
+    a: f64,
+    /// b (1/m).
+    b: f64,
+    /// Terminal speed v_t (m/s), signed as a (negative for a solid lighter than
+    /// the fluid).
+    terminal_speed: f64,
+}
+
+impl CylinderFall {
+    fn of(config: &BifilmConfig) -> Self {
+        let (rf, rs) = (config.fluid.density, config.solid.density);
+        let g = config.gravity.x.hypot(config.gravity.y);
+        let a = (1.0 - rf / rs) * g;
+        let b = 2.0 * rf / (std::f64::consts::PI * rs * config.solid.size);
+        let terminal_speed = (a / b).abs().sqrt() * a.signum();
+        Self {
+            a,
+            b,
+            terminal_speed,
+        }
+    }
+
+    /// v(t) (m/s).
+    fn speed(&self, t: f64) -> f64 {
+        self.terminal_speed * (t * (self.a * self.b).abs().sqrt()).tanh()
     }
 }
 
@@ -406,7 +441,8 @@ fn gauss_points_now(sim: &IefgmSimulation) -> Vec<[f64; 2]> {
 
 #[cfg(test)]
 mod tests {
-    use super::super::{run, RunOptions};
+    use super::super::options::RunOptions;
+    use super::run_bifilm;
     use crate::output::csv::read_time_series;
     use bifilm::outputs::OUTPUTS;
 
@@ -442,7 +478,7 @@ fields_every = 2
             out: Some(dir.path().join("out")),
             preset: None,
         };
-        let result = run(&opts);
+        let result = run_bifilm(&opts, text);
         (dir, result)
     }
 
@@ -498,15 +534,5 @@ fields_every = 2
         ] {
             assert!(out.join(name).is_file(), "{name} missing");
         }
-    }
-
-    #[test]
-    fn an_unknown_model_is_refused_with_the_file_name() {
-        let (_dir, result) = run_text("model = \"plate\"\n");
-        let msg = format!("{:#}", result.unwrap_err());
-        assert!(
-            msg.contains("quick.toml") && msg.contains("bifilm"),
-            "{msg}"
-        );
     }
 }

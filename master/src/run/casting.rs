@@ -9,8 +9,8 @@ use std::time::Instant;
 use anyhow::{anyhow, bail, Context as _};
 use castfmu_core::casting::{CastingConfig, CastingSimulation};
 
+use super::options::{parse_preset, RunOptions};
 use super::pores::{write_cooling_rate_figure, PoreFields, PoreStats};
-use super::{parse_preset, RunOptions};
 use crate::output::csv::TimeSeriesWriter;
 use crate::output::field::StructuredField;
 use crate::output::png::{
@@ -352,7 +352,8 @@ impl RunWriter {
         Ok(())
     }
 
-    /// The last frame, the end-of-run maps, the probe curves and the summary.
+    /// The end of the run, in stages: the last frame, the end-of-run maps, the probe
+    /// curves, then the summary (also written as summary.json).
     fn finish(
         mut self,
         sim: &CastingSimulation,
@@ -365,47 +366,41 @@ impl RunWriter {
             self.write_frame(sim)?;
         }
         self.write_maps(sim, "final")?;
-        // Foundry maps at the end: where and how fast each cell solidified.
+        let pores = self.write_final_maps(sim)?;
+        self.write_probe_curves()?;
+        self.files.push(self.csv.finish()?);
+        self.files.push(self.vtk.pvd_path());
+        let mut summary = Summary::new(
+            opts.scene.clone(),
+            config.preset.name(),
+            sim.time(),
+            steps,
+            wall_time,
+        );
+        thermal_metrics(&mut summary, sim, config);
+        physics_metrics(&mut summary, sim, config, pores.as_ref());
+        summary.set_files(&self.out_dir, &self.files);
+        summary.write_json(&self.out_dir.join("summary.json"))?;
+        Ok(summary)
+    }
+
+    /// The maps only the end of a run has: the foundry maps (cooling rate, gradient,
+    /// local solidification time, Niyama), the macrosegregation and the pores;
+    /// returns the pore statistics (`None` without porosity).
+    fn write_final_maps(&mut self, sim: &CastingSimulation) -> anyhow::Result<Option<PoreStats>> {
         let arrays = field_arrays(&self.x_edges, &self.y_edges, sim);
         let views = arrays.views();
         let field = arrays.field(&views);
-        let mut maps = Vec::new();
-        for (name, title, unit) in &FIELDS[2..] {
-            let path = self.out_dir.join(format!("{name}_final.png"));
-            let style = FieldMapStyle {
-                title,
-                unit,
-                time: Some(sim.time()),
-                ..Default::default()
-            };
-            // A field with no finite value yet (Niyama before any cell solidified) has
-            // nothing to draw; that is not an error of the run.
-            if write_field_map(&path, &field, name, &style).is_ok() {
-                maps.push(path);
-            }
-        }
-        // Segregation maps at the end, symmetric colour range around 0.
-        let views_names: Vec<&str> = views.iter().map(|v| v.0).collect();
-        for (name, _, title, unit) in SEGREGATION_FIELDS {
-            if !views_names.contains(&name) || !sim.config().physics.solutes.any() {
-                continue;
-            }
-            let values = field.array(name)?;
-            let m = values.iter().fold(0.0f64, |a, v| a.max(v.abs())).max(1e-12);
-            let path = self.out_dir.join(format!("{name}_final.png"));
-            let style = FieldMapStyle {
-                title,
-                unit,
-                time: Some(sim.time()),
-                range: Some((-m, m)),
-                ..Default::default()
-            };
-            write_field_map(&path, &field, name, &style)?;
-            maps.push(path);
-        }
+        let mut maps = write_foundry_maps(&self.out_dir, sim, &field);
+        write_segregation_maps(&self.out_dir, &mut maps, sim, &field)?;
         let pores =
             write_pore_pictures(&self.out_dir, &mut maps, self.initial_hydrogen, sim, &field)?;
         self.files.extend(maps);
+        Ok(pores)
+    }
+
+    /// Temperature and liquid fraction at the probe against time.
+    fn write_probe_curves(&mut self) -> anyhow::Result<()> {
         let curves_path = self.out_dir.join("probe_temperature.png");
         write_curves(
             &curves_path,
@@ -436,116 +431,162 @@ impl RunWriter {
         )?;
         self.files.push(curves_path);
         self.files.push(fraction_path);
-        self.files.push(self.csv.finish()?);
-        self.files.push(self.vtk.pvd_path());
+        Ok(())
+    }
+}
 
-        let totals = sim.totals();
-        let mut summary = Summary {
-            scene: opts.scene.clone(),
-            preset: config.preset.name().to_string(),
-            end_time: sim.time(),
-            steps,
-            wall_time,
-            metrics: Vec::new(),
-            files: Vec::new(),
+/// Foundry maps at the end: where and how fast each cell solidified. A field with no
+/// finite value yet (Niyama before any cell solidified) has nothing to draw; that
+/// is not an error of the run, and its map is left out.
+fn write_foundry_maps(
+    out_dir: &Path,
+    sim: &CastingSimulation,
+    field: &StructuredField,
+) -> Vec<PathBuf> {
+    let mut maps = Vec::new();
+    for (name, title, unit) in &FIELDS[2..] {
+        let path = out_dir.join(format!("{name}_final.png"));
+        let style = FieldMapStyle {
+            title,
+            unit,
+            time: Some(sim.time()),
+            ..Default::default()
         };
-        let n = config.numerics();
+        if write_field_map(&path, field, name, &style).is_ok() {
+            maps.push(path);
+        }
+    }
+    maps
+}
+
+/// Segregation maps at the end of the solutes the model carries, with a colour range
+/// symmetric around 0; the paths pushed to `files`.
+fn write_segregation_maps(
+    out_dir: &Path,
+    files: &mut Vec<PathBuf>,
+    sim: &CastingSimulation,
+    field: &StructuredField,
+) -> anyhow::Result<()> {
+    let names: Vec<&str> = field.cell_arrays.iter().map(|v| v.0).collect();
+    for (name, _, title, unit) in SEGREGATION_FIELDS {
+        if !names.contains(&name) || !sim.config().physics.solutes.any() {
+            continue;
+        }
+        let values = field.array(name)?;
+        let m = values.iter().fold(0.0f64, |a, v| a.max(v.abs())).max(1e-12);
+        let path = out_dir.join(format!("{name}_final.png"));
+        let style = FieldMapStyle {
+            title,
+            unit,
+            time: Some(sim.time()),
+            range: Some((-m, m)),
+            ..Default::default()
+        };
+        write_field_map(&path, field, name, &style)?;
+        files.push(path);
+    }
+    Ok(())
+}
+
+/// The summary lines every casting run has: mesh, step, solidification and the
+/// energy balance, the temperature range at the end.
+fn thermal_metrics(summary: &mut Summary, sim: &CastingSimulation, config: &CastingConfig) {
+    let totals = sim.totals();
+    let n = config.numerics();
+    summary.metric(
+        "cells",
+        (n.nx * n.ny) as f64,
+        "1",
+        &format!("{} × {} finite volumes", n.nx, n.ny),
+    );
+    summary.metric("dt", n.dt, "s", "internal time step (upper bound)");
+    summary.metric(
+        "solid_fraction",
+        totals.solid_fraction,
+        "1",
+        "solid volume fraction of the casting",
+    );
+    summary.metric(
+        "solidification_end",
+        totals.solidification_end_time,
+        "s",
+        "time the last liquid disappeared (-1: not yet)",
+    );
+    summary.metric(
+        "min_niyama",
+        totals.min_niyama,
+        "K^0.5 s^0.5/m",
+        "lowest Niyama value (-1: none evaluated)",
+    );
+    summary.metric(
+        "energy_balance_error",
+        totals.energy_balance_error,
+        "1",
+        "(enthalpy change - boundary heat in) / heat in",
+    );
+    summary.metric(
+        "min_temperature",
+        totals.min_temperature,
+        "K",
+        "coldest cell at the end",
+    );
+    summary.metric(
+        "max_temperature",
+        totals.max_temperature,
+        "K",
+        "hottest cell at the end",
+    );
+}
+
+/// The summary lines of the physics the scene switched on: feeding (flow),
+/// macrosegregation (solutes), pores, and the coupling cycles of flow and solutes.
+fn physics_metrics(
+    summary: &mut Summary,
+    sim: &CastingSimulation,
+    config: &CastingConfig,
+    pores: Option<&PoreStats>,
+) {
+    if config.physics.flow {
+        let (fed, unfed) = sim.feeding();
         summary.metric(
-            "cells",
-            (n.nx * n.ny) as f64,
-            "1",
-            &format!("{} × {} finite volumes", n.nx, n.ny),
-        );
-        summary.metric("dt", n.dt, "s", "internal time step (upper bound)");
-        summary.metric(
-            "solid_fraction",
-            totals.solid_fraction,
-            "1",
-            "solid volume fraction of the casting",
+            "fed_volume",
+            fed,
+            "m2",
+            "melt fed through open walls (per metre of depth)",
         );
         summary.metric(
-            "solidification_end",
-            totals.solidification_end_time,
-            "s",
-            "time the last liquid disappeared (-1: not yet)",
+            "unfed_shrinkage",
+            unfed,
+            "m2",
+            "shrinkage of liquid pockets cut off from every opening (per metre of depth)",
         );
-        summary.metric(
-            "min_niyama",
-            totals.min_niyama,
-            "K^0.5 s^0.5/m",
-            "lowest Niyama value (-1: none evaluated)",
-        );
-        summary.metric(
-            "energy_balance_error",
-            totals.energy_balance_error,
-            "1",
-            "(enthalpy change - boundary heat in) / heat in",
-        );
-        summary.metric(
-            "min_temperature",
-            totals.min_temperature,
-            "K",
-            "coldest cell at the end",
-        );
-        summary.metric(
-            "max_temperature",
-            totals.max_temperature,
-            "K",
-            "hottest cell at the end",
-        );
-        if config.physics.flow {
-            let (fed, unfed) = sim.feeding();
+    }
+    for (name, solute, _, _) in SEGREGATION_FIELDS {
+        if let Some((lo, hi)) = sim.segregation_range(solute) {
             summary.metric(
-                "fed_volume",
-                fed,
-                "m2",
-                "melt fed through open walls (per metre of depth)",
+                &format!("{name}_min"),
+                100.0 * lo,
+                "wt%",
+                "lowest mixture-minus-nominal concentration",
             );
             summary.metric(
-                "unfed_shrinkage",
-                unfed,
-                "m2",
-                "shrinkage of liquid pockets cut off from every opening (per metre of depth)",
+                &format!("{name}_max"),
+                100.0 * hi,
+                "wt%",
+                "highest mixture-minus-nominal concentration",
             );
         }
-        for (name, solute, _, _) in SEGREGATION_FIELDS {
-            if let Some((lo, hi)) = sim.segregation_range(solute) {
-                summary.metric(
-                    &format!("{name}_min"),
-                    100.0 * lo,
-                    "wt%",
-                    "lowest mixture-minus-nominal concentration",
-                );
-                summary.metric(
-                    &format!("{name}_max"),
-                    100.0 * hi,
-                    "wt%",
-                    "highest mixture-minus-nominal concentration",
-                );
-            }
-        }
-        if let Some(p) = &pores {
-            pore_metrics(&mut summary, p);
-        }
-        if config.physics.flow || config.physics.solutes.any() {
-            summary.metric(
-                "coupling_cycles",
-                sim.coupling_cycles() as f64,
-                "1",
-                "sub-steps accepted on a two-branch coupling cycle",
-            );
-        }
-        summary.files = self
-            .files
-            .iter()
-            .map(|p| {
-                p.strip_prefix(&self.out_dir)
-                    .map(Path::to_path_buf)
-                    .unwrap_or_else(|_| p.clone())
-            })
-            .collect();
-        summary.write_json(&self.out_dir.join("summary.json"))?;
-        Ok(summary)
+    }
+    if let Some(p) = pores {
+        pore_metrics(summary, p);
+    }
+    if config.physics.flow || config.physics.solutes.any() {
+        summary.metric(
+            "coupling_cycles",
+            sim.coupling_cycles() as f64,
+            "1",
+            "sub-steps accepted on a two-branch coupling cycle",
+        );
     }
 }
 
@@ -725,7 +766,6 @@ impl FieldArrays<'_> {
 
 #[cfg(test)]
 mod tests {
-    use super::super::{run, RunOptions};
     use super::*;
 
     #[test]
@@ -736,12 +776,12 @@ mod tests {
         let (_, text) = castfmu_core::verification::POROSITY_SCENES[1];
         std::fs::write(&scene, text).unwrap();
         let out = dir.path().join("out");
-        let summary = run(&RunOptions {
+        let opts = RunOptions {
             scene,
             out: Some(out.clone()),
             preset: Some("fast".into()),
-        })
-        .unwrap();
+        };
+        let summary = run_casting_scene(&opts, text).unwrap();
         let metric = |name: &str| {
             summary
                 .metrics

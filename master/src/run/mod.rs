@@ -7,44 +7,21 @@
 //! name file, key, value and range), advance on the communication grid writing
 //! probes, fields and pictures when due, then the end-of-run stages. [`pores`] holds
 //! the pore statistics the casting run, `castfmu sweep` and `castfmu bench porosity`
-//! share; [`cost`] what a run costs the machine.
+//! share; [`cost`] what a run costs the machine. The runs import only the leaf
+//! modules `options`, [`pores`], [`cost`] and `crate::output`, never this one.
 
 mod bifilm;
 mod casting;
 pub mod cost;
+mod options;
 pub mod pores;
 
-use std::path::{Path, PathBuf};
-
 use anyhow::{anyhow, Context as _};
-use castfmu_core::config::Preset;
 use castfmu_core::config::{scene_model, SceneModel};
 
 use crate::output::summary::Summary;
-
-/// What `castfmu run` was asked to do.
-#[derive(Debug, Clone)]
-pub struct RunOptions {
-    pub scene: PathBuf,
-    /// Output directory; `None` means `out/<scene file stem>`.
-    pub out: Option<PathBuf>,
-    /// Preset name overriding the scene's (`fast`, `balanced`, `accurate`).
-    pub preset: Option<String>,
-}
-
-impl RunOptions {
-    /// The output directory this run writes to.
-    pub fn out_dir(&self) -> PathBuf {
-        self.out.clone().unwrap_or_else(|| {
-            let stem = self
-                .scene
-                .file_stem()
-                .map(|s| s.to_string_lossy().into_owned())
-                .unwrap_or_else(|| "run".into());
-            Path::new("out").join(stem)
-        })
-    }
-}
+pub(crate) use options::parse_preset;
+pub use options::RunOptions;
 
 /// Runs a scene and returns its summary. The scene's top-level `model` key says
 /// which model it is for: `model = "bifilm"` runs the IEFGM bifilm model
@@ -56,13 +33,6 @@ pub fn run(opts: &RunOptions) -> anyhow::Result<Summary> {
         SceneModel::Casting => casting::run_casting_scene(opts, &text),
         SceneModel::Bifilm => bifilm::run_bifilm(opts, &text),
     }
-}
-
-pub(crate) fn parse_preset(name: &str) -> anyhow::Result<Preset> {
-    Preset::ALL
-        .into_iter()
-        .find(|p| p.name() == name)
-        .ok_or_else(|| anyhow!("unknown preset `{name}`: use fast, balanced or accurate"))
 }
 
 #[cfg(test)]
@@ -81,12 +51,19 @@ mod tests {
     }
 
     #[test]
-    fn default_out_dir_is_named_after_the_scene() {
+    fn an_unknown_model_is_refused_with_the_file_name() {
+        let dir = tempfile::tempdir().unwrap();
+        let scene = dir.path().join("quick.toml");
+        std::fs::write(&scene, "model = \"plate\"\n").unwrap();
         let opts = RunOptions {
-            scene: "scenes/stefan.toml".into(),
-            out: None,
+            scene,
+            out: Some(dir.path().join("out")),
             preset: None,
         };
-        assert_eq!(opts.out_dir(), PathBuf::from("out/stefan"));
+        let msg = format!("{:#}", run(&opts).unwrap_err());
+        assert!(
+            msg.contains("quick.toml") && msg.contains("bifilm"),
+            "{msg}"
+        );
     }
 }
