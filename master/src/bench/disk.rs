@@ -35,8 +35,23 @@ pub fn disk() -> anyhow::Result<BenchTable> {
     let s = Settling::TABLE_3_1;
     let mut rows = Vec::new();
     let mut notes = Vec::new();
+    let (base, walls) = timed_balanced()?;
+    history_notes(&s, &base, &mut notes);
+    let extrapolated = mesh_study(&s, &base, &mut rows, &mut notes)?;
+    time_step_study(&base, &mut rows, &mut notes)?;
+    cost_of_balanced(&base, walls, extrapolated, &mut rows, &mut notes);
+    Ok(BenchTable {
+        name: "disk".into(),
+        error_meaning: format!(
+            "|v(t = {T_END} s) - extrapolated| / extrapolated (mesh rows: Richardson over meshes; time rows: over steps)"
+        ),
+        rows,
+        notes,
+    })
+}
 
-    // Balanced setting, timed: median of 3.
+/// The balanced setting, timed: its last run and the sorted wall times of 3.
+fn timed_balanced() -> anyhow::Result<(DiskRun, [f64; 3])> {
     let mut walls = Vec::new();
     let mut base = None;
     for _ in 0..3 {
@@ -45,13 +60,15 @@ pub fn disk() -> anyhow::Result<BenchTable> {
         base = Some(r);
     }
     walls.sort_by(f64::total_cmp);
-    let wall = walls[1];
     let base = base.expect("three runs");
+    Ok((base, [walls[0], walls[1], walls[2]]))
+}
 
-    // History against the reference ODEs.
-    let c1 = drag_ode(&s, DragLaw::Constant(1.0), 0.0, &base.times);
-    let white = drag_ode(&s, DragLaw::White, 0.0, &base.times);
-    let white_am = drag_ode(&s, DragLaw::White, 1.0, &base.times);
+/// The velocity history of the balanced run beside the reference ODEs.
+fn history_notes(s: &Settling, base: &DiskRun, notes: &mut Vec<String>) {
+    let c1 = drag_ode(s, DragLaw::Constant(1.0), 0.0, &base.times);
+    let white = drag_ode(s, DragLaw::White, 0.0, &base.times);
+    let white_am = drag_ode(s, DragLaw::White, 1.0, &base.times);
     notes.push(
         "velocity history, balanced 41x81 (m/s, downward): t | IEFGM | ODE C_D=1 | ODE White | ODE White + added mass C_a=1"
             .to_string(),
@@ -62,8 +79,16 @@ pub fn disk() -> anyhow::Result<BenchTable> {
             base.times[i], base.velocity[i], c1[i], white[i], white_am[i]
         ));
     }
+}
 
-    // Mesh study at the balanced step rule.
+/// Mesh study at the balanced step rule: three meshes (ratio 2), the observed order,
+/// Richardson extrapolation and the tanh fits; returns the extrapolated velocity.
+fn mesh_study(
+    s: &Settling,
+    base: &DiskRun,
+    rows: &mut Vec<BenchRow>,
+    notes: &mut Vec<String>,
+) -> anyhow::Result<f64> {
     let mut mesh_runs = Vec::new();
     for el in [[21, 41], [41, 81], [81, 161]] {
         let mut case = balanced();
@@ -117,8 +142,15 @@ pub fn disk() -> anyhow::Result<BenchTable> {
         s.terminal_velocity(DragLaw::Constant(1.0)),
         s.terminal_velocity(DragLaw::White)
     ));
+    Ok(extrapolated)
+}
 
-    // Time-step study on 41x81.
+/// Time-step study on 41x81: three maximum steps (ratio 2) and the observed order.
+fn time_step_study(
+    base: &DiskRun,
+    rows: &mut Vec<BenchRow>,
+    notes: &mut Vec<String>,
+) -> anyhow::Result<()> {
     let mut time_v = Vec::new();
     for dt in [4e-3, 2e-3, 1e-3] {
         let mut case = balanced();
@@ -149,15 +181,25 @@ pub fn disk() -> anyhow::Result<BenchTable> {
          observed order {t_order:.2}",
         tv[0], tv[1], tv[2], time_v[0].1.steps, time_v[1].1.steps, time_v[2].1.steps
     ));
+    Ok(())
+}
 
-    // Cost of the balanced setting.
+/// The balanced row (median wall of 3) and where its time goes.
+fn cost_of_balanced(
+    base: &DiskRun,
+    walls: [f64; 3],
+    extrapolated: f64,
+    rows: &mut Vec<BenchRow>,
+    notes: &mut Vec<String>,
+) {
+    let wall = walls[1];
     let steps = base.steps as f64;
     let other = base.wall - base.lu - base.assembly;
     rows.push(BenchRow {
         preset: "balanced".into(),
         mesh: mesh(&balanced()),
         dt: balanced().max_step,
-        error: (last(&base) - extrapolated).abs() / extrapolated,
+        error: (last(base) - extrapolated).abs() / extrapolated,
         wall_time: wall,
         order: None,
     });
@@ -176,14 +218,6 @@ pub fn disk() -> anyhow::Result<BenchTable> {
         100.0 * base.assembly / base.wall,
         100.0 * other / base.wall
     ));
-    Ok(BenchTable {
-        name: "disk".into(),
-        error_meaning: format!(
-            "|v(t = {T_END} s) - extrapolated| / extrapolated (mesh rows: Richardson over meshes; time rows: over steps)"
-        ),
-        rows,
-        notes,
-    })
 }
 
 /// Creeping flow (μ = 2 Pa s, Re ≈ 0.03): settling velocity against Faxén's

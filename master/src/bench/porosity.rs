@@ -138,6 +138,28 @@ pub fn presets_table(runs: &[(f64, Preset, &CastingRun)]) -> Table {
 /// The benchmark: the cost rows (porosity off, on), the castings table in the notes;
 /// with `accurate` the trend table holds the accurate preset too.
 pub fn porosity(accurate: bool) -> anyhow::Result<BenchTable> {
+    let (cost, rows, mut notes) = cost_study()?;
+    let runs = castings_study(&cost, &mut notes)?;
+    trend_study(&runs, accurate, &mut notes)?;
+    Ok(BenchTable {
+        name: "porosity".into(),
+        error_meaning: "wall time relative to porosity off (the cost ratio)".into(),
+        rows,
+        notes,
+    })
+}
+
+/// What the cost study leaves to the castings study: the off medians it compares
+/// with and the balanced 0.25 cc/100 g run it can reuse.
+struct Cost {
+    off_wall: f64,
+    off_cpu: f64,
+    on_cfg: CastingConfig,
+    on: CastingRun,
+}
+
+/// (a) Porosity off and on, alternated: the two rows and the notes on the cost.
+fn cost_study() -> anyhow::Result<(Cost, Vec<BenchRow>, Vec<String>)> {
     let off_cfg = plate()?;
     let on_cfg = casting(0.25, Preset::Balanced)?;
     let (mut off_runs, mut on_runs) = (Vec::new(), Vec::new());
@@ -178,7 +200,7 @@ pub fn porosity(accurate: bool) -> anyhow::Result<BenchTable> {
             .collect::<Vec<_>>()
             .join(", ")
     };
-    let mut notes = vec![
+    let notes = vec![
         format!(
             "balanced plate (scenes/a356-plate.toml: flow, Si, Mg, H) to complete \
              solidification (off {:.0} s, on {:.0} s simulated); on: scenes/a356-porosity-025.toml \
@@ -207,7 +229,22 @@ pub fn porosity(accurate: bool) -> anyhow::Result<BenchTable> {
             }
         ),
     ];
-    // (b) the three castings (the cost run is reused if a scene is the same).
+    let cost = Cost {
+        off_wall,
+        off_cpu,
+        on_cfg,
+        on,
+    };
+    Ok((cost, rows, notes))
+}
+
+/// (b) The three castings at the balanced preset, each with its figure 2.1
+/// analogue; the table in the notes. Returns (h0, alpha, thesis activation, run).
+fn castings_study(
+    cost: &Cost,
+    notes: &mut Vec<String>,
+) -> anyhow::Result<Vec<(f64, f64, f64, CastingRun)>> {
+    let (off_wall, off_cpu) = (cost.off_wall, cost.off_cpu);
     let out_dir = Path::new("out").join("bench-porosity");
     std::fs::create_dir_all(&out_dir)?;
     let mut runs = Vec::new();
@@ -220,8 +257,8 @@ pub fn porosity(accurate: bool) -> anyhow::Result<BenchTable> {
             cfg.porosity.flux,
             cfg.porosity.gas_pressure
         );
-        let run = if cfg == on_cfg {
-            on.clone()
+        let run = if cfg == cost.on_cfg {
+            cost.on.clone()
         } else {
             run_casting(&cfg)?
         };
@@ -253,7 +290,15 @@ pub fn porosity(accurate: bool) -> anyhow::Result<BenchTable> {
             .into(),
     );
     notes.push(castings_table(&refs).markdown());
-    // (c) the trend against the preset; the balanced runs are those of (b).
+    Ok(runs)
+}
+
+/// (c) The trend against the preset; the balanced runs are those of (b).
+fn trend_study(
+    runs: &[(f64, f64, f64, CastingRun)],
+    accurate: bool,
+    notes: &mut Vec<String>,
+) -> anyhow::Result<()> {
     let mut by_preset = Vec::new();
     for (h0, _) in CASTINGS {
         by_preset.push((h0, Preset::Fast, run_casting(&casting(h0, Preset::Fast)?)?));
@@ -284,12 +329,7 @@ pub fn porosity(accurate: bool) -> anyhow::Result<BenchTable> {
         }
     ));
     notes.push(presets_table(&trend).markdown());
-    Ok(BenchTable {
-        name: "porosity".into(),
-        error_meaning: "wall time relative to porosity off (the cost ratio)".into(),
-        rows,
-        notes,
-    })
+    Ok(())
 }
 
 #[cfg(test)]

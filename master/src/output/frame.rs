@@ -3,11 +3,12 @@
 //! particles and the Gauss points of its background integration cells, in the
 //! current configuration.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
-use super::png::{ensure_font_registered, number_label, PngError, FAMILY};
+use super::png::{draw_err, ensure_font_registered, number_label, PngError, FAMILY};
 
 /// What one frame shows (SI units; the picture is in mm).
 #[derive(Debug, Clone, Copy)]
@@ -33,6 +34,9 @@ const MAP_SIZE: u32 = 800;
 /// Arrows drawn along the longer side at most (nodes are sub-sampled beyond).
 const ARROWS_LONG: usize = 41;
 
+/// The chart the frame draws on: x and y in mm.
+type MmChart<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
 /// Draws `frame` to `path`; returns the picture size.
 pub fn write_fsi_frame(path: &Path, frame: &FsiFrame) -> Result<(u32, u32), PngError> {
     ensure_font_registered()?;
@@ -46,27 +50,10 @@ pub fn write_fsi_frame(path: &Path, frame: &FsiFrame) -> Result<(u32, u32), PngE
             ),
         });
     }
-    let e = |err: DrawingAreaErrorKind<_>| PngError::Draw {
-        path: PathBuf::from(path),
-        message: err.to_string(),
-    };
-    let mm = 1e3;
-    let (x0, x1) = (frame.xs[0] * mm, frame.xs[nxn - 1] * mm);
-    let (y0, y1) = (frame.ys[0] * mm, frame.ys[nyn - 1] * mm);
-    let (lx, ly) = (x1 - x0, y1 - y0);
-    let (map_w, map_h) = if lx >= ly {
-        (
-            MAP_SIZE,
-            ((MAP_SIZE as f64 * ly / lx).round() as u32).max(80),
-        )
-    } else {
-        (
-            ((MAP_SIZE as f64 * lx / ly).round() as u32).max(80),
-            MAP_SIZE,
-        )
-    };
-    let speed = |k: usize| frame.velocity[2 * k].hypot(frame.velocity[2 * k + 1]);
-    let vmax = (0..nxn * nyn).map(speed).fold(0.0, f64::max);
+    let e = draw_err(path);
+    let [x0, x1, y0, y1] = extent_mm(frame);
+    let (map_w, map_h) = map_size(x1 - x0, y1 - y0);
+    let vmax = max_speed(frame);
     let title = format!(
         "{} at t = {} s, max |v| = {} m/s",
         frame.title,
@@ -84,21 +71,21 @@ pub fn write_fsi_frame(path: &Path, frame: &FsiFrame) -> Result<(u32, u32), PngE
     let width = chart_w.max(11 * title.chars().count() as u32 + 30);
     let height = TITLE + chart_h;
     let root = BitMapBackend::new(path, (width, height)).into_drawing_area();
-    root.fill(&WHITE).map_err(e)?;
+    root.fill(&WHITE).map_err(&e)?;
     let (top, rest) = root.split_vertically(TITLE);
     top.draw(&Text::new(
         title.clone(),
         (15, 10),
         TextStyle::from((FAMILY, 20).into_font()).color(&BLACK),
     ))
-    .map_err(e)?;
+    .map_err(&e)?;
     let (body, _) = rest.split_horizontally(chart_w);
     let mut chart = ChartBuilder::on(&body)
         .margin(MARGIN)
         .x_label_area_size(X_LABELS)
         .y_label_area_size(Y_LABELS)
         .build_cartesian_2d(x0..x1, y0..y1)
-        .map_err(e)?;
+        .map_err(&e)?;
     chart
         .configure_mesh()
         .disable_mesh()
@@ -109,26 +96,91 @@ pub fn write_fsi_frame(path: &Path, frame: &FsiFrame) -> Result<(u32, u32), PngE
         .label_style((FAMILY, 13))
         .axis_desc_style((FAMILY, 15))
         .draw()
-        .map_err(e)?;
-    // The fluid mesh.
+        .map_err(&e)?;
+    draw_fluid_mesh(&mut chart, frame, path)?;
+    draw_velocity_arrows(&mut chart, frame, vmax, path)?;
+    draw_solid_and_legend(&mut chart, frame, path)?;
+    root.present().map_err(&e)?;
+    Ok((width, height))
+}
+
+/// mm per m: the picture's unit.
+const MM: f64 = 1e3;
+
+/// The fluid domain's first and last node lines in mm: `[x0, x1, y0, y1]`.
+fn extent_mm(frame: &FsiFrame) -> [f64; 4] {
+    let (nxn, nyn) = (frame.xs.len(), frame.ys.len());
+    [
+        frame.xs[0] * MM,
+        frame.xs[nxn - 1] * MM,
+        frame.ys[0] * MM,
+        frame.ys[nyn - 1] * MM,
+    ]
+}
+
+/// Pixels of the map for a domain of `lx` × `ly` (any unit): the longer side
+/// [`MAP_SIZE`], the shorter in proportion but at least 80.
+fn map_size(lx: f64, ly: f64) -> (u32, u32) {
+    if lx >= ly {
+        (
+            MAP_SIZE,
+            ((MAP_SIZE as f64 * ly / lx).round() as u32).max(80),
+        )
+    } else {
+        (
+            ((MAP_SIZE as f64 * lx / ly).round() as u32).max(80),
+            MAP_SIZE,
+        )
+    }
+}
+
+/// The largest nodal speed |v| (m/s).
+fn max_speed(frame: &FsiFrame) -> f64 {
+    let nodes = frame.xs.len() * frame.ys.len();
+    let speed = |k: usize| frame.velocity[2 * k].hypot(frame.velocity[2 * k + 1]);
+    (0..nodes).map(speed).fold(0.0, f64::max)
+}
+
+/// The fluid mesh in light grey.
+fn draw_fluid_mesh<'a, DB: DrawingBackend + 'a>(
+    chart: &mut MmChart<'a, DB>,
+    frame: &FsiFrame,
+    path: &Path,
+) -> Result<(), PngError> {
+    let e = draw_err(path);
+    let [x0, x1, y0, y1] = extent_mm(frame);
     let grey = RGBColor(215, 215, 215);
     for &x in frame.xs {
         chart
             .draw_series(std::iter::once(PathElement::new(
-                [(x * mm, y0), (x * mm, y1)],
+                [(x * MM, y0), (x * MM, y1)],
                 grey,
             )))
-            .map_err(e)?;
+            .map_err(&e)?;
     }
     for &y in frame.ys {
         chart
             .draw_series(std::iter::once(PathElement::new(
-                [(x0, y * mm), (x1, y * mm)],
+                [(x0, y * MM), (x1, y * MM)],
                 grey,
             )))
-            .map_err(e)?;
+            .map_err(&e)?;
     }
-    // Velocity arrows: the fastest node's arrow spans two sampled node spacings.
+    Ok(())
+}
+
+/// Velocity arrows at the nodes, sub-sampled to at most [`ARROWS_LONG`] along the
+/// longer side: the fastest node's arrow spans two sampled node spacings.
+fn draw_velocity_arrows<'a, DB: DrawingBackend + 'a>(
+    chart: &mut MmChart<'a, DB>,
+    frame: &FsiFrame,
+    vmax: f64,
+    path: &Path,
+) -> Result<(), PngError> {
+    let e = draw_err(path);
+    let (nxn, nyn) = (frame.xs.len(), frame.ys.len());
+    let [x0, x1, y0, y1] = extent_mm(frame);
+    let (lx, ly) = (x1 - x0, y1 - y0);
     let stride = nxn.max(nyn).div_ceil(ARROWS_LONG).max(1);
     let spacing = (lx / (nxn - 1) as f64).min(ly / (nyn - 1) as f64) * stride as f64;
     let scale = if vmax > 0.0 {
@@ -136,7 +188,6 @@ pub fn write_fsi_frame(path: &Path, frame: &FsiFrame) -> Result<(u32, u32), PngE
     } else {
         0.0
     };
-    let arrow = RGBColor(30, 60, 160);
     for j in (0..nyn).step_by(stride) {
         for i in (0..nxn).step_by(stride) {
             let k = i + nxn * j;
@@ -145,7 +196,7 @@ pub fn write_fsi_frame(path: &Path, frame: &FsiFrame) -> Result<(u32, u32), PngE
             if len.is_nan() || len <= 1e-3 * spacing {
                 continue;
             }
-            let (px, py) = (frame.xs[i] * mm, frame.ys[j] * mm);
+            let (px, py) = (frame.xs[i] * MM, frame.ys[j] * MM);
             let (ex, ey) = (px + vx * scale, py + vy * scale);
             // Head: two strokes at ±25° back from the tip, 30 % of the length.
             let (ux, uy) = (vx * scale / len, vy * scale / len);
@@ -158,21 +209,35 @@ pub fn write_fsi_frame(path: &Path, frame: &FsiFrame) -> Result<(u32, u32), PngE
             );
             chart
                 .draw_series([
-                    PathElement::new([(px, py), (ex, ey)], arrow),
-                    PathElement::new([left, (ex, ey), right], arrow),
+                    PathElement::new([(px, py), (ex, ey)], ARROW),
+                    PathElement::new([left, (ex, ey), right], ARROW),
                 ])
-                .map_err(e)?;
+                .map_err(&e)?;
         }
     }
-    // The particles, then the Gauss points of the background cells over them.
+    Ok(())
+}
+
+/// Colour of the velocity arrows.
+const ARROW: RGBColor = RGBColor(30, 60, 160);
+
+/// The particles, then the Gauss points of the background cells over them, and the
+/// legend of the three.
+fn draw_solid_and_legend<'a, DB: DrawingBackend + 'a>(
+    chart: &mut MmChart<'a, DB>,
+    frame: &FsiFrame,
+    path: &Path,
+) -> Result<(), PngError> {
+    let e = draw_err(path);
+    let [x0, _, y0, _] = extent_mm(frame);
     chart
         .draw_series(
             frame
                 .particles
                 .iter()
-                .map(|p| Circle::new((p[0] * mm, p[1] * mm), 3, RED.filled())),
+                .map(|p| Circle::new((p[0] * MM, p[1] * MM), 3, RED.filled())),
         )
-        .map_err(e)?
+        .map_err(&e)?
         .label("solid particles")
         .legend(|(x, y)| Circle::new((x, y), 3, RED.filled()));
     let cells = RGBColor(60, 170, 80);
@@ -181,19 +246,19 @@ pub fn write_fsi_frame(path: &Path, frame: &FsiFrame) -> Result<(u32, u32), PngE
             frame
                 .gauss_points
                 .iter()
-                .map(|p| Circle::new((p[0] * mm, p[1] * mm), 1, cells.filled())),
+                .map(|p| Circle::new((p[0] * MM, p[1] * MM), 1, cells.filled())),
         )
-        .map_err(e)?
+        .map_err(&e)?
         .label("Gauss points of the background cells")
         .legend(move |(x, y)| Circle::new((x, y), 2, cells.filled()));
     chart
         .draw_series(std::iter::once(PathElement::new(
             [(x0, y0), (x0, y0)],
-            arrow,
+            ARROW,
         )))
-        .map_err(e)?
+        .map_err(&e)?
         .label("fluid velocity")
-        .legend(move |(x, y)| PathElement::new([(x - 8, y), (x + 8, y)], arrow));
+        .legend(move |(x, y)| PathElement::new([(x - 8, y), (x + 8, y)], ARROW));
     chart
         .configure_series_labels()
         .position(SeriesLabelPosition::LowerRight)
@@ -201,7 +266,6 @@ pub fn write_fsi_frame(path: &Path, frame: &FsiFrame) -> Result<(u32, u32), PngE
         .border_style(BLACK)
         .label_font((FAMILY, 13))
         .draw()
-        .map_err(e)?;
-    root.present().map_err(e)?;
-    Ok((width, height))
+        .map_err(&e)?;
+    Ok(())
 }

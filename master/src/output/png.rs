@@ -53,7 +53,8 @@ pub(crate) fn ensure_font_registered() -> Result<(), PngError> {
     ensure_font()
 }
 
-fn draw_err<E: std::fmt::Display>(path: &Path) -> impl Fn(E) -> PngError + '_ {
+/// Maps a drawing error of the picture at `path` to [`PngError::Draw`].
+pub(super) fn draw_err<E: std::fmt::Display>(path: &Path) -> impl Fn(E) -> PngError + '_ {
     move |e| PngError::Draw {
         path: path.to_path_buf(),
         message: e.to_string(),
