@@ -1,5 +1,5 @@
 //! `castfmu sweep SCENE --d0 LIST --n0 LIST --alpha LIST`: the calibration aid of
-//! issue 5 — the pore model's free parameters (initial pore diameter d0, inclusion
+//! the pore model — its free parameters (initial pore diameter d0, inclusion
 //! density n0, shape factor α (2.10)) over their full-factorial grid, each run to
 //! complete solidification, tabulated: f_P (2.11), the largest porosity, the mean
 //! pore diameter, the mean activation liquid fraction, the slopes of porosity and

@@ -1,6 +1,6 @@
 //! `castfmu bench softdisk | stability | modes`: the soft-body, stability and cost
-//! studies of issue 3 ("Must show"), on the Table 3.1 scenes (PHYSICS.md part B,
-//! "Cases") built through `BifilmConfig::setup`.
+//! studies on the Table 3.1 scenes (PHYSICS.md part B, "Cases") built through
+//! `BifilmConfig::setup`.
 //!
 //! * `softdisk`: the soft disk (d = 2 mm, E = 3000 Pa) to t = 0.125 s for both
 //!   material models and both coupling schemes: largest |ΔA/A0| over the run and
@@ -544,8 +544,8 @@ pub fn stability() -> anyhow::Result<BenchTable> {
                     }
                 }
                 let label = format!("{}-{}", mode_name(mode), scheme_name(scheme));
-                // Conservation: action–reaction to 1e-10 relative, |ΔA/A0| < 1 %
-                // (issue 3), energy within the solver's budget (checked by it).
+                // Conservation: action–reaction to 1e-10 relative, |ΔA/A0| < 1 %,
+                // energy within the solver's budget (checked by it).
                 let conserving = run.max_residual < 1e-10 && run.max_area_change < 0.01;
                 let outcome = match &run.error {
                     None if conserving => "runs, conserving".to_string(),

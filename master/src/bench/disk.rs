@@ -1,5 +1,5 @@
 //! `castfmu bench disk` and `castfmu bench creeping`: the rigid-disk IEFGM
-//! studies of issue 3 (PHYSICS.md part B "Verification references"), built on
+//! studies (PHYSICS.md part B "Verification references"), built on
 //! `castfmu_core::verification::disk` (the setup is built directly, not from a preset).
 
 use castfmu_core::verification::disk::{

@@ -1,6 +1,6 @@
 //! `castfmu bench plate-flow`: the A356 plate with flow and solutes against the
-//! conduction-only plate — what modelling the melt costs (issue 4's "flow off at
-//! least 5× cheaper"), and what the presets give.
+//! conduction-only plate — what modelling the melt costs (the goal: flow off at
+//! least 5× cheaper), and what the presets give.
 
 use castfmu_core::casting::{CastingConfig, CastingSimulation};
 use castfmu_core::config::Preset;

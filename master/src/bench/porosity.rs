@@ -1,4 +1,4 @@
-//! `castfmu bench porosity`: what the pores cost and what they come to (issue 5).
+//! `castfmu bench porosity`: what the pores cost and what they come to.
 //!
 //! (a) The balanced plate of scenes/a356-plate.toml (flow, Si, Mg, H) with porosity
 //!     off and on (scenes/a356-porosity-025.toml: the same plate with the pores at
@@ -12,7 +12,7 @@
 //!     figure 2.1 analogue of each casting is written to out/bench-porosity/.
 //! (c) The trend against the resolution: the slopes, f_P and activation of the three
 //!     castings at the fast and balanced presets (with `--accurate` also the accurate
-//!     one, ~15 min a casting), the speed/accuracy trade of the pore results.
+//!     one, long), the speed/accuracy trade of the pore results.
 
 use std::path::Path;
 
@@ -25,8 +25,7 @@ use super::timing::median;
 use crate::output::table::{sci, sig, Table};
 use crate::run::pores::{run_casting, write_cooling_rate_figure, CastingRun};
 
-/// Runs of each of porosity off and on for the cost ratio (medians; the balanced
-/// plate takes ~25 s a run on this machine).
+/// Runs of each of porosity off and on for the cost ratio (medians).
 pub const COST_REPEATS: usize = 3;
 
 /// The three castings (scenes/a356-porosity-011/025/031.toml): initial hydrogen

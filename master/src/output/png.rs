@@ -792,8 +792,8 @@ mod tests {
 
     #[test]
     fn a_log_axis_within_one_decade_labels_that_decade() {
-        // The 0.11 cc/100 g casting's porosity, 0.15–0.3 %: the axis showed only
-        // "1" before the lower decade was kept (ln 0.1 / ln 10 > −1 in floats).
+        // A porosity (%) within one decade: the axis showed only "1" before the
+        // lower decade was kept (ln 0.1 / ln 10 > −1 in floats).
         assert_eq!(log_axis_labels((0.15, 0.3)), ["0.1", "0.2", "0.5", "1"]);
         assert_eq!(log_axis_labels((26.0, 30.0)), ["10", "20", "50", "100"]);
         assert_eq!(
@@ -957,13 +957,12 @@ mod tests {
 
     #[test]
     fn colour_bar_ticks_are_round_values_clear_of_the_ends() {
-        // The 0.11 casting's porosity map, 0 … 0.0030793: 0.0005 … 0.0025, not
-        // 0.00061586 … 0.0024635.
+        // A porosity map's range: round steps inside it, not min + k (max − min)/5.
         let t = color_bar_ticks(0.0, 0.0030793);
         assert_eq!(t, [0.0005, 0.001, 0.0015, 0.002, 0.0025]);
         let labels: Vec<String> = t.iter().map(|&v| number_label(v)).collect();
         assert_eq!(labels, ["5e-4", "0.001", "0.0015", "0.002", "0.0025"]);
-        // Temperatures 301.2 … 958: steps of 100 K, 400 … 900.
+        // A temperature range: steps of 100 K.
         assert_eq!(
             color_bar_ticks(301.2, 958.0),
             [400.0, 500.0, 600.0, 700.0, 800.0, 900.0]

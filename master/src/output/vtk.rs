@@ -1,7 +1,7 @@
 //! Fields for ParaView: one VTK XML UnstructuredGrid (`.vtu`) per output time, made of
 //! quads with cell data, and a `.pvd` collection listing them with their times.
 //!
-//! Why `.vtu` and not `.vtr` (rectilinear): the issue asks for .vtu; the Bifilm model's
+//! Why `.vtu` and not `.vtr` (rectilinear): the design asks for .vtu; the Bifilm model's
 //! particle and background discretisations are unstructured and will go through the
 //! same reader path in ParaView; and a graded structured mesh maps to quads losslessly.
 //! The price (explicit points and connectivity) is small next to the cell data.
@@ -26,7 +26,7 @@ const VTK_QUAD: u8 = 9;
 pub enum VtkEncoding {
     /// Decimal text, shortest round-trip representation.
     Ascii,
-    /// Inline base64 of little-endian binary, about 1.9× smaller than ASCII.
+    /// Inline base64 of little-endian binary, smaller than ASCII.
     #[default]
     Base64,
 }
