@@ -1,5 +1,5 @@
 //! `castfmu sweep SCENE --d0 LIST --n0 LIST --alpha LIST`: the calibration aid of
-//! issue 5 — the pore model's free parameters (initial pore diameter d0, inclusion
+//! the pore model — its free parameters (initial pore diameter d0, inclusion
 //! density n0, shape factor α (2.10)) over their full-factorial grid, each run to
 //! complete solidification, tabulated: f_P (2.11), the largest porosity, the mean
 //! pore diameter, the mean activation liquid fraction, the slopes of porosity and
@@ -12,7 +12,7 @@ use anyhow::{anyhow, bail, Context as _};
 use castfmu_core::casting::CastingConfig;
 
 use crate::output::table::{sci, sig, Table};
-use crate::porosity::{run_casting, CastingRun};
+use crate::run::pores::{run_casting, CastingRun};
 
 /// What `castfmu sweep` was asked to do (lists as typed on the command line).
 #[derive(Debug, Clone, Default)]
@@ -288,7 +288,7 @@ pub fn sweep(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::porosity::PoreStats;
+    use crate::run::pores::PoreStats;
 
     #[test]
     fn lists_parse_and_bad_input_names_the_flag_and_the_remedy() {

@@ -1,12 +1,13 @@
 //! `castfmu bench plate-flow`: the A356 plate with flow and solutes against the
-//! conduction-only plate — what modelling the melt costs (issue 4's "flow off at
-//! least 5× cheaper"), and what the presets give.
+//! conduction-only plate — what modelling the melt costs (the goal: flow off at
+//! least 5× cheaper), and what the presets give.
 
 use castfmu_core::casting::{CastingConfig, CastingSimulation};
 use castfmu_core::config::Preset;
 use castfmu_core::verification::{plate_config, run_plate_config, PlateResult};
 
-use crate::bench::{median_run, BenchRow, BenchTable};
+use super::table::{BenchRow, BenchTable};
+use super::timing::median_run;
 
 /// The plate scene at `preset` with the given physics.
 fn plate(preset: Preset, flow: bool, solutes: bool) -> anyhow::Result<CastingConfig> {

@@ -1,25 +1,16 @@
-//! `castfmu run SCENE.toml`: load the scene, run it natively with a progress bar, write
-//! the time series, fields and pictures, and return the summary.
-//!
-//! The pipeline, each stage a function the solver wiring fills in:
-//! 1. `load_scene` — parse and validate the TOML (errors name file, key, value, range);
-//! 2. the solver loop — advance, feed [`crate::output::progress::Progress`], and at the
-//!    output times write probes ([`crate::output::csv::TimeSeriesWriter`]) and fields
-//!    ([`crate::output::vtk::FieldSeries`], [`crate::output::png::write_field_map`]);
-//! 3. the end — probe curves ([`crate::output::png::write_curves`]) and the
-//!    [`Summary`] (printed by `main`, and written as summary.json).
-
-mod bifilm;
+//! A casting scene (no `model` key): [`CastingSimulation`] on the scene's
+//! communication grid ([`OutputPlan`]); [`RunWriter`] writes probes.csv (the FMU's
+//! output names as columns), the VTK series, PNG maps at the asked times and, at
+//! the end, the foundry maps, the probe curves and the summary.
 
 use std::path::{Path, PathBuf};
-
 use std::time::Instant;
 
 use anyhow::{anyhow, bail, Context as _};
 use castfmu_core::casting::{CastingConfig, CastingSimulation};
-use castfmu_core::config::Preset;
-use castfmu_core::config::{scene_model, SceneModel};
 
+use super::options::{parse_preset, RunOptions};
+use super::pores::{write_cooling_rate_figure, PoreFields, PoreStats};
 use crate::output::csv::TimeSeriesWriter;
 use crate::output::field::StructuredField;
 use crate::output::png::{
@@ -28,46 +19,9 @@ use crate::output::png::{
 use crate::output::progress::Progress;
 use crate::output::summary::Summary;
 use crate::output::vtk::{FieldSeries, VtkEncoding};
-use crate::porosity::{write_cooling_rate_figure, PoreFields, PoreStats};
 
-/// What `castfmu run` was asked to do.
-#[derive(Debug, Clone)]
-pub struct RunOptions {
-    pub scene: PathBuf,
-    /// Output directory; `None` means `out/<scene file stem>`.
-    pub out: Option<PathBuf>,
-    /// Preset name overriding the scene's (`fast`, `balanced`, `accurate`).
-    pub preset: Option<String>,
-}
-
-impl RunOptions {
-    /// The output directory this run writes to.
-    pub fn out_dir(&self) -> PathBuf {
-        self.out.clone().unwrap_or_else(|| {
-            let stem = self
-                .scene
-                .file_stem()
-                .map(|s| s.to_string_lossy().into_owned())
-                .unwrap_or_else(|| "run".into());
-            Path::new("out").join(stem)
-        })
-    }
-}
-
-/// Runs a scene and returns its summary. The scene's top-level `model` key says
-/// which model it is for: `model = "bifilm"` runs the IEFGM bifilm model
-/// ([`bifilm`]); a scene without the key is a casting scene.
-pub fn run(opts: &RunOptions) -> anyhow::Result<Summary> {
-    let text = std::fs::read_to_string(&opts.scene)
-        .with_context(|| format!("cannot read scene file `{}`", opts.scene.display()))?;
-    match scene_model(&text).map_err(|e| anyhow!("scene file `{}`: {e}", opts.scene.display()))? {
-        SceneModel::Casting => run_scene(opts, &text),
-        SceneModel::Bifilm => bifilm::run_bifilm(opts, &text),
-    }
-}
-
-/// Runs a scene whose TOML text has been read from `opts.scene`.
-fn run_scene(opts: &RunOptions, scene_toml: &str) -> anyhow::Result<Summary> {
+/// Runs a casting scene whose TOML text has been read from `opts.scene`.
+pub(super) fn run_casting_scene(opts: &RunOptions, scene_toml: &str) -> anyhow::Result<Summary> {
     let scene = opts.scene.display().to_string();
     let mut config = CastingConfig::from_toml_str(scene_toml)
         .map_err(|e| anyhow!("scene file `{scene}`: {e}"))?;
@@ -114,13 +68,6 @@ fn run_scene(opts: &RunOptions, scene_toml: &str) -> anyhow::Result<Summary> {
         );
     }
     Ok(summary)
-}
-
-pub(crate) fn parse_preset(name: &str) -> anyhow::Result<Preset> {
-    Preset::ALL
-        .into_iter()
-        .find(|p| p.name() == name)
-        .ok_or_else(|| anyhow!("unknown preset `{name}`: use fast, balanced or accurate"))
 }
 
 /// When to stop and when to write: the communication grid of the run.
@@ -405,7 +352,8 @@ impl RunWriter {
         Ok(())
     }
 
-    /// The last frame, the end-of-run maps, the probe curves and the summary.
+    /// The end of the run, in stages: the last frame, the end-of-run maps, the probe
+    /// curves, then the summary (also written as summary.json).
     fn finish(
         mut self,
         sim: &CastingSimulation,
@@ -418,47 +366,41 @@ impl RunWriter {
             self.write_frame(sim)?;
         }
         self.write_maps(sim, "final")?;
-        // Foundry maps at the end: where and how fast each cell solidified.
+        let pores = self.write_final_maps(sim)?;
+        self.write_probe_curves()?;
+        self.files.push(self.csv.finish()?);
+        self.files.push(self.vtk.pvd_path());
+        let mut summary = Summary::new(
+            opts.scene.clone(),
+            config.preset.name(),
+            sim.time(),
+            steps,
+            wall_time,
+        );
+        thermal_metrics(&mut summary, sim, config);
+        physics_metrics(&mut summary, sim, config, pores.as_ref());
+        summary.set_files(&self.out_dir, &self.files);
+        summary.write_json(&self.out_dir.join("summary.json"))?;
+        Ok(summary)
+    }
+
+    /// The maps only the end of a run has: the foundry maps (cooling rate, gradient,
+    /// local solidification time, Niyama), the macrosegregation and the pores;
+    /// returns the pore statistics (`None` without porosity).
+    fn write_final_maps(&mut self, sim: &CastingSimulation) -> anyhow::Result<Option<PoreStats>> {
         let arrays = field_arrays(&self.x_edges, &self.y_edges, sim);
         let views = arrays.views();
         let field = arrays.field(&views);
-        let mut maps = Vec::new();
-        for (name, title, unit) in &FIELDS[2..] {
-            let path = self.out_dir.join(format!("{name}_final.png"));
-            let style = FieldMapStyle {
-                title,
-                unit,
-                time: Some(sim.time()),
-                ..Default::default()
-            };
-            // A field with no finite value yet (Niyama before any cell solidified) has
-            // nothing to draw; that is not an error of the run.
-            if write_field_map(&path, &field, name, &style).is_ok() {
-                maps.push(path);
-            }
-        }
-        // Segregation maps at the end, symmetric colour range around 0.
-        let views_names: Vec<&str> = views.iter().map(|v| v.0).collect();
-        for (name, _, title, unit) in SEGREGATION_FIELDS {
-            if !views_names.contains(&name) || !sim.config().physics.solutes.any() {
-                continue;
-            }
-            let values = field.array(name)?;
-            let m = values.iter().fold(0.0f64, |a, v| a.max(v.abs())).max(1e-12);
-            let path = self.out_dir.join(format!("{name}_final.png"));
-            let style = FieldMapStyle {
-                title,
-                unit,
-                time: Some(sim.time()),
-                range: Some((-m, m)),
-                ..Default::default()
-            };
-            write_field_map(&path, &field, name, &style)?;
-            maps.push(path);
-        }
+        let mut maps = write_foundry_maps(&self.out_dir, sim, &field);
+        write_segregation_maps(&self.out_dir, &mut maps, sim, &field)?;
         let pores =
             write_pore_pictures(&self.out_dir, &mut maps, self.initial_hydrogen, sim, &field)?;
         self.files.extend(maps);
+        Ok(pores)
+    }
+
+    /// Temperature and liquid fraction at the probe against time.
+    fn write_probe_curves(&mut self) -> anyhow::Result<()> {
         let curves_path = self.out_dir.join("probe_temperature.png");
         write_curves(
             &curves_path,
@@ -489,116 +431,162 @@ impl RunWriter {
         )?;
         self.files.push(curves_path);
         self.files.push(fraction_path);
-        self.files.push(self.csv.finish()?);
-        self.files.push(self.vtk.pvd_path());
+        Ok(())
+    }
+}
 
-        let totals = sim.totals();
-        let mut summary = Summary {
-            scene: opts.scene.clone(),
-            preset: config.preset.name().to_string(),
-            end_time: sim.time(),
-            steps,
-            wall_time,
-            metrics: Vec::new(),
-            files: Vec::new(),
+/// Foundry maps at the end: where and how fast each cell solidified. A field with no
+/// finite value yet (Niyama before any cell solidified) has nothing to draw; that
+/// is not an error of the run, and its map is left out.
+fn write_foundry_maps(
+    out_dir: &Path,
+    sim: &CastingSimulation,
+    field: &StructuredField,
+) -> Vec<PathBuf> {
+    let mut maps = Vec::new();
+    for (name, title, unit) in &FIELDS[2..] {
+        let path = out_dir.join(format!("{name}_final.png"));
+        let style = FieldMapStyle {
+            title,
+            unit,
+            time: Some(sim.time()),
+            ..Default::default()
         };
-        let n = config.numerics();
+        if write_field_map(&path, field, name, &style).is_ok() {
+            maps.push(path);
+        }
+    }
+    maps
+}
+
+/// Segregation maps at the end of the solutes the model carries, with a colour range
+/// symmetric around 0; the paths pushed to `files`.
+fn write_segregation_maps(
+    out_dir: &Path,
+    files: &mut Vec<PathBuf>,
+    sim: &CastingSimulation,
+    field: &StructuredField,
+) -> anyhow::Result<()> {
+    let names: Vec<&str> = field.cell_arrays.iter().map(|v| v.0).collect();
+    for (name, _, title, unit) in SEGREGATION_FIELDS {
+        if !names.contains(&name) || !sim.config().physics.solutes.any() {
+            continue;
+        }
+        let values = field.array(name)?;
+        let m = values.iter().fold(0.0f64, |a, v| a.max(v.abs())).max(1e-12);
+        let path = out_dir.join(format!("{name}_final.png"));
+        let style = FieldMapStyle {
+            title,
+            unit,
+            time: Some(sim.time()),
+            range: Some((-m, m)),
+            ..Default::default()
+        };
+        write_field_map(&path, field, name, &style)?;
+        files.push(path);
+    }
+    Ok(())
+}
+
+/// The summary lines every casting run has: mesh, step, solidification and the
+/// energy balance, the temperature range at the end.
+fn thermal_metrics(summary: &mut Summary, sim: &CastingSimulation, config: &CastingConfig) {
+    let totals = sim.totals();
+    let n = config.numerics();
+    summary.metric(
+        "cells",
+        (n.nx * n.ny) as f64,
+        "1",
+        &format!("{} × {} finite volumes", n.nx, n.ny),
+    );
+    summary.metric("dt", n.dt, "s", "internal time step (upper bound)");
+    summary.metric(
+        "solid_fraction",
+        totals.solid_fraction,
+        "1",
+        "solid volume fraction of the casting",
+    );
+    summary.metric(
+        "solidification_end",
+        totals.solidification_end_time,
+        "s",
+        "time the last liquid disappeared (-1: not yet)",
+    );
+    summary.metric(
+        "min_niyama",
+        totals.min_niyama,
+        "K^0.5 s^0.5/m",
+        "lowest Niyama value (-1: none evaluated)",
+    );
+    summary.metric(
+        "energy_balance_error",
+        totals.energy_balance_error,
+        "1",
+        "(enthalpy change - boundary heat in) / heat in",
+    );
+    summary.metric(
+        "min_temperature",
+        totals.min_temperature,
+        "K",
+        "coldest cell at the end",
+    );
+    summary.metric(
+        "max_temperature",
+        totals.max_temperature,
+        "K",
+        "hottest cell at the end",
+    );
+}
+
+/// The summary lines of the physics the scene switched on: feeding (flow),
+/// macrosegregation (solutes), pores, and the coupling cycles of flow and solutes.
+fn physics_metrics(
+    summary: &mut Summary,
+    sim: &CastingSimulation,
+    config: &CastingConfig,
+    pores: Option<&PoreStats>,
+) {
+    if config.physics.flow {
+        let (fed, unfed) = sim.feeding();
         summary.metric(
-            "cells",
-            (n.nx * n.ny) as f64,
-            "1",
-            &format!("{} × {} finite volumes", n.nx, n.ny),
-        );
-        summary.metric("dt", n.dt, "s", "internal time step (upper bound)");
-        summary.metric(
-            "solid_fraction",
-            totals.solid_fraction,
-            "1",
-            "solid volume fraction of the casting",
+            "fed_volume",
+            fed,
+            "m2",
+            "melt fed through open walls (per metre of depth)",
         );
         summary.metric(
-            "solidification_end",
-            totals.solidification_end_time,
-            "s",
-            "time the last liquid disappeared (-1: not yet)",
+            "unfed_shrinkage",
+            unfed,
+            "m2",
+            "shrinkage of liquid pockets cut off from every opening (per metre of depth)",
         );
-        summary.metric(
-            "min_niyama",
-            totals.min_niyama,
-            "K^0.5 s^0.5/m",
-            "lowest Niyama value (-1: none evaluated)",
-        );
-        summary.metric(
-            "energy_balance_error",
-            totals.energy_balance_error,
-            "1",
-            "(enthalpy change - boundary heat in) / heat in",
-        );
-        summary.metric(
-            "min_temperature",
-            totals.min_temperature,
-            "K",
-            "coldest cell at the end",
-        );
-        summary.metric(
-            "max_temperature",
-            totals.max_temperature,
-            "K",
-            "hottest cell at the end",
-        );
-        if config.physics.flow {
-            let (fed, unfed) = sim.feeding();
+    }
+    for (name, solute, _, _) in SEGREGATION_FIELDS {
+        if let Some((lo, hi)) = sim.segregation_range(solute) {
             summary.metric(
-                "fed_volume",
-                fed,
-                "m2",
-                "melt fed through open walls (per metre of depth)",
+                &format!("{name}_min"),
+                100.0 * lo,
+                "wt%",
+                "lowest mixture-minus-nominal concentration",
             );
             summary.metric(
-                "unfed_shrinkage",
-                unfed,
-                "m2",
-                "shrinkage of liquid pockets cut off from every opening (per metre of depth)",
+                &format!("{name}_max"),
+                100.0 * hi,
+                "wt%",
+                "highest mixture-minus-nominal concentration",
             );
         }
-        for (name, solute, _, _) in SEGREGATION_FIELDS {
-            if let Some((lo, hi)) = sim.segregation_range(solute) {
-                summary.metric(
-                    &format!("{name}_min"),
-                    100.0 * lo,
-                    "wt%",
-                    "lowest mixture-minus-nominal concentration",
-                );
-                summary.metric(
-                    &format!("{name}_max"),
-                    100.0 * hi,
-                    "wt%",
-                    "highest mixture-minus-nominal concentration",
-                );
-            }
-        }
-        if let Some(p) = &pores {
-            pore_metrics(&mut summary, p);
-        }
-        if config.physics.flow || config.physics.solutes.any() {
-            summary.metric(
-                "coupling_cycles",
-                sim.coupling_cycles() as f64,
-                "1",
-                "sub-steps accepted on a two-branch coupling cycle",
-            );
-        }
-        summary.files = self
-            .files
-            .iter()
-            .map(|p| {
-                p.strip_prefix(&self.out_dir)
-                    .map(Path::to_path_buf)
-                    .unwrap_or_else(|_| p.clone())
-            })
-            .collect();
-        summary.write_json(&self.out_dir.join("summary.json"))?;
-        Ok(summary)
+    }
+    if let Some(p) = pores {
+        pore_metrics(summary, p);
+    }
+    if config.physics.flow || config.physics.solutes.any() {
+        summary.metric(
+            "coupling_cycles",
+            sim.coupling_cycles() as f64,
+            "1",
+            "sub-steps accepted on a two-branch coupling cycle",
+        );
     }
 }
 
@@ -781,17 +769,6 @@ mod tests {
     use super::*;
 
     #[test]
-    fn missing_scene_names_the_file() {
-        let opts = RunOptions {
-            scene: "no/such/scene.toml".into(),
-            out: None,
-            preset: None,
-        };
-        let err = run(&opts).unwrap_err();
-        assert!(format!("{err:#}").contains("no/such/scene.toml"), "{err:#}");
-    }
-
-    #[test]
     fn a_porosity_run_writes_pore_columns_arrays_maps_figure_and_summary() {
         let dir = tempfile::tempdir().unwrap();
         let scene = dir.path().join("porous.toml");
@@ -799,12 +776,12 @@ mod tests {
         let (_, text) = castfmu_core::verification::POROSITY_SCENES[1];
         std::fs::write(&scene, text).unwrap();
         let out = dir.path().join("out");
-        let summary = run(&RunOptions {
+        let opts = RunOptions {
             scene,
             out: Some(out.clone()),
             preset: Some("fast".into()),
-        })
-        .unwrap();
+        };
+        let summary = run_casting_scene(&opts, text).unwrap();
         let metric = |name: &str| {
             summary
                 .metrics
@@ -855,15 +832,5 @@ mod tests {
         }
         // The inclusions are a pseudo-solute, never a segregation map.
         assert!(!out.join("segregation_inclusions_final.png").exists());
-    }
-
-    #[test]
-    fn default_out_dir_is_named_after_the_scene() {
-        let opts = RunOptions {
-            scene: "scenes/stefan.toml".into(),
-            out: None,
-            preset: None,
-        };
-        assert_eq!(opts.out_dir(), PathBuf::from("out/stefan"));
     }
 }

@@ -1,4 +1,4 @@
-//! `castfmu bench porosity`: what the pores cost and what they come to (issue 5).
+//! `castfmu bench porosity`: what the pores cost and what they come to.
 //!
 //! (a) The balanced plate of scenes/a356-plate.toml (flow, Si, Mg, H) with porosity
 //!     off and on (scenes/a356-porosity-025.toml: the same plate with the pores at
@@ -12,7 +12,7 @@
 //!     figure 2.1 analogue of each casting is written to out/bench-porosity/.
 //! (c) The trend against the resolution: the slopes, f_P and activation of the three
 //!     castings at the fast and balanced presets (with `--accurate` also the accurate
-//!     one, ~15 min a casting), the speed/accuracy trade of the pore results.
+//!     one, long), the speed/accuracy trade of the pore results.
 
 use std::path::Path;
 
@@ -20,12 +20,12 @@ use castfmu_core::casting::CastingConfig;
 use castfmu_core::config::Preset;
 use castfmu_core::verification::porosity_config;
 
-use crate::bench::{BenchRow, BenchTable};
+use super::table::{BenchRow, BenchTable};
+use super::timing::median;
 use crate::output::table::{sci, sig, Table};
-use crate::porosity::{run_casting, write_cooling_rate_figure, CastingRun};
+use crate::run::pores::{run_casting, write_cooling_rate_figure, CastingRun};
 
-/// Runs of each of porosity off and on for the cost ratio (medians; the balanced
-/// plate takes ~25 s a run on this machine).
+/// Runs of each of porosity off and on for the cost ratio (medians).
 pub const COST_REPEATS: usize = 3;
 
 /// The three castings (scenes/a356-porosity-011/025/031.toml): initial hydrogen
@@ -37,7 +37,7 @@ pub const RATES: [f64; 3] = [0.1, 1.0, 10.0];
 
 /// The balanced plate of scenes/a356-plate.toml (flow, Si, Mg, H).
 pub fn plate() -> anyhow::Result<CastingConfig> {
-    let mut cfg = CastingConfig::from_toml_str(include_str!("../../scenes/a356-plate.toml"))?;
+    let mut cfg = CastingConfig::from_toml_str(include_str!("../../../scenes/a356-plate.toml"))?;
     cfg.preset = Preset::Balanced;
     Ok(cfg)
 }
@@ -49,11 +49,6 @@ fn casting(h0: f64, preset: Preset) -> anyhow::Result<CastingConfig> {
     cfg.preset = preset;
     cfg.validate()?;
     Ok(cfg)
-}
-
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
 }
 
 /// The table of the three castings' runs, numbers to 3 significant digits.
@@ -142,6 +137,28 @@ pub fn presets_table(runs: &[(f64, Preset, &CastingRun)]) -> Table {
 /// The benchmark: the cost rows (porosity off, on), the castings table in the notes;
 /// with `accurate` the trend table holds the accurate preset too.
 pub fn porosity(accurate: bool) -> anyhow::Result<BenchTable> {
+    let (cost, rows, mut notes) = cost_study()?;
+    let runs = castings_study(&cost, &mut notes)?;
+    trend_study(&runs, accurate, &mut notes)?;
+    Ok(BenchTable {
+        name: "porosity".into(),
+        error_meaning: "wall time relative to porosity off (the cost ratio)".into(),
+        rows,
+        notes,
+    })
+}
+
+/// What the cost study leaves to the castings study: the off medians it compares
+/// with and the balanced 0.25 cc/100 g run it can reuse.
+struct Cost {
+    off_wall: f64,
+    off_cpu: f64,
+    on_cfg: CastingConfig,
+    on: CastingRun,
+}
+
+/// (a) Porosity off and on, alternated: the two rows and the notes on the cost.
+fn cost_study() -> anyhow::Result<(Cost, Vec<BenchRow>, Vec<String>)> {
     let off_cfg = plate()?;
     let on_cfg = casting(0.25, Preset::Balanced)?;
     let (mut off_runs, mut on_runs) = (Vec::new(), Vec::new());
@@ -182,7 +199,7 @@ pub fn porosity(accurate: bool) -> anyhow::Result<BenchTable> {
             .collect::<Vec<_>>()
             .join(", ")
     };
-    let mut notes = vec![
+    let notes = vec![
         format!(
             "balanced plate (scenes/a356-plate.toml: flow, Si, Mg, H) to complete \
              solidification (off {:.0} s, on {:.0} s simulated); on: scenes/a356-porosity-025.toml \
@@ -211,7 +228,22 @@ pub fn porosity(accurate: bool) -> anyhow::Result<BenchTable> {
             }
         ),
     ];
-    // (b) the three castings (the cost run is reused if a scene is the same).
+    let cost = Cost {
+        off_wall,
+        off_cpu,
+        on_cfg,
+        on,
+    };
+    Ok((cost, rows, notes))
+}
+
+/// (b) The three castings at the balanced preset, each with its figure 2.1
+/// analogue; the table in the notes. Returns (h0, alpha, thesis activation, run).
+fn castings_study(
+    cost: &Cost,
+    notes: &mut Vec<String>,
+) -> anyhow::Result<Vec<(f64, f64, f64, CastingRun)>> {
+    let (off_wall, off_cpu) = (cost.off_wall, cost.off_cpu);
     let out_dir = Path::new("out").join("bench-porosity");
     std::fs::create_dir_all(&out_dir)?;
     let mut runs = Vec::new();
@@ -224,8 +256,8 @@ pub fn porosity(accurate: bool) -> anyhow::Result<BenchTable> {
             cfg.porosity.flux,
             cfg.porosity.gas_pressure
         );
-        let run = if cfg == on_cfg {
-            on.clone()
+        let run = if cfg == cost.on_cfg {
+            cost.on.clone()
         } else {
             run_casting(&cfg)?
         };
@@ -257,7 +289,15 @@ pub fn porosity(accurate: bool) -> anyhow::Result<BenchTable> {
             .into(),
     );
     notes.push(castings_table(&refs).markdown());
-    // (c) the trend against the preset; the balanced runs are those of (b).
+    Ok(runs)
+}
+
+/// (c) The trend against the preset; the balanced runs are those of (b).
+fn trend_study(
+    runs: &[(f64, f64, f64, CastingRun)],
+    accurate: bool,
+    notes: &mut Vec<String>,
+) -> anyhow::Result<()> {
     let mut by_preset = Vec::new();
     for (h0, _) in CASTINGS {
         by_preset.push((h0, Preset::Fast, run_casting(&casting(h0, Preset::Fast)?)?));
@@ -288,18 +328,13 @@ pub fn porosity(accurate: bool) -> anyhow::Result<BenchTable> {
         }
     ));
     notes.push(presets_table(&trend).markdown());
-    Ok(BenchTable {
-        name: "porosity".into(),
-        error_meaning: "wall time relative to porosity off (the cost ratio)".into(),
-        rows,
-        notes,
-    })
+    Ok(())
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::porosity::PoreStats;
+    use crate::run::pores::PoreStats;
     use castfmu_core::verification::PowerFit;
 
     /// A run whose fits are f = 1e-3 · rate^-0.5 and d = 20 µm · rate^-0.1.
