@@ -25,7 +25,6 @@
 //! tolerance, relative), not bit for bit.
 
 pub mod outputs;
-pub mod units;
 
 use castfmu_core::bifilm::iefgm::{IefgmSimulation, IefgmState};
 use castfmu_core::bifilm::{bifilm_params, BifilmConfig, BifilmParam, FarField};
@@ -34,6 +33,7 @@ use castfmu_fmi2::model::{
     Fmi2Model, Log, LogLevel, SetPhase, StepOutcome, ValueReference, VariableError,
 };
 use castfmu_fmi2::params;
+use castfmu_fmi2::units;
 use castfmu_fmi2::variables::{DefaultExperiment, LogCategory, ModelInfo, ScalarVariable};
 use serde::{Deserialize, Serialize};
 
@@ -235,6 +235,11 @@ fn param_description(spec: &BifilmParam) -> String {
     }
 }
 
+/// The units of the variables, in the order of the UnitDefinitions.
+const UNITS: [&str; 11] = [
+    "1", "m", "m2", "s", "m/s", "m/s2", "kg/m3", "Pa", "Pa.s", "rad", "rad/s",
+];
+
 fn build_model_info() -> ModelInfo {
     let mut variables: Vec<ScalarVariable> = fmu_params()
         .iter()
@@ -254,7 +259,7 @@ fn build_model_info() -> ModelInfo {
                       11 x 21 grid as wall data (PHYSICS.md part B)"
             .into(),
         version: env!("CARGO_PKG_VERSION").into(),
-        units: units::declared_units(&variables),
+        units: units::declared_units(&UNITS, &variables),
         log_categories: vec![LogCategory {
             name: "logSolver".into(),
             description: "Solver progress: internal coupled steps, stable step, far-field updates"

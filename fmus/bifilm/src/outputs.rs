@@ -198,7 +198,7 @@ impl Output {
         let (kind, variability) = if self.is_real() {
             (
                 VariableKind::Real {
-                    unit: crate::units::fmi_unit(unit),
+                    unit: castfmu_fmi2::units::fmi_unit(unit),
                     start: None,
                     min: None,
                     max: None,
@@ -340,7 +340,7 @@ impl FarFieldInput {
             variability: Variability::Continuous,
             initial: None,
             kind: VariableKind::Real {
-                unit: crate::units::fmi_unit("m/s"),
+                unit: castfmu_fmi2::units::fmi_unit("m/s"),
                 start: Some(0.0),
                 min: None,
                 max: None,

@@ -14,7 +14,6 @@
 
 pub mod origins;
 pub mod outputs;
-pub mod units;
 
 use castfmu_core::casting::{casting_params, CastingConfig, CastingParam, CastingSimulation};
 use castfmu_core::config::{ParamKind, ParamValue};
@@ -22,6 +21,7 @@ use castfmu_fmi2::model::{
     Fmi2Model, Log, LogLevel, SetPhase, StepOutcome, ValueReference, VariableError,
 };
 use castfmu_fmi2::params;
+use castfmu_fmi2::units;
 use castfmu_fmi2::variables::{DefaultExperiment, LogCategory, ModelInfo, ScalarVariable};
 use serde::{Deserialize, Serialize};
 
@@ -131,6 +131,38 @@ fn param_description(spec: &CastingParam) -> String {
     }
 }
 
+/// The units of the variables, in the order of the UnitDefinitions.
+const UNITS: [&str; 28] = [
+    "1",
+    "m",
+    "s",
+    "K",
+    "K/s",
+    "K/m",
+    "kg/m3",
+    "J/kg",
+    "J/(kg.K)",
+    "J/m",
+    "W/(m.K)",
+    "W/(m2.K)",
+    "1/K",
+    "m/s",
+    "m2",
+    "kg/m",
+    "N/m",
+    "1/m3",
+    "m/s2",
+    "m2/s",
+    "Pa",
+    "Pa.s",
+    "J/mol",
+    "cc/100g",
+    "wt%",
+    "K/wt%",
+    "1/wt%",
+    "K0.5.s0.5/m",
+];
+
 fn build_model_info() -> ModelInfo {
     let mut variables: Vec<ScalarVariable> = fmu_params()
         .iter()
@@ -157,7 +189,7 @@ fn build_model_info() -> ModelInfo {
                       window is an fmi2Error that leaves the state untouched"
             .into(),
         version: env!("CARGO_PKG_VERSION").into(),
-        units: units::declared_units(&variables),
+        units: units::declared_units(&UNITS, &variables),
         log_categories: vec![LogCategory {
             name: "logSolver".into(),
             description: "Solver progress: sub-steps, Newton iterations, step-size cuts".into(),

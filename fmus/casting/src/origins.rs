@@ -118,7 +118,7 @@ impl OriginInput {
             variability: Variability::Continuous,
             initial: None,
             kind: VariableKind::Real {
-                unit: crate::units::fmi_unit(self.unit()),
+                unit: castfmu_fmi2::units::fmi_unit(self.unit()),
                 start: Some(start.get(self)),
                 min: None,
                 max: None,

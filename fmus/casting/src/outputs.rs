@@ -218,7 +218,7 @@ impl Output {
                 max: None,
             },
             _ => VariableKind::Real {
-                unit: crate::units::fmi_unit(unit),
+                unit: castfmu_fmi2::units::fmi_unit(unit),
                 start: None,
                 min: None,
                 max: None,
