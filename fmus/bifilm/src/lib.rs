@@ -37,7 +37,7 @@ use castfmu_fmi2::units;
 use castfmu_fmi2::variables::{DefaultExperiment, LogCategory, ModelInfo, ScalarVariable};
 use serde::{Deserialize, Serialize};
 
-use outputs::{FarFieldInput, Output};
+use outputs::{Output, FARFIELD};
 
 /// Value references of parameters start here: `PARAMETER_VR_BASE + index` in
 /// [`fmu_params`].
@@ -165,7 +165,7 @@ impl BifilmModel {
         Self::param(vr)
             .map(|p| p.key.to_string())
             .or_else(|| Output::from_vr(vr).map(|o| o.name().to_string()))
-            .or_else(|| FarFieldInput::from_vr(vr).map(FarFieldInput::name))
+            .or_else(|| FARFIELD.from_vr(vr).map(|p| FARFIELD.name(p)))
             .unwrap_or_default()
     }
 
@@ -247,7 +247,7 @@ fn build_model_info() -> ModelInfo {
         .map(|(i, p)| param_variable(i, p))
         .collect();
     variables.extend(Output::all().map(Output::variable));
-    variables.extend(FarFieldInput::all().map(FarFieldInput::variable));
+    variables.extend(FARFIELD.variables());
     let defaults = start_config();
     ModelInfo {
         model_name: "Bifilm".into(),
@@ -299,13 +299,13 @@ impl Fmi2Model for BifilmModel {
                 .as_real()
                 .ok_or_else(|| Self::wrong_type(vr, "Real"));
         }
-        if let Some(input) = FarFieldInput::from_vr(vr) {
-            let values = if input.component == 0 {
+        if let Some(p) = FARFIELD.from_vr(vr) {
+            let values = if p.field == 0 {
                 &self.farfield.u
             } else {
                 &self.farfield.v
             };
-            return Ok(values[input.index()]);
+            return Ok(values[p.index()]);
         }
         match Output::from_vr(vr) {
             Some(o) if o.is_real() => Ok(self.output(o)),
@@ -320,19 +320,19 @@ impl Fmi2Model for BifilmModel {
         value: f64,
         phase: SetPhase,
     ) -> Result<(), VariableError> {
-        if let Some(input) = FarFieldInput::from_vr(vr) {
+        if let Some(p) = FARFIELD.from_vr(vr) {
             if !value.is_finite() {
                 return Err(VariableError::Invalid(format!(
                     "{} = {value} m/s is not allowed: must be a finite velocity",
-                    input.name()
+                    FARFIELD.name(p)
                 )));
             }
-            let values = if input.component == 0 {
+            let values = if p.field == 0 {
                 &mut self.farfield.u
             } else {
                 &mut self.farfield.v
             };
-            values[input.index()] = value;
+            values[p.index()] = value;
             return Ok(());
         }
         self.set_param(vr, ParamValue::Real(value), phase, "Real")

@@ -4,7 +4,7 @@
 
 use castfmu_core::bifilm::iefgm::IefgmSimulation;
 use castfmu_core::bifilm::{BifilmConfig, ShapeKind};
-use castfmu_core::exchange::{GRID_NX, GRID_NY};
+use castfmu_fmi2::grid::{Grid, GridField};
 use castfmu_fmi2::model::ValueReference;
 use castfmu_fmi2::variables::{Causality, Initial, ScalarVariable, Variability, VariableKind};
 
@@ -146,11 +146,29 @@ pub const OUTPUTS: [(Output, ValueReference, &str, &str, &str); 16] = [
     ),
 ];
 
-/// Value reference of `farfield.u[1,1]`; `farfield.u[i,j]` is
-/// `FARFIELD_U_VR_BASE + (i-1) + (j-1)·GRID_NX`.
-pub const FARFIELD_U_VR_BASE: ValueReference = 20_000;
-/// Value reference of `farfield.v[1,1]`.
-pub const FARFIELD_V_VR_BASE: ValueReference = 30_000;
+/// The far-field inputs `farfield.u[i,j]`, `farfield.v[i,j]` (m/s) on the exchange grid
+/// over the domain, in that field order.
+pub const FARFIELD: Grid = Grid {
+    fields: &[
+        GridField {
+            name: "farfield.u",
+            base: 20_000,
+            unit: "m/s",
+            what: "Far-field fluid velocity, x component, at",
+        },
+        GridField {
+            name: "farfield.v",
+            base: 30_000,
+            unit: "m/s",
+            what: "Far-field fluid velocity, y component, at",
+        },
+    ],
+    causality: Causality::Input,
+    initial: None,
+    start: Some(0.0),
+    span: "spanning [0, domain.width] × [0, domain.height]; the wall velocities when \
+           farfield.enabled",
+};
 
 impl Output {
     /// Every output, in value-reference order.
@@ -270,88 +288,10 @@ pub fn output_values(sim: &IefgmSimulation, start_time: f64) -> Vec<f64> {
         .collect()
 }
 
-/// A far-field input: component (0 = u, 1 = v) at 0-based grid point (i, j).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct FarFieldInput {
-    pub component: usize,
-    pub i: usize,
-    pub j: usize,
-}
-
-impl FarFieldInput {
-    /// Every input, u then v, each in value-reference order.
-    pub fn all() -> impl Iterator<Item = FarFieldInput> {
-        (0..2).flat_map(|component| {
-            (0..GRID_NY)
-                .flat_map(move |j| (0..GRID_NX).map(move |i| FarFieldInput { component, i, j }))
-        })
-    }
-
-    /// Index `i + NX j` into the far field's arrays.
-    pub fn index(self) -> usize {
-        self.i + GRID_NX * self.j
-    }
-
-    pub fn value_reference(self) -> ValueReference {
-        let base = if self.component == 0 {
-            FARFIELD_U_VR_BASE
-        } else {
-            FARFIELD_V_VR_BASE
-        };
-        base + self.index() as ValueReference
-    }
-
-    pub fn from_vr(vr: ValueReference) -> Option<FarFieldInput> {
-        let n = (GRID_NX * GRID_NY) as ValueReference;
-        let (component, k) = if (FARFIELD_U_VR_BASE..FARFIELD_U_VR_BASE + n).contains(&vr) {
-            (0, vr - FARFIELD_U_VR_BASE)
-        } else if (FARFIELD_V_VR_BASE..FARFIELD_V_VR_BASE + n).contains(&vr) {
-            (1, vr - FARFIELD_V_VR_BASE)
-        } else {
-            return None;
-        };
-        let k = k as usize;
-        Some(FarFieldInput {
-            component,
-            i: k % GRID_NX,
-            j: k / GRID_NX,
-        })
-    }
-
-    /// Structured name with 1-based indices: `farfield.u[3,7]`.
-    pub fn name(self) -> String {
-        let c = if self.component == 0 { "u" } else { "v" };
-        format!("farfield.{c}[{},{}]", self.i + 1, self.j + 1)
-    }
-
-    pub fn variable(self) -> ScalarVariable {
-        let c = if self.component == 0 { "x" } else { "y" };
-        ScalarVariable {
-            name: self.name(),
-            value_reference: self.value_reference(),
-            description: format!(
-                "Far-field fluid velocity, {c} component, at grid point ({}, {}) of \
-                 {GRID_NX} × {GRID_NY} spanning [0, domain.width] × [0, \
-                 domain.height]; the wall velocities when farfield.enabled",
-                self.i + 1,
-                self.j + 1
-            ),
-            causality: Causality::Input,
-            variability: Variability::Continuous,
-            initial: None,
-            kind: VariableKind::Real {
-                unit: castfmu_fmi2::units::fmi_unit("m/s"),
-                start: Some(0.0),
-                min: None,
-                max: None,
-            },
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use castfmu_core::exchange::{GRID_NX, GRID_NY};
 
     #[test]
     fn value_references_are_unique_and_round_trip() {
@@ -362,15 +302,10 @@ mod tests {
             assert_eq!(Output::from_vr(vr), Some(o));
             assert_eq!(Output::all().nth(o.index()), Some(o));
         }
-        for f in FarFieldInput::all() {
-            let vr = f.value_reference();
-            assert!(seen.insert(vr), "{f:?} reuses vr {vr}");
-            assert_eq!(FarFieldInput::from_vr(vr), Some(f));
+        for p in FARFIELD.points() {
+            let vr = FARFIELD.value_reference(p);
+            assert!(seen.insert(vr), "{p:?} reuses vr {vr}");
         }
         assert_eq!(seen.len(), OUTPUTS.len() + 2 * GRID_NX * GRID_NY);
-        assert_eq!(
-            FarFieldInput::all().last().map(|f| f.name()),
-            Some(format!("farfield.v[{GRID_NX},{GRID_NY}]"))
-        );
     }
 }

@@ -3,7 +3,7 @@
 //! inputs, bit-identity with the native solver, the discard path, FMU states — not
 //! the solver's numbers (castfmu-core's IEFGM tests do that).
 
-use bifilm::outputs::{FarFieldInput, Output, OUTPUTS};
+use bifilm::outputs::{Output, FARFIELD, OUTPUTS};
 use bifilm::{fmu_params, start_config, BifilmModel, PARAMETER_VR_BASE};
 use castfmu_core::bifilm::iefgm::IefgmSimulation;
 use castfmu_core::bifilm::{BifilmConfig, FarField};
@@ -236,11 +236,11 @@ fn stepping_through_the_model_equals_the_native_simulation() {
         .unwrap();
     let shear = |_x: f64, y: f64| [0.5 * (y - 0.01), 0.0];
     let field = FarField::sampled(0.010, 0.020, shear);
-    for input in FarFieldInput::all().filter(|f| f.component == 0) {
+    for p in FARFIELD.points().filter(|p| p.field == 0) {
         model
             .set_real(
-                input.value_reference(),
-                field.u[input.index()],
+                FARFIELD.value_reference(p),
+                field.u[p.index()],
                 SetPhase::Instantiated,
             )
             .unwrap();

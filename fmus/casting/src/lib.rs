@@ -17,6 +17,7 @@ pub mod outputs;
 
 use castfmu_core::casting::{casting_params, CastingConfig, CastingParam, CastingSimulation};
 use castfmu_core::config::{ParamKind, ParamValue};
+use castfmu_core::exchange::{GRID_NX, GRID_NY};
 use castfmu_fmi2::model::{
     Fmi2Model, Log, LogLevel, SetPhase, StepOutcome, ValueReference, VariableError,
 };
@@ -26,7 +27,7 @@ use castfmu_fmi2::variables::{DefaultExperiment, LogCategory, ModelInfo, ScalarV
 use serde::{Deserialize, Serialize};
 
 use origins::{OriginInput, PoreOrigins};
-use outputs::{Output, WINDOW_NX, WINDOW_NY};
+use outputs::Output;
 
 /// Value references of parameters start here: `PARAMETER_VR_BASE + index` in
 /// [`fmu_params`].
@@ -34,7 +35,7 @@ pub const PARAMETER_VR_BASE: ValueReference = 1000;
 
 /// The registry keys the FMU does not expose: the window's sampling grid is the
 /// structure of the FMU's outputs (`window.T[i,j]`), fixed at
-/// [`WINDOW_NX`] × [`WINDOW_NY`] in modelDescription.xml.
+/// [`GRID_NX`] × [`GRID_NY`] in modelDescription.xml.
 const STRUCTURAL_KEYS: [&str; 2] = ["window.nx", "window.ny"];
 
 /// The parameters the FMU exposes, in value-reference order.
@@ -52,8 +53,8 @@ pub fn fmu_params() -> &'static [&'static CastingParam] {
 /// with the window grid of the FMU's outputs.
 pub fn start_config() -> CastingConfig {
     let mut config = CastingConfig::default();
-    config.window.nx = WINDOW_NX as u32;
-    config.window.ny = WINDOW_NY as u32;
+    config.window.nx = GRID_NX as u32;
+    config.window.ny = GRID_NY as u32;
     config
 }
 

@@ -5,69 +5,40 @@
 use castfmu_core::casting::porosity::MASS_FRACTION_PER_CC_100G;
 use castfmu_core::casting::solidification::EnthalpyTable;
 use castfmu_core::casting::{CastingConfig, CastingSimulation};
+use castfmu_fmi2::grid::{Grid, GridField, GridPoint};
 use castfmu_fmi2::model::ValueReference;
 use castfmu_fmi2::variables::{Causality, Initial, ScalarVariable, Variability, VariableKind};
 
-/// Window grid points along x (i = 1..=WINDOW_NX in the variable names).
-pub const WINDOW_NX: usize = 11;
-/// Window grid points along y (j = 1..=WINDOW_NY).
-pub const WINDOW_NY: usize = 21;
-
-/// A field sampled on the window grid.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum WindowField {
-    /// Temperature (K).
-    Temperature,
-    /// Superficial velocity along x (m/s).
-    VelocityX,
-    /// Superficial velocity along y (m/s).
-    VelocityY,
-}
-
-/// (field, value reference of `[1,1]`, name, unit, meaning); `window.<f>[i,j]` has
-/// value reference `base + (i-1) + (j-1)·WINDOW_NX`.
-const WINDOW_FIELDS: [(WindowField, ValueReference, &str, &str, &str); 3] = [
-    (WindowField::Temperature, 10_000, "T", "K", "Temperature"),
-    (
-        WindowField::VelocityX,
-        20_000,
-        "u",
-        "m/s",
-        "Superficial liquid velocity along x (zero without flow)",
-    ),
-    (
-        WindowField::VelocityY,
-        30_000,
-        "v",
-        "m/s",
-        "Superficial liquid velocity along y (zero without flow)",
-    ),
-];
-
-/// Value reference of `window.T[1,1]`.
-pub const WINDOW_T_VR_BASE: ValueReference = WINDOW_FIELDS[0].1;
-const WINDOW_POINTS: usize = WINDOW_NX * WINDOW_NY;
-
-impl WindowField {
-    fn row(
-        self,
-    ) -> &'static (
-        WindowField,
-        ValueReference,
-        &'static str,
-        &'static str,
-        &'static str,
-    ) {
-        // Every variant has its row (tested below).
-        WINDOW_FIELDS
-            .iter()
-            .find(|r| r.0 == self)
-            .unwrap_or(&WINDOW_FIELDS[0])
-    }
-    fn position(self) -> usize {
-        WINDOW_FIELDS.iter().position(|r| r.0 == self).unwrap_or(0)
-    }
-}
+/// The sampling window: `window.T[i,j]`, `window.u[i,j]`, `window.v[i,j]` on the
+/// exchange grid, in that field order.
+pub const WINDOW: Grid = Grid {
+    fields: &[
+        GridField {
+            name: "window.T",
+            base: 10_000,
+            unit: "K",
+            what: "Temperature at window",
+        },
+        GridField {
+            name: "window.u",
+            base: 20_000,
+            unit: "m/s",
+            what: "Superficial liquid velocity along x (zero without flow) at window",
+        },
+        GridField {
+            name: "window.v",
+            base: 30_000,
+            unit: "m/s",
+            what: "Superficial liquid velocity along y (zero without flow) at window",
+        },
+    ],
+    causality: Causality::Output,
+    initial: Some(Initial::Calculated),
+    start: None,
+    span: "spanning window.x0 .. x0 + width, window.y0 .. y0 + height",
+};
+/// The temperature field (K) of [`WINDOW`].
+pub const WINDOW_T: usize = 0;
 
 /// Every output of the FMU.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -102,8 +73,8 @@ pub enum Output {
     MeanPorosity,
     MaxPorosity,
     PoreHydrogen,
-    /// `window.<field>[i,j]` with 0-based (i, j).
-    Window(WindowField, usize, usize),
+    /// A variable of the [`WINDOW`].
+    Window(GridPoint),
 }
 
 /// (output, value reference, name, unit, description) of the scalar outputs.
@@ -146,15 +117,12 @@ impl Output {
         SCALARS
             .iter()
             .map(|s| s.0)
-            .chain(WINDOW_FIELDS.iter().flat_map(|r| {
-                (0..WINDOW_NY)
-                    .flat_map(move |j| (0..WINDOW_NX).map(move |i| Output::Window(r.0, i, j)))
-            }))
+            .chain(WINDOW.points().map(Output::Window))
     }
 
     pub fn value_reference(self) -> ValueReference {
         match self {
-            Output::Window(f, i, j) => f.row().1 + (i + j * WINDOW_NX) as ValueReference,
+            Output::Window(p) => WINDOW.value_reference(p),
             scalar => SCALARS
                 .iter()
                 .find(|s| s.0 == scalar)
@@ -165,13 +133,8 @@ impl Output {
     }
 
     pub fn from_vr(vr: ValueReference) -> Option<Output> {
-        for r in &WINDOW_FIELDS {
-            if let Some(k) = vr.checked_sub(r.1) {
-                let k = k as usize;
-                if k < WINDOW_POINTS {
-                    return Some(Output::Window(r.0, k % WINDOW_NX, k / WINDOW_NX));
-                }
-            }
+        if let Some(p) = WINDOW.from_vr(vr) {
+            return Some(Output::Window(p));
         }
         SCALARS.iter().find(|s| s.1 == vr).map(|s| s.0)
     }
@@ -179,7 +142,7 @@ impl Output {
     /// The structured name, 1-based window indices: `window.T[3,7]`.
     pub fn name(self) -> String {
         match self {
-            Output::Window(f, i, j) => format!("window.{}[{},{}]", f.row().2, i + 1, j + 1),
+            Output::Window(p) => WINDOW.name(p),
             scalar => SCALARS
                 .iter()
                 .find(|s| s.0 == scalar)
@@ -193,23 +156,14 @@ impl Output {
     }
 
     pub fn variable(self) -> ScalarVariable {
-        let (unit, description) = match self {
-            Output::Window(f, i, j) => (
-                f.row().3,
-                format!(
-                    "{} at window grid point ({}, {}) of {WINDOW_NX} × {WINDOW_NY} \
-                     spanning window.x0 .. x0 + width, window.y0 .. y0 + height",
-                    f.row().4,
-                    i + 1,
-                    j + 1
-                ),
-            ),
-            scalar => SCALARS
-                .iter()
-                .find(|s| s.0 == scalar)
-                .map(|s| (s.3, s.4.to_string()))
-                .unwrap_or_default(),
-        };
+        if let Output::Window(p) = self {
+            return WINDOW.variable(p);
+        }
+        let (unit, description) = SCALARS
+            .iter()
+            .find(|s| s.0 == self)
+            .map(|s| (s.3, s.4))
+            .unwrap_or_default();
         let kind = match self {
             Output::FullySolid => VariableKind::Boolean { start: None },
             Output::Substeps => VariableKind::Integer {
@@ -231,7 +185,7 @@ impl Output {
         ScalarVariable {
             name: self.name(),
             value_reference: self.value_reference(),
-            description,
+            description: description.to_string(),
             causality: Causality::Output,
             variability,
             initial: Some(Initial::Calculated),
@@ -242,9 +196,7 @@ impl Output {
     /// Position of this output in [`Output::all`] and in [`output_values`].
     pub fn index(self) -> usize {
         match self {
-            Output::Window(f, i, j) => {
-                SCALARS.len() + f.position() * WINDOW_POINTS + i + j * WINDOW_NX
-            }
+            Output::Window(p) => SCALARS.len() + WINDOW.position(p),
             // Every scalar variant is listed in SCALARS (tested below).
             scalar => SCALARS.iter().position(|s| s.0 == scalar).unwrap_or(0),
         }
@@ -260,9 +212,10 @@ impl Output {
                 .liquid_fraction
         };
         match self {
-            Output::ProbeTemperature | Output::Window(WindowField::Temperature, ..) => {
-                config.initial.temperature
-            }
+            Output::ProbeTemperature
+            | Output::Window(GridPoint {
+                field: WINDOW_T, ..
+            }) => config.initial.temperature,
             Output::ProbePressure => {
                 config.flow.ambient_pressure
                     + config.alloy.rho_l
@@ -366,6 +319,7 @@ pub fn probe_hydrogen(sim: &CastingSimulation, x: f64, y: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use castfmu_core::exchange::{GRID_NX, GRID_NY};
 
     #[test]
     fn value_references_are_unique_and_round_trip() {
@@ -377,24 +331,18 @@ mod tests {
             assert_eq!(Output::from_vr(vr), Some(o));
             assert_eq!(Output::all().nth(o.index()), Some(o));
         }
-        assert_eq!(
-            seen.len(),
-            SCALARS.len() + WINDOW_FIELDS.len() * WINDOW_POINTS
-        );
-        for r in &WINDOW_FIELDS {
-            assert_eq!(r.0.row().1, r.1);
-        }
+        assert_eq!(seen.len(), SCALARS.len() + WINDOW.len());
     }
 
     #[test]
     fn window_names_are_one_based_structured() {
-        assert_eq!(
-            Output::Window(WindowField::Temperature, 0, 0).name(),
-            "window.T[1,1]"
-        );
-        assert_eq!(
-            Output::Window(WindowField::VelocityY, WINDOW_NX - 1, WINDOW_NY - 1).name(),
-            format!("window.v[{WINDOW_NX},{WINDOW_NY}]")
-        );
+        let first = GridPoint {
+            field: WINDOW_T,
+            i: 0,
+            j: 0,
+        };
+        assert_eq!(Output::Window(first).name(), "window.T[1,1]");
+        let last = Output::all().last().map(Output::name);
+        assert_eq!(last, Some(format!("window.v[{GRID_NX},{GRID_NY}]")));
     }
 }

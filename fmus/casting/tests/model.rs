@@ -3,10 +3,11 @@
 
 use castfmu_core::casting::porosity::MASS_FRACTION_PER_CC_100G;
 use castfmu_core::casting::{CastingConfig, CastingSimulation};
+use castfmu_core::exchange::{GRID_NX, GRID_NY};
 use castfmu_fmi2::fmu_state::{self, Identity, LayerState, Snapshot};
 use castfmu_fmi2::model::{Fmi2Model, Log, LogLevel, SetPhase, StepOutcome, VariableError};
 use castfmu_fmi2::variables::{Causality, VariableKind};
-use casting::outputs::{Output, WINDOW_NX, WINDOW_NY};
+use casting::outputs::Output;
 use casting::{fmu_params, start_config, CastingModel, PARAMETER_VR_BASE};
 
 #[derive(Default)]
@@ -47,7 +48,7 @@ fn the_variable_table_is_valid_fmi() {
         .filter(|v| v.causality == Causality::Output)
         .count();
     // 30 scalars and the 11 × 21 window of T, u and v.
-    assert_eq!(outputs, 30 + 3 * WINDOW_NX * WINDOW_NY);
+    assert_eq!(outputs, 30 + 3 * GRID_NX * GRID_NY);
     let inputs: Vec<&str> = info
         .variables
         .iter()
@@ -185,7 +186,7 @@ fn stepping_through_the_model_equals_the_native_simulation() {
         let window = native.window_temperature();
         assert_eq!(
             model.get_real(vr_of("window.T[11,21]")).unwrap().to_bits(),
-            window[WINDOW_NX * WINDOW_NY - 1].to_bits()
+            window[GRID_NX * GRID_NY - 1].to_bits()
         );
     }
     assert!(model.get_integer(vr_of("solver.substeps")).unwrap() >= 1);
@@ -285,7 +286,7 @@ fn the_melt_physics_switched_on_by_parameters_steps_like_the_native_model() {
     let u = native.window_velocity();
     assert_eq!(
         model.get_real(vr_of("window.v[6,11]")).unwrap().to_bits(),
-        u[5 + 10 * WINDOW_NX][1].to_bits()
+        u[5 + 10 * GRID_NX][1].to_bits()
     );
     assert!(model.get_real(vr_of("casting.max_speed")).unwrap() > 0.0);
     let seg = model.get_real(vr_of("probe.segregation_si")).unwrap();

@@ -50,6 +50,8 @@ pub mod entry;
 mod export;
 pub mod ffi;
 pub mod fmu_state;
+#[cfg(feature = "grid")]
+pub mod grid;
 pub mod instance;
 pub mod logging;
 pub mod model;
