@@ -14,19 +14,20 @@
 
 pub mod origins;
 pub mod outputs;
-pub mod units;
 
 use castfmu_core::casting::{casting_params, CastingConfig, CastingParam, CastingSimulation};
 use castfmu_core::config::{ParamKind, ParamValue};
+use castfmu_core::exchange::{GRID_NX, GRID_NY};
 use castfmu_fmi2::model::{
     Fmi2Model, Log, LogLevel, SetPhase, StepOutcome, ValueReference, VariableError,
 };
 use castfmu_fmi2::params;
+use castfmu_fmi2::units;
 use castfmu_fmi2::variables::{DefaultExperiment, LogCategory, ModelInfo, ScalarVariable};
 use serde::{Deserialize, Serialize};
 
 use origins::{OriginInput, PoreOrigins};
-use outputs::{Output, WINDOW_NX, WINDOW_NY};
+use outputs::Output;
 
 /// Value references of parameters start here: `PARAMETER_VR_BASE + index` in
 /// [`fmu_params`].
@@ -34,7 +35,7 @@ pub const PARAMETER_VR_BASE: ValueReference = 1000;
 
 /// The registry keys the FMU does not expose: the window's sampling grid is the
 /// structure of the FMU's outputs (`window.T[i,j]`), fixed at
-/// [`WINDOW_NX`] × [`WINDOW_NY`] in modelDescription.xml.
+/// [`GRID_NX`] × [`GRID_NY`] in modelDescription.xml.
 const STRUCTURAL_KEYS: [&str; 2] = ["window.nx", "window.ny"];
 
 /// The parameters the FMU exposes, in value-reference order.
@@ -52,8 +53,8 @@ pub fn fmu_params() -> &'static [&'static CastingParam] {
 /// with the window grid of the FMU's outputs.
 pub fn start_config() -> CastingConfig {
     let mut config = CastingConfig::default();
-    config.window.nx = WINDOW_NX as u32;
-    config.window.ny = WINDOW_NY as u32;
+    config.window.nx = GRID_NX as u32;
+    config.window.ny = GRID_NY as u32;
     config
 }
 
@@ -131,6 +132,38 @@ fn param_description(spec: &CastingParam) -> String {
     }
 }
 
+/// The units of the variables, in the order of the UnitDefinitions.
+const UNITS: [&str; 28] = [
+    "1",
+    "m",
+    "s",
+    "K",
+    "K/s",
+    "K/m",
+    "kg/m3",
+    "J/kg",
+    "J/(kg.K)",
+    "J/m",
+    "W/(m.K)",
+    "W/(m2.K)",
+    "1/K",
+    "m/s",
+    "m2",
+    "kg/m",
+    "N/m",
+    "1/m3",
+    "m/s2",
+    "m2/s",
+    "Pa",
+    "Pa.s",
+    "J/mol",
+    "cc/100g",
+    "wt%",
+    "K/wt%",
+    "1/wt%",
+    "K0.5.s0.5/m",
+];
+
 fn build_model_info() -> ModelInfo {
     let mut variables: Vec<ScalarVariable> = fmu_params()
         .iter()
@@ -157,7 +190,7 @@ fn build_model_info() -> ModelInfo {
                       window is an fmi2Error that leaves the state untouched"
             .into(),
         version: env!("CARGO_PKG_VERSION").into(),
-        units: units::declared_units(&variables),
+        units: units::declared_units(&UNITS, &variables),
         log_categories: vec![LogCategory {
             name: "logSolver".into(),
             description: "Solver progress: sub-steps, Newton iterations, step-size cuts".into(),
