@@ -32,20 +32,17 @@ use castfmu_core::config::ParamValue;
 use castfmu_fmi2::model::{
     Fmi2Model, Log, LogLevel, SetPhase, StepOutcome, ValueReference, VariableError,
 };
-use castfmu_fmi2::params;
+use castfmu_fmi2::params::{self, ParameterTable};
 use castfmu_fmi2::units;
-use castfmu_fmi2::variables::{DefaultExperiment, LogCategory, ModelInfo, ScalarVariable};
+use castfmu_fmi2::variables::{DefaultExperiment, LogCategory, ModelInfo};
 use serde::{Deserialize, Serialize};
 
 use outputs::{Output, FARFIELD};
 
-/// Value references of parameters start here: `PARAMETER_VR_BASE + index` in
-/// [`fmu_params`].
-pub const PARAMETER_VR_BASE: ValueReference = 1000;
-
-/// The parameters the FMU exposes, in value-reference order: the whole registry.
-pub fn fmu_params() -> &'static [BifilmParam] {
-    bifilm_params()
+/// The parameters the FMU exposes: the whole registry.
+pub fn parameters() -> &'static ParameterTable<BifilmConfig> {
+    static PARAMS: std::sync::OnceLock<ParameterTable<BifilmConfig>> = std::sync::OnceLock::new();
+    PARAMS.get_or_init(|| ParameterTable::new(bifilm_params(), &[]))
 }
 
 /// The configuration the FMU starts from: the registry defaults (the rigid disk of
@@ -156,39 +153,8 @@ impl BifilmModel {
         &self.config
     }
 
-    fn param(vr: ValueReference) -> Option<&'static BifilmParam> {
-        let index = vr.checked_sub(PARAMETER_VR_BASE)? as usize;
-        fmu_params().get(index)
-    }
-
-    fn name_of(vr: ValueReference) -> String {
-        Self::param(vr)
-            .map(|p| p.key.to_string())
-            .or_else(|| Output::from_vr(vr).map(|o| o.name().to_string()))
-            .or_else(|| FARFIELD.from_vr(vr).map(|p| FARFIELD.name(p)))
-            .unwrap_or_default()
-    }
-
-    /// Sets parameter `vr` to `value` if it is one of that type (`expected`).
-    fn set_param(
-        &mut self,
-        vr: ValueReference,
-        value: ParamValue,
-        phase: SetPhase,
-        expected: &'static str,
-    ) -> Result<(), VariableError> {
-        params::set_typed(Self::param(vr), vr, &mut self.config, value, phase, || {
-            Self::wrong_type(vr, expected)
-        })
-    }
-
     fn wrong_type(vr: ValueReference, expected: &'static str) -> VariableError {
-        let name = Self::name_of(vr);
-        if name.is_empty() {
-            VariableError::UnknownReference(vr)
-        } else {
-            VariableError::WrongType { name, vr, expected }
-        }
+        Self::model_info().wrong_type(vr, expected)
     }
 
     fn output(&self, o: Output) -> f64 {
@@ -214,15 +180,6 @@ impl BifilmModel {
     }
 }
 
-fn param_variable(index: usize, spec: &BifilmParam) -> ScalarVariable {
-    params::parameter_variable(
-        spec,
-        &start_config(),
-        PARAMETER_VR_BASE + index as ValueReference,
-        param_description(spec),
-    )
-}
-
 /// The registry's description plus the meaning of enumeration codes.
 fn param_description(spec: &BifilmParam) -> String {
     match params::codes_text(spec) {
@@ -241,11 +198,7 @@ const UNITS: [&str; 11] = [
 ];
 
 fn build_model_info() -> ModelInfo {
-    let mut variables: Vec<ScalarVariable> = fmu_params()
-        .iter()
-        .enumerate()
-        .map(|(i, p)| param_variable(i, p))
-        .collect();
+    let mut variables = parameters().variables(&start_config(), param_description);
     variables.extend(Output::all().map(Output::variable));
     variables.extend(FARFIELD.variables());
     let defaults = start_config();
@@ -294,10 +247,9 @@ impl Fmi2Model for BifilmModel {
     }
 
     fn get_real(&self, vr: ValueReference) -> Result<f64, VariableError> {
-        if let Some(spec) = Self::param(vr) {
-            return (spec.get)(&self.config)
-                .as_real()
-                .ok_or_else(|| Self::wrong_type(vr, "Real"));
+        let wrong = || Self::wrong_type(vr, "Real");
+        if let Some(value) = parameters().get(vr, &self.config, ParamValue::as_real, wrong) {
+            return value;
         }
         if let Some(p) = FARFIELD.from_vr(vr) {
             let values = if p.field == 0 {
@@ -335,14 +287,15 @@ impl Fmi2Model for BifilmModel {
             values[p.index()] = value;
             return Ok(());
         }
-        self.set_param(vr, ParamValue::Real(value), phase, "Real")
+        parameters().set(vr, &mut self.config, ParamValue::Real(value), phase, || {
+            Self::wrong_type(vr, "Real")
+        })
     }
 
     fn get_integer(&self, vr: ValueReference) -> Result<i32, VariableError> {
-        if let Some(spec) = Self::param(vr) {
-            return (spec.get)(&self.config)
-                .as_integer()
-                .ok_or_else(|| Self::wrong_type(vr, "Integer"));
+        let wrong = || Self::wrong_type(vr, "Integer");
+        if let Some(value) = parameters().get(vr, &self.config, ParamValue::as_integer, wrong) {
+            return value;
         }
         match Output::from_vr(vr) {
             Some(Output::Substeps) => {
@@ -363,16 +316,20 @@ impl Fmi2Model for BifilmModel {
         value: i32,
         phase: SetPhase,
     ) -> Result<(), VariableError> {
-        self.set_param(vr, ParamValue::Integer(value), phase, "Integer")
+        parameters().set(
+            vr,
+            &mut self.config,
+            ParamValue::Integer(value),
+            phase,
+            || Self::wrong_type(vr, "Integer"),
+        )
     }
 
     fn get_boolean(&self, vr: ValueReference) -> Result<bool, VariableError> {
-        match Self::param(vr) {
-            Some(spec) => (spec.get)(&self.config)
-                .as_boolean()
-                .ok_or_else(|| Self::wrong_type(vr, "Boolean")),
-            None => Err(Self::wrong_type(vr, "Boolean")),
-        }
+        let wrong = || Self::wrong_type(vr, "Boolean");
+        parameters()
+            .get(vr, &self.config, ParamValue::as_boolean, wrong)
+            .unwrap_or_else(|| Err(Self::wrong_type(vr, "Boolean")))
     }
 
     fn set_boolean(
@@ -381,7 +338,13 @@ impl Fmi2Model for BifilmModel {
         value: bool,
         phase: SetPhase,
     ) -> Result<(), VariableError> {
-        self.set_param(vr, ParamValue::Boolean(value), phase, "Boolean")
+        parameters().set(
+            vr,
+            &mut self.config,
+            ParamValue::Boolean(value),
+            phase,
+            || Self::wrong_type(vr, "Boolean"),
+        )
     }
 
     fn exit_initialization(&mut self, start_time: f64, log: &mut dyn Log) -> Result<(), String> {

@@ -4,13 +4,14 @@
 //! the solver's numbers (castfmu-core's IEFGM tests do that).
 
 use bifilm::outputs::{Output, FARFIELD, OUTPUTS};
-use bifilm::{fmu_params, start_config, BifilmModel, PARAMETER_VR_BASE};
+use bifilm::{parameters, start_config, BifilmModel};
 use castfmu_core::bifilm::iefgm::IefgmSimulation;
 use castfmu_core::bifilm::{BifilmConfig, FarField};
 use castfmu_core::config::Preset;
 use castfmu_core::exchange::{GRID_NX, GRID_NY};
 use castfmu_fmi2::fmu_state::{self, Identity, LayerState, Snapshot};
 use castfmu_fmi2::model::{Fmi2Model, Log, LogLevel, SetPhase, StepOutcome, VariableError};
+use castfmu_fmi2::params::PARAMETER_VR_BASE;
 use castfmu_fmi2::variables::{Causality, VariableKind};
 
 #[derive(Default)]
@@ -85,7 +86,7 @@ fn the_variable_table_is_valid_fmi() {
     let count = |c: Causality| info.variables.iter().filter(|v| v.causality == c).count();
     assert_eq!(count(Causality::Output), OUTPUTS.len());
     assert_eq!(count(Causality::Input), 2 * GRID_NX * GRID_NY);
-    assert_eq!(count(Causality::Parameter), fmu_params().len());
+    assert_eq!(count(Causality::Parameter), parameters().specs().len());
     assert_eq!(
         info.variables
             .iter()
@@ -111,7 +112,7 @@ fn the_variable_table_is_valid_fmi() {
 fn parameter_start_values_are_the_scene_defaults() {
     let model = BifilmModel::instantiate();
     let defaults = start_config();
-    for (i, spec) in fmu_params().iter().enumerate() {
+    for (i, spec) in parameters().specs().iter().enumerate() {
         let vr = PARAMETER_VR_BASE + i as u32;
         let var = BifilmModel::model_info()
             .variables

@@ -21,32 +21,23 @@ use castfmu_core::exchange::{GRID_NX, GRID_NY};
 use castfmu_fmi2::model::{
     Fmi2Model, Log, LogLevel, SetPhase, StepOutcome, ValueReference, VariableError,
 };
-use castfmu_fmi2::params;
+use castfmu_fmi2::params::{self, ParameterTable};
 use castfmu_fmi2::units;
-use castfmu_fmi2::variables::{DefaultExperiment, LogCategory, ModelInfo, ScalarVariable};
+use castfmu_fmi2::variables::{DefaultExperiment, LogCategory, ModelInfo};
 use serde::{Deserialize, Serialize};
 
 use origins::{OriginInput, PoreOrigins};
 use outputs::Output;
-
-/// Value references of parameters start here: `PARAMETER_VR_BASE + index` in
-/// [`fmu_params`].
-pub const PARAMETER_VR_BASE: ValueReference = 1000;
 
 /// The registry keys the FMU does not expose: the window's sampling grid is the
 /// structure of the FMU's outputs (`window.T[i,j]`), fixed at
 /// [`GRID_NX`] × [`GRID_NY`] in modelDescription.xml.
 const STRUCTURAL_KEYS: [&str; 2] = ["window.nx", "window.ny"];
 
-/// The parameters the FMU exposes, in value-reference order.
-pub fn fmu_params() -> &'static [&'static CastingParam] {
-    static PARAMS: std::sync::OnceLock<Vec<&'static CastingParam>> = std::sync::OnceLock::new();
-    PARAMS.get_or_init(|| {
-        casting_params()
-            .iter()
-            .filter(|p| !STRUCTURAL_KEYS.contains(&p.key))
-            .collect()
-    })
+/// The parameters the FMU exposes: the registry less [`STRUCTURAL_KEYS`].
+pub fn parameters() -> &'static ParameterTable<CastingConfig> {
+    static PARAMS: std::sync::OnceLock<ParameterTable<CastingConfig>> = std::sync::OnceLock::new();
+    PARAMS.get_or_init(|| ParameterTable::new(casting_params(), &STRUCTURAL_KEYS))
 }
 
 /// The configuration the FMU starts from: the registry defaults (the A356 plate)
@@ -75,45 +66,9 @@ pub struct CastingModel {
 }
 
 impl CastingModel {
-    fn param(vr: ValueReference) -> Option<&'static CastingParam> {
-        let index = vr.checked_sub(PARAMETER_VR_BASE)? as usize;
-        fmu_params().get(index).copied()
-    }
-
-    /// Sets parameter `vr` to `value` if it is one of that type (`expected`).
-    fn set_param(
-        &mut self,
-        vr: ValueReference,
-        value: ParamValue,
-        phase: SetPhase,
-        expected: &'static str,
-    ) -> Result<(), VariableError> {
-        params::set_typed(Self::param(vr), vr, &mut self.config, value, phase, || {
-            Self::wrong_type(vr, expected)
-        })
-    }
-
     fn wrong_type(vr: ValueReference, expected: &'static str) -> VariableError {
-        let name = Self::param(vr)
-            .map(|p| p.key.to_string())
-            .or_else(|| Output::from_vr(vr).map(|o| o.name()))
-            .or_else(|| OriginInput::from_vr(vr).map(|i| i.name().to_string()))
-            .unwrap_or_default();
-        if name.is_empty() {
-            VariableError::UnknownReference(vr)
-        } else {
-            VariableError::WrongType { name, vr, expected }
-        }
+        Self::model_info().wrong_type(vr, expected)
     }
-}
-
-fn param_variable(index: usize, spec: &CastingParam) -> ScalarVariable {
-    params::parameter_variable(
-        spec,
-        &start_config(),
-        PARAMETER_VR_BASE + index as ValueReference,
-        param_description(spec),
-    )
 }
 
 /// The registry's description plus the meaning of enumeration codes.
@@ -165,11 +120,7 @@ const UNITS: [&str; 28] = [
 ];
 
 fn build_model_info() -> ModelInfo {
-    let mut variables: Vec<ScalarVariable> = fmu_params()
-        .iter()
-        .enumerate()
-        .map(|(i, p)| param_variable(i, p))
-        .collect();
+    let mut variables = parameters().variables(&start_config(), param_description);
     variables.extend(Output::all().map(|o| o.variable()));
     variables.extend(OriginInput::all().map(OriginInput::variable));
     ModelInfo {
@@ -222,10 +173,9 @@ impl Fmi2Model for CastingModel {
     }
 
     fn get_real(&self, vr: ValueReference) -> Result<f64, VariableError> {
-        if let Some(spec) = Self::param(vr) {
-            return (spec.get)(&self.config)
-                .as_real()
-                .ok_or_else(|| Self::wrong_type(vr, "Real"));
+        let wrong = || Self::wrong_type(vr, "Real");
+        if let Some(value) = parameters().get(vr, &self.config, ParamValue::as_real, wrong) {
+            return value;
         }
         match Output::from_vr(vr) {
             Some(output) if output.is_real() => Ok(self
@@ -252,14 +202,15 @@ impl Fmi2Model for CastingModel {
                 .set(input, value, phase, &self.config)
                 .map_err(VariableError::Invalid);
         }
-        self.set_param(vr, ParamValue::Real(value), phase, "Real")
+        parameters().set(vr, &mut self.config, ParamValue::Real(value), phase, || {
+            Self::wrong_type(vr, "Real")
+        })
     }
 
     fn get_integer(&self, vr: ValueReference) -> Result<i32, VariableError> {
-        if let Some(spec) = Self::param(vr) {
-            return (spec.get)(&self.config)
-                .as_integer()
-                .ok_or_else(|| Self::wrong_type(vr, "Integer"));
+        let wrong = || Self::wrong_type(vr, "Integer");
+        if let Some(value) = parameters().get(vr, &self.config, ParamValue::as_integer, wrong) {
+            return value;
         }
         match Output::from_vr(vr) {
             Some(Output::Substeps) => Ok(self
@@ -276,14 +227,19 @@ impl Fmi2Model for CastingModel {
         value: i32,
         phase: SetPhase,
     ) -> Result<(), VariableError> {
-        self.set_param(vr, ParamValue::Integer(value), phase, "Integer")
+        parameters().set(
+            vr,
+            &mut self.config,
+            ParamValue::Integer(value),
+            phase,
+            || Self::wrong_type(vr, "Integer"),
+        )
     }
 
     fn get_boolean(&self, vr: ValueReference) -> Result<bool, VariableError> {
-        if let Some(spec) = Self::param(vr) {
-            return (spec.get)(&self.config)
-                .as_boolean()
-                .ok_or_else(|| Self::wrong_type(vr, "Boolean"));
+        let wrong = || Self::wrong_type(vr, "Boolean");
+        if let Some(value) = parameters().get(vr, &self.config, ParamValue::as_boolean, wrong) {
+            return value;
         }
         match Output::from_vr(vr) {
             Some(Output::FullySolid) => Ok(self
@@ -300,7 +256,13 @@ impl Fmi2Model for CastingModel {
         value: bool,
         phase: SetPhase,
     ) -> Result<(), VariableError> {
-        self.set_param(vr, ParamValue::Boolean(value), phase, "Boolean")
+        parameters().set(
+            vr,
+            &mut self.config,
+            ParamValue::Boolean(value),
+            phase,
+            || Self::wrong_type(vr, "Boolean"),
+        )
     }
 
     fn exit_initialization(&mut self, start_time: f64, log: &mut dyn Log) -> Result<(), String> {

@@ -6,9 +6,10 @@ use castfmu_core::casting::{CastingConfig, CastingSimulation};
 use castfmu_core::exchange::{GRID_NX, GRID_NY};
 use castfmu_fmi2::fmu_state::{self, Identity, LayerState, Snapshot};
 use castfmu_fmi2::model::{Fmi2Model, Log, LogLevel, SetPhase, StepOutcome, VariableError};
+use castfmu_fmi2::params::PARAMETER_VR_BASE;
 use castfmu_fmi2::variables::{Causality, VariableKind};
 use casting::outputs::Output;
-use casting::{fmu_params, start_config, CastingModel, PARAMETER_VR_BASE};
+use casting::{parameters, start_config, CastingModel};
 
 #[derive(Default)]
 struct Collect(Vec<String>);
@@ -78,7 +79,7 @@ fn the_variable_table_is_valid_fmi() {
             .iter()
             .filter(|v| v.causality == Causality::Parameter)
             .count(),
-        fmu_params().len()
+        parameters().specs().len()
     );
 }
 
@@ -86,7 +87,7 @@ fn the_variable_table_is_valid_fmi() {
 fn parameter_start_values_are_the_scene_defaults() {
     let model = CastingModel::instantiate();
     let defaults = start_config();
-    for (i, spec) in fmu_params().iter().enumerate() {
+    for (i, spec) in parameters().specs().iter().enumerate() {
         let vr = PARAMETER_VR_BASE + i as u32;
         let var = CastingModel::model_info()
             .variables

@@ -1,12 +1,89 @@
 //! Parameters from a castfmu-core registry ([`ParamSpec`]), generic over the model's
-//! configuration `C` (feature `params`): the ScalarVariable of a parameter and a
-//! checked set by value reference, shared by Casting.fmu and Bifilm.fmu.
+//! configuration `C` (feature `params`): the [`ParameterTable`] a model exposes at
+//! [`PARAMETER_VR_BASE`] + index, its ScalarVariables, and get / checked set by value
+//! reference, shared by Casting.fmu and Bifilm.fmu.
 
 use castfmu_core::config::{ParamKind, ParamSpec, ParamValue};
 
 use crate::model::{SetPhase, ValueReference, VariableError};
 use crate::units::fmi_unit;
 use crate::variables::{Causality, Initial, ScalarVariable, Variability, VariableKind};
+
+/// Value references of parameters start here: `PARAMETER_VR_BASE + index` in the
+/// model's [`ParameterTable`] (outputs and inputs sit below it).
+pub const PARAMETER_VR_BASE: ValueReference = 1000;
+
+/// The registry entries a model exposes as FMU parameters, in value-reference order.
+pub struct ParameterTable<C: 'static> {
+    specs: Vec<&'static ParamSpec<C>>,
+}
+
+impl<C: 'static> ParameterTable<C> {
+    /// The entries of `registry` except those whose key is in `hidden` (keys that are
+    /// the structure of the FMU rather than parameters of it).
+    pub fn new(registry: &'static [ParamSpec<C>], hidden: &[&str]) -> Self {
+        Self {
+            specs: registry
+                .iter()
+                .filter(|p| !hidden.contains(&p.key))
+                .collect(),
+        }
+    }
+
+    /// The exposed entries, in value-reference order.
+    pub fn specs(&self) -> &[&'static ParamSpec<C>] {
+        &self.specs
+    }
+
+    /// The parameter at value reference `vr`, if `vr` is one.
+    pub fn at(&self, vr: ValueReference) -> Option<&'static ParamSpec<C>> {
+        let index = vr.checked_sub(PARAMETER_VR_BASE)? as usize;
+        self.specs.get(index).copied()
+    }
+
+    /// The ScalarVariables of the parameters, start values read from `defaults`, each
+    /// description worded by `describe`.
+    pub fn variables(
+        &self,
+        defaults: &C,
+        describe: impl Fn(&ParamSpec<C>) -> String,
+    ) -> Vec<ScalarVariable> {
+        self.specs
+            .iter()
+            .enumerate()
+            .map(|(i, spec)| {
+                let vr = PARAMETER_VR_BASE + i as ValueReference;
+                parameter_variable(spec, defaults, vr, describe(spec))
+            })
+            .collect()
+    }
+
+    /// `fmi2GetReal`/`Integer`/`Boolean` of a parameter: `None` when `vr` is no
+    /// parameter (the model's outputs and inputs answer then), else its value as `T`
+    /// (`as_type`, e.g. [`ParamValue::as_real`]) or `wrong_type()`.
+    pub fn get<T>(
+        &self,
+        vr: ValueReference,
+        config: &C,
+        as_type: fn(ParamValue) -> Option<T>,
+        wrong_type: impl FnOnce() -> VariableError,
+    ) -> Option<Result<T, VariableError>> {
+        let spec = self.at(vr)?;
+        Some(as_type((spec.get)(config)).ok_or_else(wrong_type))
+    }
+
+    /// `fmi2SetReal`/`Integer`/`Boolean` of a parameter ([`set_typed`]).
+    pub fn set(
+        &self,
+        vr: ValueReference,
+        config: &mut C,
+        value: ParamValue,
+        phase: SetPhase,
+        wrong_type: impl FnOnce() -> VariableError,
+    ) -> Result<(), VariableError> {
+        set_typed(self.at(vr), vr, config, value, phase, wrong_type)
+    }
+}
 
 /// The fixed, exact parameter `spec` at `value_reference`, its start value read from
 /// `defaults`, with `description` (each model words its own).

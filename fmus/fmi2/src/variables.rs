@@ -1,7 +1,7 @@
 //! The variable table of a model: one Rust declaration per FMI variable, from which
 //! modelDescription.xml and the documentation are generated.
 
-use crate::model::ValueReference;
+use crate::model::{ValueReference, VariableError};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Causality {
@@ -399,6 +399,19 @@ impl ModelInfo {
             }
         }
         all
+    }
+
+    /// The error of a get/set of the wrong type at `vr`: it names the variable, or
+    /// reports `vr` unknown when no variable has it.
+    pub fn wrong_type(&self, vr: ValueReference, expected: &'static str) -> VariableError {
+        match self.variables.iter().find(|v| v.value_reference == vr) {
+            Some(v) => VariableError::WrongType {
+                name: v.name.clone(),
+                vr,
+                expected,
+            },
+            None => VariableError::UnknownReference(vr),
+        }
     }
 
     /// The variable with this type and value reference (the first one if aliased).
