@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The whole test suite, what CI runs after scripts/setup.sh:
-#   format, lints, pack the FMUs, Rust tests (unit, cross-crate, packaging), fmpy tests.
+#   format, lints, import cycles and function lengths, pack the FMUs, Rust tests (unit, cross-crate, packaging), fmpy tests.
 # Closes with one line "total: N passed, N failed" (Rust and Python tests added up).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,6 +17,15 @@ cargo fmt --all --check
 
 step "cargo clippy (warnings are errors)"
 cargo clippy --workspace --all-targets --release -- -D warnings
+
+step "the house: no import cycle between sibling modules, no function over 150 lines"
+python3 scripts/import_cycles.py core/src master/src fmus/fmi2/src fmus/casting/src fmus/bifilm/src
+long=$(python3 scripts/long_functions.py --limit 150 core/src fmus/fmi2/src fmus/casting/src fmus/bifilm/src master/src)
+if [ -n "$long" ]; then
+  echo "functions over 150 lines (split them into named stages):"
+  echo "$long"
+  exit 1
+fi
 
 step "pack the FMUs (target/fmu/)"
 cargo run --release -p castfmu -- pack

@@ -1,6 +1,6 @@
 //! The packed FMU: zip layout, a current modelDescription.xml, every fmi2 function
-//! exported, and a shared library that loads with glibc 2.28 (FMI 2.0 §2.3; issue 2
-//! item 4).
+//! exported, and a shared library that loads with glibc 2.28 (FMI 2.0 §2.3), so that
+//! the FMUs run on older Linux than the build machine's.
 
 use std::collections::BTreeSet;
 use std::io::Read;

@@ -18,14 +18,14 @@ pub use crate::config::BIFILM_MODEL_NAME as MODEL_NAME;
 /// Fluid domain `[0, width] × [0, height]` (m); gravity usually along −y.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
-pub struct DomainConfig {
+pub struct BifilmDomainConfig {
     /// Width along x (m).
     pub width: f64,
     /// Height along y (m).
     pub height: f64,
 }
 
-impl Default for DomainConfig {
+impl Default for BifilmDomainConfig {
     fn default() -> Self {
         Self {
             width: 0.010,
@@ -37,7 +37,7 @@ impl Default for DomainConfig {
 /// Fluid mesh (Q4 elements); `None` ⇒ from the preset.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, Default)]
 #[serde(default, deny_unknown_fields)]
-pub struct MeshConfig {
+pub struct BifilmMeshConfig {
     /// Elements along x.
     pub nx: Option<u32>,
     /// Elements along y.
@@ -352,7 +352,7 @@ pub struct FarFieldConfig {
 /// `[output]` of a native run (not FMU parameters: a master samples the outputs).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
-pub struct OutputConfig {
+pub struct BifilmOutputConfig {
     /// CSV row interval, the communication step of the run (s); `None` ⇒ `run.end / 50`.
     pub interval: Option<f64>,
     /// Times (s) of the PNG frames (the end of the run always gets one).
@@ -361,7 +361,7 @@ pub struct OutputConfig {
     pub fields_every: u32,
 }
 
-impl Default for OutputConfig {
+impl Default for BifilmOutputConfig {
     fn default() -> Self {
         Self {
             interval: None,
@@ -378,9 +378,9 @@ pub struct BifilmConfig {
     /// Which model a scene file is for: always `"bifilm"` ([`MODEL_NAME`]).
     pub model: String,
     /// `[domain]`.
-    pub domain: DomainConfig,
+    pub domain: BifilmDomainConfig,
     /// `[mesh]`.
-    pub mesh: MeshConfig,
+    pub mesh: BifilmMeshConfig,
     /// `[fluid]`.
     pub fluid: FluidConfig,
     /// `[solid]`.
@@ -396,15 +396,15 @@ pub struct BifilmConfig {
     /// `[farfield]`.
     pub farfield: FarFieldConfig,
     /// `[output]`.
-    pub output: OutputConfig,
+    pub output: BifilmOutputConfig,
 }
 
 impl Default for BifilmConfig {
     fn default() -> Self {
         Self {
             model: MODEL_NAME.to_string(),
-            domain: DomainConfig::default(),
-            mesh: MeshConfig::default(),
+            domain: BifilmDomainConfig::default(),
+            mesh: BifilmMeshConfig::default(),
             fluid: FluidConfig::default(),
             solid: SolidConfig::default(),
             coupling: CouplingConfig::default(),
@@ -412,7 +412,7 @@ impl Default for BifilmConfig {
             numerics: NumericsConfig::default(),
             run: RunConfig::default(),
             farfield: FarFieldConfig::default(),
-            output: OutputConfig::default(),
+            output: BifilmOutputConfig::default(),
         }
     }
 }

@@ -10,7 +10,7 @@
 //! pulled back to the fluid. A step is refused on divergence ([`IefgmError`]), energy
 //! growth beyond [`ENERGY_MARGIN`] of the work budget included.
 //!
-//! [`IefgmSimulation`], [`IefgmSetup`], [`StepReport`]. Derivation and why (one MLS
+//! [`IefgmSimulation`], [`IefgmSetup`], [`IefgmStepReport`]. Derivation and why (one MLS
 //! matrix both ways, the implicit scheme): `docs/NUMERICS.md`, "IEFGM coupling".
 
 pub mod coupling;
@@ -187,7 +187,7 @@ pub struct AdvanceError {
 
 /// What one coupled step did.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct StepReport {
+pub struct IefgmStepReport {
     /// Step (s).
     pub dt: f64,
     /// The fluid solve (None when skipped: quiescent tracer fluid).
@@ -205,7 +205,7 @@ pub struct StepReport {
     pub non_rigid: f64,
 }
 
-impl StepReport {
+impl IefgmStepReport {
     /// A step of length `dt` (s) with nothing measured yet.
     fn empty(dt: f64) -> Self {
         Self {
@@ -231,7 +231,7 @@ pub struct AdvanceReport {
     pub max_action_reaction_residual: f64,
 }
 
-/// Outputs of the coupled model (the FMU outputs of issue 3).
+/// Outputs of the coupled model (what Bifilm.fmu reports after a step).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Diagnostics {
     /// Area-weighted centroid of the particles (m).
@@ -742,7 +742,7 @@ impl IefgmSimulation {
 
     /// One coupled step (b)–(f) of length `dt` (s). On error the state is
     /// unchanged.
-    pub fn step(&mut self, dt: f64) -> Result<StepReport, IefgmError> {
+    pub fn step(&mut self, dt: f64) -> Result<IefgmStepReport, IefgmError> {
         if !(dt.is_finite() && dt > 0.0) {
             return Err(invalid("dt", dt, "s", "finite, > 0"));
         }
@@ -765,10 +765,10 @@ impl IefgmSimulation {
 
     /// One coupled step (b)–(f) (PHYSICS.md part B, (3.17)–(3.22)) as its
     /// stages; the caller restores the fluid on error.
-    fn try_step(&mut self, dt: f64, t_new: f64) -> Result<StepReport, IefgmError> {
+    fn try_step(&mut self, dt: f64, t_new: f64) -> Result<IefgmStepReport, IefgmError> {
         let x = self.x.clone();
         let map = self.map(&x, self.time)?;
-        let mut report = StepReport::empty(dt);
+        let mut report = IefgmStepReport::empty(dt);
         if self.mode == CouplingMode::Tracer {
             return self.tracer_step(&map, x, dt, t_new, report);
         }
@@ -807,8 +807,8 @@ impl IefgmSimulation {
         x: Vec<[f64; 2]>,
         dt: f64,
         t_new: f64,
-        mut report: StepReport,
-    ) -> Result<StepReport, IefgmError> {
+        mut report: IefgmStepReport,
+    ) -> Result<IefgmStepReport, IefgmError> {
         let solve = if self.fluid.is_quiescent() {
             self.fluid.set_time(self.fluid.time() + dt);
             None
@@ -1014,8 +1014,8 @@ impl IefgmSimulation {
         moved: MovedParticles,
         dt: f64,
         t_new: f64,
-        mut report: StepReport,
-    ) -> Result<StepReport, IefgmError> {
+        mut report: IefgmStepReport,
+    ) -> Result<IefgmStepReport, IefgmError> {
         let elastic = self.mode == CouplingMode::Elastic;
         // Committing changes the solid; on a later failure restore a copy.
         let saved = elastic.then(|| self.solid.clone());
@@ -1048,7 +1048,7 @@ impl IefgmSimulation {
         Ok(self.finish(report, dt))
     }
 
-    fn finish(&mut self, report: StepReport, dt: f64) -> StepReport {
+    fn finish(&mut self, report: IefgmStepReport, dt: f64) -> IefgmStepReport {
         self.time += dt;
         self.substeps += 1;
         self.residual = report.action_reaction_residual;

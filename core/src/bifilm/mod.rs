@@ -16,9 +16,10 @@ pub mod setup;
 pub mod solid;
 
 pub use config::{
-    terminal_speed_estimate, BifilmConfig, BifilmNumerics, CouplingConfig, DomainConfig,
-    FarFieldConfig, FluidConfig, GravityConfig, MaterialKind, MeshConfig, ModeKind, NonlinearKind,
-    NumericsConfig, OutputConfig, RunConfig, SchemeKind, ShapeKind, SolidConfig, MODEL_NAME,
+    terminal_speed_estimate, BifilmConfig, BifilmDomainConfig, BifilmMeshConfig, BifilmNumerics,
+    BifilmOutputConfig, CouplingConfig, FarFieldConfig, FluidConfig, GravityConfig, MaterialKind,
+    ModeKind, NonlinearKind, NumericsConfig, RunConfig, SchemeKind, ShapeKind, SolidConfig,
+    MODEL_NAME,
 };
 pub use farfield::FarField;
 pub use params::{bifilm_params, find_bifilm_param, BifilmParam};

@@ -12,7 +12,7 @@
 
 use crate::bifilm::efg::{Disk, EfgOptions};
 use crate::bifilm::iefgm::{
-    CouplingMode, CouplingScheme, IefgmError, IefgmSetup, IefgmSimulation, StepReport,
+    CouplingMode, CouplingScheme, IefgmError, IefgmSetup, IefgmSimulation, IefgmStepReport,
 };
 use crate::bifilm::solid::{ElasticSolid, Material, MaterialModel};
 use crate::flow::{FluidError, FluidNumerics, FluidProperties, Nonlinear, WallConditions};
@@ -266,7 +266,7 @@ pub fn run_disk(case: &DiskCase, t_end: f64, sample: f64) -> Result<DiskRun, Ief
             let steps = (remaining / sim.stable_step() * (1.0 - 1e-9))
                 .ceil()
                 .max(1.0);
-            let r: StepReport = sim.step(remaining / steps)?;
+            let r: IefgmStepReport = sim.step(remaining / steps)?;
             run.steps += 1;
             run.max_residual = run.max_residual.max(r.action_reaction_residual);
             run.max_non_rigid = run.max_non_rigid.max(r.non_rigid);

@@ -665,7 +665,7 @@ fn state_restore_and_clone_reproduce_the_run() {
 }
 
 /// Model only what the scene needs: in a fluid at rest, tracers do not move
-/// the fluid, so no step solves it (StepReport::fluid is None), the fluid stays
+/// the fluid, so no step solves it (IefgmStepReport::fluid is None), the fluid stays
 /// exactly at rest and the tracers exactly where they were; the elastic run of
 /// the same scene solves the fluid every step. Deterministic counts only (the
 /// project forbids timed unit tests): the cost ratio is measured by

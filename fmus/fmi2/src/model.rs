@@ -5,41 +5,7 @@
 use serde::{de::DeserializeOwned, Serialize};
 
 use crate::variables::ModelInfo;
-
-/// A value reference as FMI 2.0 defines it (`fmi2ValueReference`).
-pub type ValueReference = u32;
-
-/// Why a variable access was refused. The layer turns it into `fmi2Error` and logs
-/// the message, which must name the variable, the value and what would be allowed.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum VariableError {
-    #[error("unknown value reference {0}")]
-    UnknownReference(ValueReference),
-    #[error("variable `{name}` (vr {vr}) is not of type {expected}")]
-    WrongType {
-        name: String,
-        vr: ValueReference,
-        expected: &'static str,
-    },
-    /// The value is out of range, NaN/infinite or otherwise impossible.
-    #[error("{0}")]
-    Invalid(String),
-    /// The variable may not be set now (e.g. a fixed parameter after initialization).
-    #[error("{0}")]
-    NotSettable(String),
-}
-
-/// In which part of the FMI life cycle a `set` arrives; lets a model refuse to change
-/// a fixed parameter after initialization, while tunable parameters and inputs pass.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum SetPhase {
-    /// Instantiated, before `fmi2EnterInitializationMode`.
-    Instantiated,
-    /// Between enter and exit initialization mode.
-    Initialization,
-    /// In step mode (after `fmi2ExitInitializationMode`).
-    StepMode,
-}
+pub use crate::variables::{SetPhase, ValueReference, VariableError};
 
 /// The outcome of advancing a model by one communication step.
 #[derive(Debug, Clone, PartialEq)]

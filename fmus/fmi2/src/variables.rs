@@ -1,7 +1,40 @@
 //! The variable table of a model: one Rust declaration per FMI variable, from which
 //! modelDescription.xml and the documentation are generated.
 
-use crate::model::{ValueReference, VariableError};
+/// In which part of the FMI life cycle a `set` arrives; lets a model refuse to change
+/// a fixed parameter after initialization, while tunable parameters and inputs pass.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SetPhase {
+    /// Instantiated, before `fmi2EnterInitializationMode`.
+    Instantiated,
+    /// Between enter and exit initialization mode.
+    Initialization,
+    /// In step mode (after `fmi2ExitInitializationMode`).
+    StepMode,
+}
+
+/// A value reference as FMI 2.0 defines it (`fmi2ValueReference`).
+pub type ValueReference = u32;
+
+/// Why a variable access was refused. The layer turns it into `fmi2Error` and logs
+/// the message, which must name the variable, the value and what would be allowed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum VariableError {
+    #[error("unknown value reference {0}")]
+    UnknownReference(ValueReference),
+    #[error("variable `{name}` (vr {vr}) is not of type {expected}")]
+    WrongType {
+        name: String,
+        vr: ValueReference,
+        expected: &'static str,
+    },
+    /// The value is out of range, NaN/infinite or otherwise impossible.
+    #[error("{0}")]
+    Invalid(String),
+    /// The variable may not be set now (e.g. a fixed parameter after initialization).
+    #[error("{0}")]
+    NotSettable(String),
+}
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Causality {
@@ -302,8 +335,7 @@ impl ScalarVariable {
     ///
     /// Outputs with initial calculated (the default), calculated parameters,
     /// constants and the independent variable can never be set.
-    pub fn settable_in(&self, phase: crate::model::SetPhase) -> Result<(), String> {
-        use crate::model::SetPhase;
+    pub fn settable_in(&self, phase: SetPhase) -> Result<(), String> {
         let what = format!(
             "`{}` (causality {}, variability {}, initial {})",
             self.name,
