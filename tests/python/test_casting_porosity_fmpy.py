@@ -37,7 +37,7 @@ POROSITY = (
     "casting.max_porosity",
     "casting.pore_hydrogen",
 )
-# Columns the native probes.csv of a porous scene has (master/src/run.rs SERIES and
+# Columns the native probes.csv of a porous scene has (master/src/run/casting.rs SERIES and
 # PORE_SERIES); at least these are compared.
 NATIVE = (
     "probe.T",

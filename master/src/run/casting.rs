@@ -790,7 +790,7 @@ mod tests {
                 .unwrap_or_else(|| panic!("metric {name} missing"))
                 .value
         };
-        // (2.12) conserves hydrogen to round-off (core/tests/porosity.rs: 1e-8 is
+        // (2.12) conserves hydrogen to round-off (core/tests/casting/porosity.rs: 1e-8 is
         // the must-show); the summary must report that, not a sign-flipped sum.
         assert!(metric("hydrogen_balance").abs() < 1e-8);
         let f_p = metric("porosity_mean");
