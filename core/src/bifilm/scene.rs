@@ -8,22 +8,13 @@ use super::config::{BifilmConfig, BifilmNumerics, ModeKind, ShapeKind, MODEL_NAM
 use super::params::bifilm_params;
 use super::preset::rule;
 use super::terminal_speed_estimate;
-use crate::config::error::{key_at, line_column};
+use crate::config::error::parse_toml;
 use crate::config::{format_number, ConfigError};
 
 impl BifilmConfig {
     /// Parses a TOML scene; errors carry the line, the column and the key.
     pub fn from_toml_str(text: &str) -> Result<Self, ConfigError> {
-        let cfg: BifilmConfig = toml::from_str(text).map_err(|e| {
-            let offset = e.span().map(|s| s.start);
-            let (line, column) = offset.map(|o| line_column(text, o)).unwrap_or((0, 0));
-            ConfigError::Parse {
-                line,
-                column,
-                key: offset.map(|o| key_at(text, o)).unwrap_or_default(),
-                message: e.message().trim().to_string(),
-            }
-        })?;
+        let cfg: BifilmConfig = parse_toml(text)?;
         cfg.validate()?;
         Ok(cfg)
     }

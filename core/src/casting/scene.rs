@@ -5,22 +5,13 @@
 
 use super::config::CastingConfig;
 use super::params::casting_params;
-use crate::config::error::{key_at, line_column};
+use crate::config::error::parse_toml;
 use crate::config::{format_number, ConfigError};
 
 impl CastingConfig {
     /// Parses a TOML scene; errors carry the line, the column and the key.
     pub fn from_toml_str(text: &str) -> Result<Self, ConfigError> {
-        let cfg: CastingConfig = toml::from_str(text).map_err(|e| {
-            let offset = e.span().map(|s| s.start);
-            let (line, column) = offset.map(|o| line_column(text, o)).unwrap_or((0, 0));
-            ConfigError::Parse {
-                line,
-                column,
-                key: offset.map(|o| key_at(text, o)).unwrap_or_default(),
-                message: e.message().trim().to_string(),
-            }
-        })?;
+        let cfg: CastingConfig = parse_toml(text)?;
         cfg.validate()?;
         Ok(cfg)
     }

@@ -46,9 +46,24 @@ pub enum ConfigError {
     UnknownKey(String),
 }
 
+/// Parses a TOML scene into a model's configuration `T`; a parse error (syntax, an
+/// unknown key, a wrong type) carries its line, column and dotted key.
+pub fn parse_toml<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, ConfigError> {
+    toml::from_str(text).map_err(|e| {
+        let offset = e.span().map(|s| s.start);
+        let (line, column) = offset.map(|o| line_column(text, o)).unwrap_or((0, 0));
+        ConfigError::Parse {
+            line,
+            column,
+            key: offset.map(|o| key_at(text, o)).unwrap_or_default(),
+            message: e.message().trim().to_string(),
+        }
+    })
+}
+
 /// Dotted key of the `key = value` line at a byte offset, prefixed by the last
 /// `[table]` header above it (best effort, for error messages).
-pub(crate) fn key_at(text: &str, offset: usize) -> String {
+fn key_at(text: &str, offset: usize) -> String {
     let offset = offset.min(text.len());
     let start = text[..offset].rfind('\n').map_or(0, |p| p + 1);
     let line = text[start..].lines().next().unwrap_or("");
@@ -78,7 +93,7 @@ pub(crate) fn key_at(text: &str, offset: usize) -> String {
 }
 
 /// 1-based (line, column) of a byte offset.
-pub(crate) fn line_column(text: &str, offset: usize) -> (usize, usize) {
+fn line_column(text: &str, offset: usize) -> (usize, usize) {
     let before = &text[..offset.min(text.len())];
     let line = before.matches('\n').count() + 1;
     let column = before
