@@ -1,28 +1,11 @@
 //! Bifilm.fmu: the bifilm-scale Immersed Element-Free Galerkin model of PHYSICS.md
-//! part B behind the generic FMI 2.0 co-simulation layer.
-//!
-//! Thin on purpose, like Casting.fmu: the parameters are the core's registry
-//! ([`castfmu_core::bifilm::bifilm_params`], variable name = scene key), the outputs
-//! and the far-field inputs are declared in [`outputs`]; `fmi2DoStep` calls
-//! [`IefgmSimulation::advance`], the same function `castfmu run` calls, so a run
-//! through the FMU and a native run agree bit for bit on the same step grid.
-//!
-//! Far field: with `farfield.enabled`, the inputs `farfield.u[i,j]`, `farfield.v[i,j]`
-//! (an 11 × 21 grid over the domain) become the fluid's wall velocities
-//! ([`FarField::apply`]) at the start of every step in which they changed; the solver
-//! is built at fmi2ExitInitializationMode with the inputs set by then. Once any wall
-//! velocity is non-zero the solver turns its energy-growth check off for the rest of
-//! the run (that check counts the work of gravity, not of moving walls), so a far
-//! field may start at rest and move later. There is no temperature input: the IEFGM
-//! coupled step carries no temperature yet.
-//!
-//! FMU state: `fmi2GetFMUstate` is a deep copy (Clone) and continues bit for bit. The
-//! serialized form holds the configuration, the inputs, the far field last applied and
-//! the simulation's dynamic state ([`IefgmSimulation::state`]); deserialising rebuilds
-//! the solver from the configuration and restores that state. The fluid solver's
-//! cached LU factorisation (reused by defect correction) is not part of it, so a
-//! deserialized state continues to within the fluid tolerance (1e-2 × Picard
-//! tolerance, relative), not bit for bit.
+//! part B behind the generic FMI 2.0 co-simulation layer. Thin on purpose: the
+//! parameters are the core's registry ([`castfmu_core::bifilm::bifilm_params`],
+//! variable name = scene key), the outputs and the far-field inputs are declared in
+//! [`outputs`]; `fmi2DoStep` calls [`IefgmSimulation::advance`], the same function
+//! `castfmu run` calls, so a run through the FMU and a native run agree bit for bit.
+//! How the far field is applied and what a serialized state holds: `docs/FMI.md`,
+//! section "Bifilm.fmu".
 
 pub mod outputs;
 

@@ -1,32 +1,11 @@
 //! The bifilm feedback input of Casting.fmu: pore origins that an external model
-//! (Bifilm.fmu, an opened bifilm: Campbell's mechanism) adds in the sampling window
-//! (DESIGN.md "Exchanging fields"; the origins then follow PHYSICS.md (2.5b)–(2.10)
-//! like the casting's own inclusions).
-//!
-//! Semantics (also in the variables' descriptions, so in the FMU's documentation):
-//! - `origin.density` (1/m³, start 0) is **cumulative**: the total pore-origin density
-//!   the external model has requested so far. Each `fmi2DoStep` adds the increase
-//!   since the previous `fmi2DoStep` (`origin.density` − the value applied then) to the
-//!   cell containing (`origin.x`, `origin.y`), before it advances; the origins become
-//!   pores as soon as (2.5b) holds there. A cumulative input does not depend on the
-//!   communication step: whatever the steps, the casting holds the last value sent
-//!   (missed or merged steps lose nothing), and a state restored by fmi2SetFMUstate
-//!   carries the inputs and the density it had applied, so a step repeated with the
-//!   same inputs adds the same origins as the first time, not more.
-//! - `origin.x`, `origin.y` (m, casting coordinates): where the increase goes. They are
-//!   read only when `origin.density` has increased; the point must then lie in the
-//!   window [window.x0, window.x0 + window.width] × [window.y0, window.y0 +
-//!   window.height] (closed), which lies in the casting.
-//!
-//! Refusals (fmi2Error with the variable, the value and what would be right logged;
-//! the model's state is untouched, so getters, fmi2GetFMUstate and fmi2SetFMUstate
-//! still work and a restored instance goes on):
-//! - `fmi2SetReal` refuses a non-finite value, an `origin.density` below the value
-//!   already applied (a decrease: origins cannot be taken back), and in step mode an
-//!   increase when `physics.porosity` is off;
-//! - `fmi2ExitInitializationMode` and `fmi2DoStep` refuse an increase with
-//!   `physics.porosity` off or with the point outside the window, before anything
-//!   changes.
+//! (Bifilm.fmu, an opened bifilm: Campbell's mechanism) adds in the sampling window,
+//! which then follow PHYSICS.md (2.5b)–(2.10) like the casting's own inclusions.
+//! `origin.density` (1/m³) is cumulative, each `fmi2DoStep` adding its increase at
+//! (`origin.x`, `origin.y`); a decrease, a non-finite value, an increase with
+//! `physics.porosity` off or outside the window is an `fmi2Error` that leaves the
+//! state untouched. The full semantics: `docs/FMI.md`, section "Casting.fmu: the
+//! pore-origin input" (also in the variables' descriptions).
 
 use castfmu_core::casting::CastingConfig;
 use castfmu_fmi2::model::{SetPhase, ValueReference};

@@ -1,19 +1,9 @@
 //! The generic entry points behind the exported C functions: one function per fmi2
 //! function, generic over the model, which [`crate::export_fmi2!`] wraps in
-//! `#[no_mangle] extern "C"` shells.
-//!
-//! Every entry point that takes an instance goes through one gate:
-//! 1. a NULL or foreign `fmi2Component` is refused with `fmi2Error` (nothing to log to);
-//! 2. a call in a state the function is not allowed in is refused with `fmi2Error` and
-//!    `"fmi2DoStep: illegal call sequence in state Instantiated (allowed: StepComplete)"`;
-//! 3. the body runs inside `catch_unwind`: a panic becomes `fmi2Fatal`, the panic
-//!    message is logged under `logStatusFatal` and the instance enters Fatal, where only
-//!    `fmi2FreeInstance` is accepted (a panic never unwinds into the master);
-//! 4. a body's `Err(reason)` is logged as `"fmiX: reason"` under `logStatusError`, the
-//!    instance enters Error (FMI 2.0: after fmi2Error only getters, FMU-state functions,
-//!    `fmi2Reset` and `fmi2FreeInstance` are allowed) and `fmi2Error` is returned.
-//!
-//! NULL array arguments with a non-zero length are refused the same way.
+//! `#[no_mangle] extern "C"` shells. Every call goes through one gate: the component
+//! checked, the state machine consulted ("illegal call sequence" logged), the body run
+//! under `catch_unwind` (a panic becomes `fmi2Fatal`), a body's error logged and the
+//! instance put in Error (`docs/FMI.md`, section "Entry points and their gate").
 //!
 //! # Safety
 //! Every function here is `unsafe`: pointers must be what the FMI 2.0 standard says

@@ -1,24 +1,9 @@
 //! FMU states: the deep copy behind `fmi2GetFMUstate`/`fmi2SetFMUstate`, and its
-//! versioned byte format behind `fmi2SerializeFMUstate`/`fmi2DeSerializeFMUstate`.
-//!
-//! # Serialized format, version 1
-//! All integers little-endian.
-//!
-//! | bytes | content |
-//! |---|---|
-//! | 8 | magic `CFMUSTAT` |
-//! | 4 | format version (`u32`, = 1) |
-//! | 2 + n | model identifier (`u16` length, UTF-8) |
-//! | 2 + n | GUID (`u16` length, UTF-8) |
-//! | 8 | payload length (`u64`) |
-//! | payload | CBOR (RFC 8949, `ciborium`) of [`Snapshot`]: layer state and model |
-//! | 4 | CRC-32 (IEEE) of every preceding byte |
-//!
-//! Reading checks, in this order, and names the first failure: the magic (not an FMU
-//! state of this layer), the version, the lengths (truncated or trailing bytes), the
-//! checksum (corrupted), the model identifier and GUID (an FMU state of another model
-//! or build), and finally that the payload decodes. CBOR writes every `f64` with its
-//! exact bits, so a deserialized state continues bit for bit.
+//! versioned byte format behind `fmi2SerializeFMUstate`/`fmi2DeSerializeFMUstate`:
+//! magic, version, model identifier, GUID, a CBOR payload of [`Snapshot`] and a CRC-32,
+//! each checked on reading with the first failure named. CBOR keeps every `f64`'s bits,
+//! so a deserialized state continues bit for bit. The byte layout: `docs/FMI.md`,
+//! section "FMU states and their serialized format".
 
 use serde::{Deserialize, Serialize};
 

@@ -1,44 +1,14 @@
-//! The FMI 2.0 co-simulation layer of castfmu, written once and generic over a model.
-//!
-//! A model implements [`Fmi2Model`] (start values, get/set by value reference, exit
-//! initialization, a communication step) and declares its variables once in a
-//! [`ModelInfo`]. This crate supplies everything else, in the manner of the Reference
-//! FMUs' generic `fmi2Functions.c`:
-//!
-//! - [`export_fmi2!`]: every fmi2 function of the common and co-simulation interfaces,
-//!   exported by name from the model's cdylib, with the standard's signatures ([`ffi`]);
-//! - the state machine ([`state`]): a call in the wrong state is `fmi2Error` with a
-//!   logged reason; a panic is caught and becomes `fmi2Fatal` ([`entry`]);
-//! - logging through the master's callback with categories ([`logging`]);
-//! - per-instance state only ([`instance`]): no globals, no threads, so many instances
-//!   per process on any thread, and the library can be unloaded and loaded again;
-//! - FMU states as deep copies and a versioned, checksummed serialized form
-//!   ([`fmu_state`]);
-//! - modelDescription.xml, the GUID and documentation/index.html generated from the
-//!   table ([`description`]).
-//!
-//! # Using it
-//! ```ignore
-//! #[derive(Clone, serde::Serialize, serde::Deserialize)]
-//! struct MyModel { /* parameters and state */ }
-//!
-//! impl castfmu_fmi2::Fmi2Model for MyModel {
-//!     fn model_info() -> &'static castfmu_fmi2::ModelInfo { /* OnceLock of the table */ }
-//!     fn instantiate() -> Self { /* start values */ }
-//!     fn get_real(&self, vr: u32) -> Result<f64, castfmu_fmi2::VariableError> { /* ... */ }
-//!     fn set_real(&mut self, vr: u32, v: f64, phase: castfmu_fmi2::SetPhase)
-//!         -> Result<(), castfmu_fmi2::VariableError> { /* ... */ }
-//!     fn exit_initialization(&mut self, t0: f64, log: &mut dyn castfmu_fmi2::Log)
-//!         -> Result<(), String> { /* validate, build the solver */ }
-//!     fn do_step(&mut self, t: f64, h: f64, log: &mut dyn castfmu_fmi2::Log)
-//!         -> castfmu_fmi2::StepOutcome { /* sub-step to t + h */ }
-//! }
-//!
-//! castfmu_fmi2::export_fmi2!(MyModel); // once, in the cdylib
-//! ```
-//! Packaging writes [`model_description_xml`] and [`documentation_html`] of
-//! `MyModel::model_info()`; `fmi2Instantiate` accepts only the [`guid`] of that table.
-//! `examples/cooling.rs` is a complete model (and the fixture of the tests).
+//! The FMI 2.0 co-simulation layer of castfmu, written once and generic over a model,
+//! in the manner of the Reference FMUs' generic `fmi2Functions.c`. A model implements
+//! [`Fmi2Model`] and declares its variables once in a [`ModelInfo`]; this crate exports
+//! every fmi2 function ([`export_fmi2!`], [`ffi`]), runs the state machine ([`state`],
+//! [`entry`]), logs through the master's callback ([`logging`]), keeps per-instance
+//! state only ([`instance`]), copies and serializes FMU states ([`fmu_state`]) and
+//! generates modelDescription.xml, the GUID and the documentation ([`description`]).
+//! The parameter table of a registry-backed model is `params`, the exchange-grid
+//! variables `grid`. A worked example of a model, and the rules each part follows:
+//! `docs/FMI.md`, section "The generic layer and how a model uses it"; `examples/cooling.rs` is a complete
+//! model (and the fixture of the tests).
 
 // Panics are caught at every entry point; with panic = "abort" one would take the
 // master's process down instead.

@@ -1,27 +1,8 @@
 //! Logging through the master's `fmi2CallbackLogger`, with the categories of
-//! modelDescription.xml filtered by `fmi2SetDebugLogging`.
-//!
-//! Every message is formatted in Rust and handed to the callback as
-//! `logger(env, instanceName, status, category, "%s", message)`: the callback is a
-//! printf-like variadic function, and passing text as its format would let a `%` in
-//! a variable name or a file path read random memory.
-//!
-//! Which messages reach the callback (our reading of FMI 2.0 section 2.1.5, where
-//! `loggingOn` and `fmi2SetDebugLogging` control *debug* logging):
-//! - a message of status `fmi2Warning`, `fmi2Discard`, `fmi2Error` or `fmi2Fatal` always,
-//!   since it is the only explanation a master gets for that status — unless the
-//!   master switched its category (`logStatusWarning`, `logStatusDiscard`,
-//!   `logStatusError`, `logStatusFatal`) off by naming it in
-//!   `fmi2SetDebugLogging(c, fmi2False, n, cats)`, or switched everything off with
-//!   `logAll`;
-//! - a message of status `fmi2OK` (events, solver information) only while debug
-//!   logging is on and its category enabled: `fmi2SetDebugLogging(c, fmi2True, 0, NULL)`
-//!   enables all categories, `fmi2SetDebugLogging(c, fmi2True, n, cats)` exactly the `n`
-//!   named debug categories (`logAll` names every category), `fmi2SetDebugLogging(c,
-//!   fmi2False, n, cats)` switches the named ones off and `fmi2SetDebugLogging(c,
-//!   fmi2False, 0, NULL)` all debug logging. Names not declared are refused.
-//!
-//! A null logger pointer is accepted: the instance then logs nothing.
+//! modelDescription.xml filtered by `fmi2SetDebugLogging`. Every message is formatted
+//! in Rust and passed as `"%s"` (never as the callback's format); warnings and errors
+//! always reach the master unless their category is switched off, debug messages only
+//! while debug logging is on. The rules: `docs/FMI.md`, section "Logging".
 
 use std::ffi::{CStr, CString};
 
