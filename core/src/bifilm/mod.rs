@@ -2,8 +2,9 @@
 //! Element-Free Galerkin method — the FEM fluid of [`crate::flow`] on a fixed mesh, a
 //! meshfree EFG solid ([`efg`], [`solid`]) on top, coupled by moving least squares
 //! ([`iefgm`], (3.17)–(3.21)). [`BifilmConfig`] is the scene / FMU parameter struct,
-//! [`params`] its registry, [`preset`] what the presets mean, [`farfield`] the
-//! exchange-grid input; `BifilmConfig::setup` builds the IEFGM problem.
+//! [`params`] its registry, [`preset`] what the presets mean, [`scene`] the loading
+//! (parse, validate, resolve the preset), [`farfield`] the exchange-grid input;
+//! `BifilmConfig::setup` builds the IEFGM problem.
 
 pub mod config;
 pub mod efg;

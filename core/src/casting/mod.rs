@@ -3,9 +3,9 @@
 //! [`solidification`]), mushy-zone Darcy flow with shrinkage feeding and
 //! thermosolutal buoyancy ((2.1)–(2.2), [`mushy_flow`]), solute transport with
 //! macrosegregation ((2.4), [`solute`]) and hydrogen microporosity ((2.5)–(2.12),
-//! [`porosity`]). [`CastingConfig`] is the scene / FMU parameter struct, [`params`] its
-//! registry, [`preset`] what the presets mean; [`CastingSimulation`] the model that
-//! advances it.
+//! [`porosity`], with Scriven's [`similarity`] solution). [`CastingConfig`] is the
+//! scene / FMU parameter struct, [`params`] its registry, [`scene`] its loading,
+//! [`preset`] what the presets mean; [`CastingSimulation`] the model that advances it.
 
 pub mod config;
 pub mod mushy_flow;
