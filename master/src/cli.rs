@@ -36,6 +36,30 @@ pub enum Command {
         #[arg(long, value_enum, value_name = "PRESET")]
         preset: Option<PresetArg>,
     },
+    /// Run a coupled scene: Casting.fmu and Bifilm.fmu chained through FMI.
+    ///
+    /// Loads the packed FMUs (target/fmu, or the paths in the scene) through their C
+    /// ABI and runs the scene's time line: the casting alone with long communication
+    /// steps, each bifilm immersed at its start with the casting's window over its
+    /// domain sending the liquid's velocity as its far field, its run ended when the
+    /// dendrites hold it or its immersion is over, its pore origins then sent back.
+    /// Every state is saved before a step; a discarded step is rolled back and
+    /// halved. Writes casting.csv, casting-reference.csv (the casting without the
+    /// feedback), bifilm-NAME.csv and summary.json.
+    Couple {
+        /// Coupled scene (TOML with model = "couple"), e.g. scenes/coupled-plate-tracer.toml.
+        #[arg(value_name = "SCENE.toml")]
+        scene: PathBuf,
+        /// Output directory [default: out/<scene name>].
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+        /// Speed/accuracy preset of every model; overrides the scenes'.
+        #[arg(long, value_enum, value_name = "PRESET")]
+        preset: Option<PresetArg>,
+        /// Directory of Casting.fmu and Bifilm.fmu [default: target/fmu].
+        #[arg(long, value_name = "DIR")]
+        fmu_dir: Option<PathBuf>,
+    },
     /// Calibration aid for the pore model: run a porosity scene over a grid of d0, n0
     /// and alpha and tabulate the pores.
     ///

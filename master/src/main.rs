@@ -8,7 +8,7 @@ use std::process::ExitCode;
 use clap::Parser;
 
 use castfmu::cli::{Cli, Command};
-use castfmu::{bench, pack, run, sweep};
+use castfmu::{bench, couple, pack, run, sweep};
 
 fn main() -> ExitCode {
     // A panic is a bug; say so in one line instead of the default panic report.
@@ -50,6 +50,20 @@ fn execute(cli: Cli) -> anyhow::Result<()> {
                 preset: preset.map(|p| p.name().to_string()),
             })?;
             println!("{summary}");
+        }
+        Command::Couple {
+            scene,
+            out,
+            preset,
+            fmu_dir,
+        } => {
+            let report = couple::couple(&couple::CoupleOptions {
+                scene,
+                out,
+                preset: preset.map(|p| p.name().to_string()),
+                fmu_dir,
+            })?;
+            print!("{report}");
         }
         Command::Sweep {
             scene,

@@ -324,6 +324,9 @@ pub struct NumericsConfig {
     pub fluid_tolerance: Option<f64>,
     /// Picard iteration cap; `None` ⇒ preset.
     pub fluid_max_iterations: Option<u32>,
+    /// Bifilm.fmu: the most internal steps one fmi2DoStep may take (a longer
+    /// communication step is discarded before it starts); `None` ⇒ unlimited.
+    pub max_substeps: Option<u32>,
 }
 
 /// Time control of a native run.

@@ -357,6 +357,24 @@ fn numerics_params() -> Vec<BifilmParam> {
             1000,
             numerics.fluid_max_iterations
         ),
+        Spec {
+            key: "numerics.max_substeps",
+            unit: "",
+            description: "Most internal coupled steps one fmi2DoStep may take: a longer \
+                          communication step is discarded before it starts, the state untouched, \
+                          so that a master bounds the work of a call and halves its step",
+            kind: ParamKind::Integer {
+                min: 0,
+                max: i32::MAX,
+                meanings: &[(0, "unlimited")],
+            },
+            get: |c| ParamValue::Integer(c.numerics.max_substeps.map_or(0, |v| v as i32)),
+            set: |c, v| {
+                if let Some(i) = v.as_integer() {
+                    c.numerics.max_substeps = (i > 0).then_some(i as u32);
+                }
+            },
+        },
     ]
 }
 

@@ -3,7 +3,7 @@
 //! registry ([`super::params`]), then the rules between fields. Data flows one way:
 //! the configuration types, the registry built on them, the loading built on both.
 
-use super::config::CastingConfig;
+use super::config::{CastingConfig, WindowConfig};
 use super::params::casting_params;
 use crate::config::error::parse_toml;
 use crate::config::{format_number, ConfigError};
@@ -54,13 +54,7 @@ impl CastingConfig {
                 ),
             ));
         }
-        let tol = 1e-12 * w.max(h);
-        if self.window.x0 + self.window.width > w + tol {
-            return Err(inconsistent("window.width", self.window.width, format!("the window must lie inside the domain: window.x0 + window.width <= domain.width = {} m", format_number(w))));
-        }
-        if self.window.y0 + self.window.height > h + tol {
-            return Err(inconsistent("window.height", self.window.height, format!("the window must lie inside the domain: window.y0 + window.height <= domain.height = {} m", format_number(h))));
-        }
+        self.window.check_inside(w, h)?;
         let si = &self.alloy.si;
         if si.c0 > 0.0 && si.c0 >= si.c_eutectic {
             return Err(inconsistent("alloy.si.c0", si.c0, format!("only hypoeutectic alloys are modelled: must be below alloy.si.c_eutectic = {} wt%", format_number(si.c_eutectic))));
@@ -107,6 +101,41 @@ impl CastingConfig {
                 n.nx as f64,
                 format!("mesh.nx × mesh.ny = {} cells exceeds 4e6", n.nx * n.ny),
             ));
+        }
+        Ok(())
+    }
+}
+
+impl WindowConfig {
+    /// The window lies inside a `width × height` domain (m), to 1e-12 of its size;
+    /// else the error names the key and the bound. (The registry checks each key's
+    /// own range, x0, y0 >= 0 among them.)
+    pub fn check_inside(&self, width: f64, height: f64) -> Result<(), ConfigError> {
+        let tol = 1e-12 * width.max(height);
+        let outside = |key: &str, value: f64, reason: String| ConfigError::Inconsistent {
+            key: key.to_string(),
+            value: format_number(value),
+            reason,
+        };
+        for (key, value) in [("window.x0", self.x0), ("window.y0", self.y0)] {
+            if !(value.is_finite() && value >= 0.0) {
+                return Err(outside(
+                    key,
+                    value,
+                    "the window's corner must lie in the domain: >= 0 m".into(),
+                ));
+            }
+        }
+        for (key, value) in [("window.width", self.width), ("window.height", self.height)] {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(outside(key, value, "the window needs a size: > 0 m".into()));
+            }
+        }
+        if self.x0 + self.width > width + tol {
+            return Err(outside("window.width", self.width, format!("the window must lie inside the domain: window.x0 + window.width <= domain.width = {} m (window.x0 = {} m)", format_number(width), format_number(self.x0))));
+        }
+        if self.y0 + self.height > height + tol {
+            return Err(outside("window.height", self.height, format!("the window must lie inside the domain: window.y0 + window.height <= domain.height = {} m (window.y0 = {} m)", format_number(height), format_number(self.y0))));
         }
         Ok(())
     }

@@ -12,4 +12,4 @@ pub mod scene_model;
 pub use error::ConfigError;
 pub use preset::Preset;
 pub use registry::{check_value, format_number, range_text, ParamKind, ParamSpec, ParamValue};
-pub use scene_model::{scene_model, SceneModel, BIFILM_MODEL_NAME};
+pub use scene_model::{scene_model, SceneModel, BIFILM_MODEL_NAME, COUPLE_MODEL_NAME};

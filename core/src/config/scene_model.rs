@@ -6,6 +6,10 @@ use super::error::ConfigError;
 /// The `model` key a bifilm scene carries at its top level.
 pub const BIFILM_MODEL_NAME: &str = "bifilm";
 
+/// The `model` key of a coupled scene: a casting and bifilms chained through their
+/// FMUs by `castfmu couple`.
+pub const COUPLE_MODEL_NAME: &str = "couple";
+
 /// Which model a scene file is for: the top-level `model` key (`"bifilm"`); a scene
 /// without one is a casting scene (the casting scenes predate the key).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -14,6 +18,8 @@ pub enum SceneModel {
     Casting,
     /// Bifilm scene (`crate::bifilm::BifilmConfig`).
     Bifilm,
+    /// Coupled scene: a casting scene and bifilm scenes chained by the master.
+    Couple,
 }
 
 /// Reads the top-level `model` key of a TOML scene. A text that does not parse is
@@ -36,12 +42,13 @@ pub fn scene_model(text: &str) -> Result<SceneModel, ConfigError> {
     match table.get("model") {
         None => Ok(SceneModel::Casting),
         Some(toml::Value::String(s)) if s == BIFILM_MODEL_NAME => Ok(SceneModel::Bifilm),
+        Some(toml::Value::String(s)) if s == COUPLE_MODEL_NAME => Ok(SceneModel::Couple),
         Some(other) => Err(ConfigError::Inconsistent {
             key: "model".into(),
             value: other.to_string(),
             reason: format!(
-                "the models are \"{BIFILM_MODEL_NAME}\" (model = \"{BIFILM_MODEL_NAME}\") and the casting \
-                 (no model key)"
+                "the models are \"{BIFILM_MODEL_NAME}\" (model = \"{BIFILM_MODEL_NAME}\"), the coupled \
+                 chain (model = \"{COUPLE_MODEL_NAME}\") and the casting (no model key)"
             ),
         }),
     }

@@ -381,6 +381,22 @@ impl Fmi2Model for BifilmModel {
         let Some(sim) = self.simulation.as_mut() else {
             unreachable!("checked above");
         };
+        if let Some(max) = self.config.numerics.max_substeps {
+            // The count advance would plan now (core/src/bifilm/iefgm.rs `advance`).
+            let needed = (h / sim.stable_step() * (1.0 - 1e-9)).ceil();
+            if needed > f64::from(max) {
+                return StepOutcome::Discarded {
+                    reached_time: current,
+                    reason: format!(
+                        "the step from t = {current} s by {h} s needs {needed} internal steps of \
+                         at most {} s, more than numerics.max_substeps = {max}: nothing was done; \
+                         retry with a communication step of at most {} s",
+                        sim.stable_step(),
+                        f64::from(max) * sim.stable_step()
+                    ),
+                };
+            }
+        }
         let before = sim.diagnostics().substeps;
         match sim.advance(h) {
             Ok(_) => {

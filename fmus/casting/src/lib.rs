@@ -34,10 +34,17 @@ use outputs::Output;
 /// [`GRID_NX`] × [`GRID_NY`] in modelDescription.xml.
 const STRUCTURAL_KEYS: [&str; 2] = ["window.nx", "window.ny"];
 
+/// The window's placement, tunable: a master following bifilms through the casting
+/// moves the window between steps and reads the fields where each one is
+/// (docs/FMI.md "Casting.fmu: the moving window").
+const WINDOW_KEYS: [&str; 4] = ["window.x0", "window.y0", "window.width", "window.height"];
+
 /// The parameters the FMU exposes: the registry less [`STRUCTURAL_KEYS`].
 pub fn parameters() -> &'static ParameterTable<CastingConfig> {
     static PARAMS: std::sync::OnceLock<ParameterTable<CastingConfig>> = std::sync::OnceLock::new();
-    PARAMS.get_or_init(|| ParameterTable::new(casting_params(), &STRUCTURAL_KEYS))
+    PARAMS.get_or_init(|| {
+        ParameterTable::new(casting_params(), &STRUCTURAL_KEYS).with_tunable(&WINDOW_KEYS)
+    })
 }
 
 /// The configuration the FMU starts from: the registry defaults (the A356 plate)
@@ -63,11 +70,39 @@ pub struct CastingModel {
     start_time: f64,
     /// The bifilm feedback inputs and the pore origins already added.
     origins: PoreOrigins,
+    /// Why the window last set in step mode cannot be sampled (it leaves the
+    /// casting); the window outputs and fmi2DoStep are refused until it is mended.
+    #[serde(default)]
+    window_error: Option<String>,
 }
 
 impl CastingModel {
     fn wrong_type(vr: ValueReference, expected: &'static str) -> VariableError {
         Self::model_info().wrong_type(vr, expected)
+    }
+
+    /// Applies the window of the configuration to the running simulation and
+    /// samples it there; a window outside the casting is remembered as the reason the
+    /// window outputs and the next step are refused.
+    fn move_window(&mut self) {
+        let Some(sim) = self.simulation.as_mut() else {
+            return;
+        };
+        match sim.set_window(&self.config.window) {
+            Ok(()) => {
+                self.window_error = None;
+                let values = outputs::window_values(sim);
+                self.outputs.truncate(outputs::WINDOW_START);
+                self.outputs.extend(values);
+            }
+            Err(e) => {
+                self.window_error = Some(format!(
+                    "the window set in step mode cannot be sampled: {e}; set window.x0, \
+                     window.y0, window.width and window.height to a rectangle inside the \
+                     casting"
+                ))
+            }
+        }
     }
 }
 
@@ -169,6 +204,7 @@ impl Fmi2Model for CastingModel {
             outputs: Vec::new(),
             start_time: 0.0,
             origins: PoreOrigins::start(),
+            window_error: None,
         }
     }
 
@@ -178,6 +214,9 @@ impl Fmi2Model for CastingModel {
             return value;
         }
         match Output::from_vr(vr) {
+            Some(Output::Window(_)) if self.window_error.is_some() => Err(VariableError::Invalid(
+                self.window_error.clone().unwrap_or_default(),
+            )),
             Some(output) if output.is_real() => Ok(self
                 .outputs
                 .get(output.index())
@@ -204,7 +243,14 @@ impl Fmi2Model for CastingModel {
         }
         parameters().set(vr, &mut self.config, ParamValue::Real(value), phase, || {
             Self::wrong_type(vr, "Real")
-        })
+        })?;
+        let moves_window = parameters()
+            .at(vr)
+            .is_some_and(|spec| WINDOW_KEYS.contains(&spec.key));
+        if phase == SetPhase::StepMode && moves_window {
+            self.move_window();
+        }
+        Ok(())
     }
 
     fn get_integer(&self, vr: ValueReference) -> Result<i32, VariableError> {
@@ -294,6 +340,11 @@ impl Fmi2Model for CastingModel {
                     .into(),
             };
         };
+        if let Some(reason) = &self.window_error {
+            return StepOutcome::Failed {
+                reason: format!("{reason}; nothing was done, the state is kept at t = {current} s"),
+            };
+        }
         // The bifilm feedback: the increase of the cumulative origin.density goes in
         // before the step; a bad request changes nothing (checked before adding).
         let added = self.origins.request(&self.config).and_then(|request| {

@@ -1,6 +1,9 @@
 //! The outputs of Casting.fmu: probe scalars, casting-wide results and the sampling
-//! window `window.T[i,j]`, `window.u[i,j]`, `window.v[i,j]` (DESIGN.md "Exchanging
-//! fields": the temperature and superficial velocity the bifilm needs).
+//! window `window.T[i,j]`, `window.u[i,j]`, `window.v[i,j]`,
+//! `window.liquid_fraction[i,j]`, `window.porosity[i,j]` (DESIGN.md "Exchanging
+//! fields": the temperature and superficial velocity the bifilm needs, the liquid
+//! fraction that turns the superficial velocity into the liquid's own and tells when
+//! the dendrites hold a bifilm, the porosity a bifilm's pore origins grow into).
 
 use castfmu_core::casting::porosity::MASS_FRACTION_PER_CC_100G;
 use castfmu_core::casting::solidification::EnthalpyTable;
@@ -9,8 +12,9 @@ use castfmu_fmi2::grid::{Grid, GridField, GridPoint};
 use castfmu_fmi2::model::ValueReference;
 use castfmu_fmi2::variables::{Causality, Initial, ScalarVariable, Variability, VariableKind};
 
-/// The sampling window: `window.T[i,j]`, `window.u[i,j]`, `window.v[i,j]` on the
-/// exchange grid, in that field order.
+/// The sampling window: `window.T[i,j]`, `window.u[i,j]`, `window.v[i,j]`,
+/// `window.liquid_fraction[i,j]`, `window.porosity[i,j]` on the exchange grid, in
+/// that field order.
 pub const WINDOW: Grid = Grid {
     fields: &[
         GridField {
@@ -31,6 +35,19 @@ pub const WINDOW: Grid = Grid {
             unit: "m/s",
             what: "Superficial liquid velocity along y (zero without flow) at window",
         },
+        GridField {
+            name: "window.liquid_fraction",
+            base: 40_000,
+            unit: "1",
+            what: "Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window",
+        },
+        GridField {
+            name: "window.porosity",
+            base: 50_000,
+            unit: "1",
+            what:
+                "Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window",
+        },
     ],
     causality: Causality::Output,
     initial: Some(Initial::Calculated),
@@ -39,6 +56,8 @@ pub const WINDOW: Grid = Grid {
 };
 /// The temperature field (K) of [`WINDOW`].
 pub const WINDOW_T: usize = 0;
+/// The liquid-fraction field of [`WINDOW`].
+pub const WINDOW_LIQUID_FRACTION: usize = 3;
 
 /// Every output of the FMU.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -222,7 +241,11 @@ impl Output {
                         * config.flow.gravity
                         * (config.domain.height - config.probe.y)
             }
-            Output::ProbeLiquidFraction => liquid_fraction(),
+            Output::ProbeLiquidFraction
+            | Output::Window(GridPoint {
+                field: WINDOW_LIQUID_FRACTION,
+                ..
+            }) => liquid_fraction(),
             // The melt starts at the nominal hydrogen c0 (above the liquidus; a mushy
             // start enriches the liquid, which only the built simulation computes).
             Output::ProbeHydrogen if config.physics.solutes.h => config.alloy.h.c0,
@@ -295,12 +318,24 @@ pub fn output_values(sim: &CastingSimulation, start_time: f64, substeps: i32) ->
             Output::Window(..) => f64::NAN,
         })
         .collect();
-    values.extend(sim.window_temperature());
+    values.extend(window_values(sim));
+    values
+}
+
+/// The [`WINDOW`] fields from a running simulation, in value-reference order (the
+/// tail of [`output_values`], recomputed alone when a master moves the window).
+pub fn window_values(sim: &CastingSimulation) -> Vec<f64> {
+    let mut values = sim.window_temperature();
     let velocity = sim.window_velocity();
     values.extend(velocity.iter().map(|v| v[0]));
     values.extend(velocity.iter().map(|v| v[1]));
+    values.extend(sim.window_liquid_fraction());
+    values.extend(sim.window_porosity());
     values
 }
+
+/// Index of the first [`WINDOW`] value in [`output_values`].
+pub const WINDOW_START: usize = SCALARS.len();
 
 /// Dissolved hydrogen in the liquid at (x, y), bilinear among cell centres
 /// (cc/100g; 0 when hydrogen is not transported).

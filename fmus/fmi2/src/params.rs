@@ -16,6 +16,9 @@ pub const PARAMETER_VR_BASE: ValueReference = 1000;
 /// The registry entries a model exposes as FMU parameters, in value-reference order.
 pub struct ParameterTable<C: 'static> {
     specs: Vec<&'static ParamSpec<C>>,
+    /// Keys declared `tunable`: settable in step mode too (the model then applies the
+    /// new value to its running simulation); every other parameter is `fixed`.
+    tunable: Vec<&'static str>,
 }
 
 impl<C: 'static> ParameterTable<C> {
@@ -27,7 +30,19 @@ impl<C: 'static> ParameterTable<C> {
                 .iter()
                 .filter(|p| !hidden.contains(&p.key))
                 .collect(),
+            tunable: Vec::new(),
         }
+    }
+
+    /// The same table with the parameters of `keys` declared tunable.
+    pub fn with_tunable(mut self, keys: &[&'static str]) -> Self {
+        self.tunable.extend_from_slice(keys);
+        self
+    }
+
+    /// Whether the parameter `key` is tunable.
+    pub fn is_tunable(&self, key: &str) -> bool {
+        self.tunable.contains(&key)
     }
 
     /// The exposed entries, in value-reference order.
@@ -53,7 +68,11 @@ impl<C: 'static> ParameterTable<C> {
             .enumerate()
             .map(|(i, spec)| {
                 let vr = PARAMETER_VR_BASE + i as ValueReference;
-                parameter_variable(spec, defaults, vr, describe(spec))
+                let mut variable = parameter_variable(spec, defaults, vr, describe(spec));
+                if self.is_tunable(spec.key) {
+                    variable.variability = Variability::Tunable;
+                }
+                variable
             })
             .collect()
     }
@@ -81,7 +100,13 @@ impl<C: 'static> ParameterTable<C> {
         phase: SetPhase,
         wrong_type: impl FnOnce() -> VariableError,
     ) -> Result<(), VariableError> {
-        set_typed(self.at(vr), vr, config, value, phase, wrong_type)
+        let spec = self.at(vr);
+        // A tunable parameter is set in step mode like in initialization mode.
+        let phase = match spec {
+            Some(spec) if self.is_tunable(spec.key) => SetPhase::Initialization,
+            _ => phase,
+        };
+        set_typed(spec, vr, config, value, phase, wrong_type)
     }
 }
 

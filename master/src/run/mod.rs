@@ -32,6 +32,11 @@ pub fn run(opts: &RunOptions) -> anyhow::Result<Summary> {
     match scene_model(&text).map_err(|e| anyhow!("scene file `{}`: {e}", opts.scene.display()))? {
         SceneModel::Casting => casting::run_casting_scene(opts, &text),
         SceneModel::Bifilm => bifilm::run_bifilm(opts, &text),
+        SceneModel::Couple => Err(anyhow!(
+            "scene file `{}` is a coupled scene (model = \"couple\"): run it with `castfmu couple {}`",
+            opts.scene.display(),
+            opts.scene.display()
+        )),
     }
 }
 

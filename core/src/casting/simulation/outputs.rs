@@ -4,6 +4,8 @@
 
 use super::melt::Melt;
 use super::CastingSimulation;
+use crate::casting::config::WindowConfig;
+use crate::config::ConfigError;
 use crate::exchange::ExchangeGrid;
 
 /// Point values at the probe (bilinear interpolation of cell values).
@@ -163,6 +165,29 @@ impl CastingSimulation {
             .into_iter()
             .map(|(x, y)| self.probe_at(x, y).liquid_fraction)
             .collect()
+    }
+
+    /// Pore volume fraction at the window points (0 without porosity), order of
+    /// [`Self::window_points`].
+    pub fn window_porosity(&self) -> Vec<f64> {
+        self.window_points()
+            .into_iter()
+            .map(|(x, y)| self.porosity_at(x, y))
+            .collect()
+    }
+
+    /// Moves the sampling window (its grid size stays): a master following a body
+    /// through the casting samples where the body is. Refused, and nothing changed,
+    /// unless the window lies inside the casting.
+    pub fn set_window(&mut self, window: &WindowConfig) -> Result<(), ConfigError> {
+        window.check_inside(self.config.domain.width, self.config.domain.height)?;
+        let grid = (self.config.window.nx, self.config.window.ny);
+        self.config.window = WindowConfig {
+            nx: grid.0,
+            ny: grid.1,
+            ..window.clone()
+        };
+        Ok(())
     }
 
     /// Σ V H (J/m), Neumaier-compensated so that the energy balance of a few
