@@ -171,10 +171,23 @@ impl Chain {
             } else {
                 self.scene.master.step
             };
-            let h = nominal.min(limit).min(self.next_event() - self.time);
+            let event = self.next_event();
+            let planned = nominal.min(limit);
+            // Within round-off of the event: land on it, no sliver step after.
+            let h = if event - self.time <= planned * (1.0 + 1e-6) {
+                event - self.time
+            } else {
+                planned
+            };
             match self.attempt(self.time, h)? {
                 Attempt::Accepted => {
-                    self.time += h;
+                    // A step that ends on an event lands on it exactly (no drift of
+                    // the sum of steps).
+                    self.time = if h == event - self.time {
+                        event
+                    } else {
+                        self.time + h
+                    };
                     self.counts.steps += 1;
                     self.counts.smallest_step = self.counts.smallest_step.min(h);
                     // Grow back after an accepted step, up to the nominal step.
@@ -188,7 +201,9 @@ impl Chain {
                 }
                 Attempt::Discarded { unit, reason } => {
                     self.counts.rollbacks += 1;
-                    let half = 0.5 * h;
+                    // Half the planned step (not of its round-off stretch to an
+                    // event): the grid a run started at the half step takes.
+                    let half = 0.5 * h.min(planned);
                     if half < self.scene.master.min_step {
                         bail!(
                             "the step from t = {} s could not be completed: {unit} discarded it \

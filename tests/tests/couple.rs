@@ -1,0 +1,342 @@
+//! `castfmu couple`: Casting.fmu and Bifilm.fmu chained through their C ABI
+//! (master/src/couple, docs/COUPLING.md). The exchange arrives unchanged, moving the
+//! window changes nothing in the casting, a discarded step is rolled back and halved
+//! and then equals the run at the smaller step, the step floor ends the run with what
+//! was computed kept, and the tracer chain's feedback reaches the casting.
+
+use std::path::{Path, PathBuf};
+
+use castfmu::couple::bifilm::BifilmRun;
+use castfmu::couple::scene::CoupleScene;
+use castfmu::couple::unit::{FmiUnit, StepStatus};
+use castfmu::couple::window::{self, CastingReferences};
+use castfmu::couple::{couple, CoupleOptions};
+use castfmu_core::casting::{casting_params, CastingSimulation};
+use castfmu_core::exchange::{ExchangeGrid, GRID_NX, GRID_NY, GRID_POINTS};
+use castfmu_tests::{ensure_fmu, load_fmu, workspace_root};
+
+fn fmu_dir() -> PathBuf {
+    ensure_fmu("Casting");
+    ensure_fmu("Bifilm")
+        .parent()
+        .map(Path::to_path_buf)
+        .unwrap_or_default()
+}
+
+fn scene_path(name: &str) -> PathBuf {
+    workspace_root().join("scenes").join(name)
+}
+
+/// A coupled scene in `dir`: the fast porous plate with `bifilms` (TOML `[[bifilm]]`
+/// tables) and `master` (the `[master]` table's lines).
+fn write_scene(dir: &Path, master: &str, bifilms: &str) -> PathBuf {
+    let casting = scene_path("a356-porosity-025.toml");
+    let text = format!(
+        "model = \"couple\"\n[casting]\nscene = {casting:?}\npreset = \"fast\"\n[master]\n{master}\n{bifilms}"
+    );
+    let path = dir.join("chain.toml");
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+/// A tracer bifilm table: `extra` lines go into its table.
+fn tracer(name: &str, scene: &Path, y0: f64, start: f64, duration: f64, extra: &str) -> String {
+    format!(
+        "[[bifilm]]\nname = \"{name}\"\nscene = {scene:?}\nx0 = 0.008\ny0 = {y0}\nstart = {start}\n\
+         duration = {duration}\norigin_density = 2e11\n{extra}\n"
+    )
+}
+
+/// Runs a coupled scene; the error as its full message.
+fn run(scene: &Path, out: &Path) -> Result<castfmu::couple::CoupleReport, String> {
+    couple(&CoupleOptions {
+        scene: scene.to_path_buf(),
+        out: Some(out.to_path_buf()),
+        preset: None,
+        fmu_dir: Some(fmu_dir()),
+    })
+    .map_err(|e| format!("{e:#}"))
+}
+
+fn summary(out: &Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap()
+}
+
+#[test]
+fn the_tracer_chain_feeds_its_bifilms_back_as_pore_origins() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    run(&scene_path("coupled-plate-tracer.toml"), &out).expect("the tracer chain runs");
+    let s = summary(&out);
+    assert_eq!(s["status"], "completed");
+    let bifilms = s["bifilms"].as_array().unwrap();
+    let reasons: Vec<&str> = bifilms
+        .iter()
+        .map(|b| b["end_reason"].as_str().unwrap())
+        .collect();
+    // riser and middle stay liquid for their second; the chill one is caught by the
+    // mush from the chill (the scene's comment).
+    assert_eq!(
+        reasons,
+        ["immersion over", "immersion over", "held by the dendrites"]
+    );
+    // Origins sent = origins the bifilms gave: 3 × 2e11, none left unapplied.
+    assert_eq!(s["casting"]["origins_sent"].as_f64(), Some(6e11));
+    assert_eq!(s["casting"]["origins_unapplied"].as_f64(), Some(0.0));
+    for b in bifilms {
+        let with = b["porosity_at_position"].as_f64().unwrap();
+        let without = b["porosity_at_position_without_feedback"].as_f64().unwrap();
+        // The feedback matters where the origins went, and every value is a porosity.
+        assert!(with != without, "{}: {with} = {without}", b["name"]);
+        assert!(
+            (0.0..0.1).contains(&with) && (0.0..0.1).contains(&without),
+            "{b}"
+        );
+        // Carried by the casting's flow: it moved, by less than its box.
+        let (p, q) = (&b["start_position"], &b["position"]);
+        let moved = (p[0].as_f64().unwrap() - q[0].as_f64().unwrap())
+            .hypot(p[1].as_f64().unwrap() - q[1].as_f64().unwrap());
+        assert!(
+            moved > 0.0 && moved < 0.01,
+            "{}: moved {moved} m",
+            b["name"]
+        );
+    }
+    assert!(s["casting"]["porosity"] != s["casting"]["porosity_without_feedback"]);
+    for csv in ["casting.csv", "casting-reference.csv", "bifilm-chill.csv"] {
+        let text = std::fs::read_to_string(out.join(csv)).unwrap();
+        assert!(
+            !text.contains("NaN") && !text.contains("inf"),
+            "{csv} holds a non-finite value"
+        );
+    }
+}
+
+#[test]
+fn moving_the_window_and_sending_no_origins_leaves_the_casting_bit_for_bit() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = scene_path("bifilm-tracer-melt.toml");
+    let bifilms = tracer("a", &scene, 0.1, 10.0, 0.5, "feedback = \"none\"")
+        + &tracer("b", &scene, 0.2, 10.2, 0.5, "feedback = \"none\"");
+    let path = write_scene(dir.path(), "end = 60.0", &bifilms);
+    let out = dir.path().join("out");
+    run(&path, &out).expect("runs");
+    // The reference instance steps the same grid and its window never moves.
+    let with = std::fs::read(out.join("casting.csv")).unwrap();
+    let without = std::fs::read(out.join("casting-reference.csv")).unwrap();
+    assert!(with.len() > 1000);
+    assert_eq!(with, without, "moving the window changed the casting");
+}
+
+#[test]
+fn the_far_field_is_the_window_over_the_liquid_fraction_unchanged() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = write_scene(
+        dir.path(),
+        "",
+        &tracer(
+            "low",
+            &scene_path("bifilm-tracer-melt.toml"),
+            0.02,
+            34.0,
+            1.0,
+            "",
+        ),
+    );
+    let scene = CoupleScene::load(&path, None, &fmu_dir()).unwrap();
+    let casting_fmu = load_fmu("Casting");
+    let mut casting = FmiUnit::instantiate(&casting_fmu, "exchange-casting").unwrap();
+    casting
+        .set_parameters(casting_params(), &scene.casting)
+        .unwrap();
+    casting.initialize(0.0, (&[], &[])).unwrap();
+    let mut native = CastingSimulation::new(&scene.casting).unwrap();
+    for k in 0..17 {
+        assert_eq!(casting.do_step(2.0 * k as f64, 2.0), StepStatus::Completed);
+        native.advance(2.0).unwrap();
+    }
+    let refs = CastingReferences::of(&casting).unwrap();
+    let mut bifilm = BifilmRun::new(scene.bifilms[0].clone());
+    let grid = bifilm.grid();
+    let sample = window::sample(&mut casting, &refs, grid).unwrap();
+    // The window moved in step mode samples what the native model samples there.
+    let mut placed = scene.casting.window.clone();
+    (placed.x0, placed.y0, placed.width, placed.height) =
+        (grid.x0, grid.y0, grid.width, grid.height);
+    native.set_window(&placed).unwrap();
+    assert_eq!(sample.temperature, native.window_temperature());
+    assert_eq!(sample.liquid_fraction, native.window_liquid_fraction());
+    let mushy = sample
+        .liquid_fraction
+        .iter()
+        .filter(|&&g| g > 0.0 && g < 1.0)
+        .count();
+    assert!(mushy > 0, "the window should reach into the mush at 34 s");
+    bifilm
+        .immerse(&load_fmu("Bifilm"), 34.0, &sample, dir.path())
+        .unwrap();
+    let unit = bifilm.unit_mut().unwrap();
+    let mut names = Vec::new();
+    for field in ["farfield.u", "farfield.v"] {
+        for j in 1..=GRID_NY {
+            for i in 1..=GRID_NX {
+                names.push(format!("{field}[{i},{j}]"));
+            }
+        }
+    }
+    let vrs: Vec<u32> = names.iter().map(|n| unit.vr(n).unwrap()).collect();
+    let mut received = vec![0.0; vrs.len()];
+    unit.get_reals(&vrs, &mut received).unwrap();
+    // Exact: the division is the only arithmetic between the two FMUs.
+    for k in 0..GRID_POINTS {
+        let g = sample.liquid_fraction[k];
+        let expect = |s: f64| if g > 1e-9 { s / g } else { 0.0 };
+        assert_eq!(received[k], expect(sample.u[k]), "farfield.u point {k}");
+        assert_eq!(
+            received[GRID_POINTS + k],
+            expect(sample.v[k]),
+            "farfield.v point {k}"
+        );
+    }
+    // And the grid is the one over the bifilm's domain.
+    assert_eq!(
+        grid,
+        ExchangeGrid {
+            x0: 0.008,
+            y0: 0.02,
+            width: 0.01,
+            height: 0.02,
+            nx: GRID_NX,
+            ny: GRID_NY
+        }
+    );
+}
+
+/// The tracer bifilm scene with `numerics.max_substeps` = `max`, written into `dir`.
+fn bounded_tracer(dir: &Path, max: u32) -> PathBuf {
+    let text = std::fs::read_to_string(scene_path("bifilm-tracer-melt.toml")).unwrap();
+    let text = text.replace(
+        "preset = \"fast\"",
+        &format!("preset = \"fast\"\nmax_substeps = {max}"),
+    );
+    let path = dir.join(format!("tracer-{max}.toml"));
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+#[test]
+fn a_discarded_step_is_rolled_back_halved_and_equals_the_run_at_the_half_step() {
+    let dir = tempfile::tempdir().unwrap();
+    // 0.05 s needs 25 internal steps of 2e-3 s (fast), 0.025 s needs 13: with at most
+    // 13 every 0.05 s attempt is discarded, rolled back and done as 0.025 s.
+    let bounded = bounded_tracer(dir.path(), 13);
+    let bifilm = tracer("t", &bounded, 0.14, 20.0, 0.5, "");
+    let halving = dir.path().join("halving");
+    std::fs::create_dir_all(&halving).unwrap();
+    let scene = write_scene(&halving, "immersed_step = 0.05\nend = 24.0", &bifilm);
+    run(&scene, &halving.join("out")).expect("recovers by halving");
+    let s = summary(&halving.join("out"));
+    assert!(
+        s["master"]["rollbacks"].as_u64().unwrap() >= 10,
+        "{}",
+        s["master"]
+    );
+    assert_eq!(s["master"]["smallest_step"].as_f64(), Some(0.025));
+    let direct = dir.path().join("direct");
+    std::fs::create_dir_all(&direct).unwrap();
+    let scene = write_scene(&direct, "immersed_step = 0.025\nend = 24.0", &bifilm);
+    run(&scene, &direct.join("out")).expect("runs at the half step");
+    assert_eq!(
+        summary(&direct.join("out"))["master"]["rollbacks"].as_u64(),
+        Some(0)
+    );
+    // Bit for bit: a rolled-back attempt leaves nothing behind.
+    for csv in ["casting.csv", "bifilm-t.csv"] {
+        let a = std::fs::read_to_string(halving.join("out").join(csv)).unwrap();
+        let b = std::fs::read_to_string(direct.join("out").join(csv)).unwrap();
+        assert_eq!(a.lines().count(), b.lines().count(), "{csv}: rows");
+        for (k, (x, y)) in a.lines().zip(b.lines()).enumerate() {
+            assert_eq!(
+                x, y,
+                "{csv} line {k}: the halved run and the half-step run differ"
+            );
+        }
+    }
+}
+
+#[test]
+fn the_step_floor_ends_the_run_with_a_clear_error_and_keeps_the_results() {
+    let dir = tempfile::tempdir().unwrap();
+    let bounded = bounded_tracer(dir.path(), 1);
+    let bifilm = tracer("t", &bounded, 0.14, 20.0, 0.5, "");
+    let scene = write_scene(
+        dir.path(),
+        "immersed_step = 0.05\nmin_step = 0.01\nend = 24.0",
+        &bifilm,
+    );
+    let out = dir.path().join("out");
+    let message = run(&scene, &out).unwrap_err();
+    for needle in [
+        "bifilm-t",
+        "master.min_step",
+        "numerics.max_substeps",
+        "t = 20 s",
+    ] {
+        assert!(
+            message.contains(needle),
+            "`{needle}` missing from: {message}"
+        );
+    }
+    // What was computed is there: the casting to t = 20 s, and the summary says why.
+    let s = summary(&out);
+    assert!(
+        s["status"].as_str().unwrap().starts_with("failed"),
+        "{}",
+        s["status"]
+    );
+    assert_eq!(s["end_time"].as_f64(), Some(20.0));
+    let rows = std::fs::read_to_string(out.join("casting.csv"))
+        .unwrap()
+        .lines()
+        .count();
+    assert_eq!(rows, 1 + 11, "header and t = 0, 2, ..., 20 s");
+}
+
+#[test]
+fn bad_coupled_scenes_are_refused_naming_the_key_and_what_would_be_right() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = scene_path("bifilm-tracer-melt.toml");
+    let cases = [
+        (tracer("a", &scene, 0.29, 1.0, 1.0, ""), "bifilm `a` y0"),
+        (tracer("a", &scene, 0.1, -1.0, 1.0, ""), "bifilm `a` start"),
+        (
+            tracer("a", &scene, 0.1, 1.0, 1.0, "freeze_liquid_fraction = 1.5"),
+            "freeze_liquid_fraction",
+        ),
+        (tracer("a", &scene, 0.1, 1.0, 1.0, "colour = 3"), "colour"),
+        (
+            tracer("a", &scene, 0.1, 1.0, 1.0, "") + &tracer("a", &scene, 0.2, 1.0, 1.0, ""),
+            "used twice",
+        ),
+    ];
+    for (bifilms, needle) in cases {
+        let path = write_scene(dir.path(), "", &bifilms);
+        let message = format!(
+            "{:#}",
+            CoupleScene::load(&path, None, &fmu_dir()).unwrap_err()
+        );
+        assert!(
+            message.contains(needle),
+            "`{needle}` missing from: {message}"
+        );
+    }
+    let path = write_scene(dir.path(), "algorithm = \"newton\"", "");
+    let message = format!(
+        "{:#}",
+        CoupleScene::load(&path, None, &fmu_dir()).unwrap_err()
+    );
+    assert!(
+        message.contains("algorithm") && message.contains("gauss-seidel"),
+        "{message}"
+    );
+}
