@@ -2,8 +2,8 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Casting"
-  guid="{f5572ee6-4bc9-5084-8056-d2e2be07a5c9}"
-  description="Casting-scale solidification of an A356 plate: energy with latent heat, multicomponent mushy zone (lever rule or Scheil), eutectic plateau; cooling rate, thermal gradient, solidification time, Niyama criterion, optional mushy-zone flow, macrosegregation and hydrogen microporosity (physics.porosity: pore volume fraction and diameter at the probe, the casting porosity f_P), and a sampling window of the temperature and velocity fields (PHYSICS.md part A). Inputs origin.x, origin.y, origin.density: the bifilm feedback, pore origins an external model adds in the window; origin.density is cumulative (1/m3 requested so far), each fmi2DoStep adds its increase since the previous step at (origin.x, origin.y) before advancing; a decrease, a non-finite value, an increase with physics.porosity off or with the point outside the window is an fmi2Error that leaves the state untouched"
+  guid="{5fd75ee0-d9e6-578a-93dd-00524b6063ba}"
+  description="Casting-scale solidification of an A356 plate: energy with latent heat, multicomponent mushy zone (lever rule or Scheil), eutectic plateau; cooling rate, thermal gradient, solidification time, Niyama criterion, optional mushy-zone flow, macrosegregation and hydrogen microporosity (physics.porosity: pore volume fraction and diameter at the probe, the casting porosity f_P), and a sampling window of the temperature, superficial velocity, liquid fraction and porosity fields (PHYSICS.md part A); window.x0, window.y0, window.width and window.height are tunable, so a master moves the window between steps. Inputs origin.x, origin.y, origin.density: the bifilm feedback, pore origins an external model adds in the window; origin.density is cumulative (1/m3 requested so far), each fmi2DoStep adds its increase since the previous step at (origin.x, origin.y) before advancing; a decrease, a non-finite value, an increase with physics.porosity off or with the point outside the window is an fmi2Error that leaves the state untouched"
   version="0.1.0"
   generationTool="castfmu-fmi2 0.1.0"
   variableNamingConvention="structured"
@@ -490,19 +490,19 @@
       <Real unit="m" min="0.0" max="10.0" start="0.05"/>
     </ScalarVariable>
     <!-- 94 -->
-    <ScalarVariable name="window.x0" valueReference="1093" description="Sampling window lower-left x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="window.x0" valueReference="1093" description="Sampling window lower-left x" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" min="0.0" max="10.0" start="0.003"/>
     </ScalarVariable>
     <!-- 95 -->
-    <ScalarVariable name="window.y0" valueReference="1094" description="Sampling window lower-left y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="window.y0" valueReference="1094" description="Sampling window lower-left y" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" min="0.0" max="10.0" start="0.04"/>
     </ScalarVariable>
     <!-- 96 -->
-    <ScalarVariable name="window.width" valueReference="1095" description="Sampling window width" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="window.width" valueReference="1095" description="Sampling window width" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" min="0.0" max="10.0" start="0.02"/>
     </ScalarVariable>
     <!-- 97 -->
-    <ScalarVariable name="window.height" valueReference="1096" description="Sampling window height" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="window.height" valueReference="1096" description="Sampling window height" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" min="0.0" max="10.0" start="0.04"/>
     </ScalarVariable>
     <!-- 98 -->
@@ -3398,14 +3398,1862 @@
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 821 -->
+    <ScalarVariable name="window.liquid_fraction[1,1]" valueReference="40000" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 822 -->
+    <ScalarVariable name="window.liquid_fraction[2,1]" valueReference="40001" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 823 -->
+    <ScalarVariable name="window.liquid_fraction[3,1]" valueReference="40002" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 824 -->
+    <ScalarVariable name="window.liquid_fraction[4,1]" valueReference="40003" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 825 -->
+    <ScalarVariable name="window.liquid_fraction[5,1]" valueReference="40004" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 826 -->
+    <ScalarVariable name="window.liquid_fraction[6,1]" valueReference="40005" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 827 -->
+    <ScalarVariable name="window.liquid_fraction[7,1]" valueReference="40006" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 828 -->
+    <ScalarVariable name="window.liquid_fraction[8,1]" valueReference="40007" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 829 -->
+    <ScalarVariable name="window.liquid_fraction[9,1]" valueReference="40008" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 830 -->
+    <ScalarVariable name="window.liquid_fraction[10,1]" valueReference="40009" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 831 -->
+    <ScalarVariable name="window.liquid_fraction[11,1]" valueReference="40010" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 832 -->
+    <ScalarVariable name="window.liquid_fraction[1,2]" valueReference="40011" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 833 -->
+    <ScalarVariable name="window.liquid_fraction[2,2]" valueReference="40012" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 834 -->
+    <ScalarVariable name="window.liquid_fraction[3,2]" valueReference="40013" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 835 -->
+    <ScalarVariable name="window.liquid_fraction[4,2]" valueReference="40014" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 836 -->
+    <ScalarVariable name="window.liquid_fraction[5,2]" valueReference="40015" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 837 -->
+    <ScalarVariable name="window.liquid_fraction[6,2]" valueReference="40016" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 838 -->
+    <ScalarVariable name="window.liquid_fraction[7,2]" valueReference="40017" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 839 -->
+    <ScalarVariable name="window.liquid_fraction[8,2]" valueReference="40018" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 840 -->
+    <ScalarVariable name="window.liquid_fraction[9,2]" valueReference="40019" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 841 -->
+    <ScalarVariable name="window.liquid_fraction[10,2]" valueReference="40020" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 842 -->
+    <ScalarVariable name="window.liquid_fraction[11,2]" valueReference="40021" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 843 -->
+    <ScalarVariable name="window.liquid_fraction[1,3]" valueReference="40022" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 844 -->
+    <ScalarVariable name="window.liquid_fraction[2,3]" valueReference="40023" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 845 -->
+    <ScalarVariable name="window.liquid_fraction[3,3]" valueReference="40024" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 846 -->
+    <ScalarVariable name="window.liquid_fraction[4,3]" valueReference="40025" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 847 -->
+    <ScalarVariable name="window.liquid_fraction[5,3]" valueReference="40026" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 848 -->
+    <ScalarVariable name="window.liquid_fraction[6,3]" valueReference="40027" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 849 -->
+    <ScalarVariable name="window.liquid_fraction[7,3]" valueReference="40028" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 850 -->
+    <ScalarVariable name="window.liquid_fraction[8,3]" valueReference="40029" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 851 -->
+    <ScalarVariable name="window.liquid_fraction[9,3]" valueReference="40030" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 852 -->
+    <ScalarVariable name="window.liquid_fraction[10,3]" valueReference="40031" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 853 -->
+    <ScalarVariable name="window.liquid_fraction[11,3]" valueReference="40032" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 854 -->
+    <ScalarVariable name="window.liquid_fraction[1,4]" valueReference="40033" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 855 -->
+    <ScalarVariable name="window.liquid_fraction[2,4]" valueReference="40034" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 856 -->
+    <ScalarVariable name="window.liquid_fraction[3,4]" valueReference="40035" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 857 -->
+    <ScalarVariable name="window.liquid_fraction[4,4]" valueReference="40036" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 858 -->
+    <ScalarVariable name="window.liquid_fraction[5,4]" valueReference="40037" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 859 -->
+    <ScalarVariable name="window.liquid_fraction[6,4]" valueReference="40038" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 860 -->
+    <ScalarVariable name="window.liquid_fraction[7,4]" valueReference="40039" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 861 -->
+    <ScalarVariable name="window.liquid_fraction[8,4]" valueReference="40040" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 862 -->
+    <ScalarVariable name="window.liquid_fraction[9,4]" valueReference="40041" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 863 -->
+    <ScalarVariable name="window.liquid_fraction[10,4]" valueReference="40042" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 864 -->
+    <ScalarVariable name="window.liquid_fraction[11,4]" valueReference="40043" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 865 -->
+    <ScalarVariable name="window.liquid_fraction[1,5]" valueReference="40044" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 866 -->
+    <ScalarVariable name="window.liquid_fraction[2,5]" valueReference="40045" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 867 -->
+    <ScalarVariable name="window.liquid_fraction[3,5]" valueReference="40046" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 868 -->
+    <ScalarVariable name="window.liquid_fraction[4,5]" valueReference="40047" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 869 -->
+    <ScalarVariable name="window.liquid_fraction[5,5]" valueReference="40048" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 870 -->
+    <ScalarVariable name="window.liquid_fraction[6,5]" valueReference="40049" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 871 -->
+    <ScalarVariable name="window.liquid_fraction[7,5]" valueReference="40050" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 872 -->
+    <ScalarVariable name="window.liquid_fraction[8,5]" valueReference="40051" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 873 -->
+    <ScalarVariable name="window.liquid_fraction[9,5]" valueReference="40052" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 874 -->
+    <ScalarVariable name="window.liquid_fraction[10,5]" valueReference="40053" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 875 -->
+    <ScalarVariable name="window.liquid_fraction[11,5]" valueReference="40054" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 876 -->
+    <ScalarVariable name="window.liquid_fraction[1,6]" valueReference="40055" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 877 -->
+    <ScalarVariable name="window.liquid_fraction[2,6]" valueReference="40056" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 878 -->
+    <ScalarVariable name="window.liquid_fraction[3,6]" valueReference="40057" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 879 -->
+    <ScalarVariable name="window.liquid_fraction[4,6]" valueReference="40058" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 880 -->
+    <ScalarVariable name="window.liquid_fraction[5,6]" valueReference="40059" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 881 -->
+    <ScalarVariable name="window.liquid_fraction[6,6]" valueReference="40060" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 882 -->
+    <ScalarVariable name="window.liquid_fraction[7,6]" valueReference="40061" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 883 -->
+    <ScalarVariable name="window.liquid_fraction[8,6]" valueReference="40062" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 884 -->
+    <ScalarVariable name="window.liquid_fraction[9,6]" valueReference="40063" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 885 -->
+    <ScalarVariable name="window.liquid_fraction[10,6]" valueReference="40064" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 886 -->
+    <ScalarVariable name="window.liquid_fraction[11,6]" valueReference="40065" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 887 -->
+    <ScalarVariable name="window.liquid_fraction[1,7]" valueReference="40066" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 888 -->
+    <ScalarVariable name="window.liquid_fraction[2,7]" valueReference="40067" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 889 -->
+    <ScalarVariable name="window.liquid_fraction[3,7]" valueReference="40068" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 890 -->
+    <ScalarVariable name="window.liquid_fraction[4,7]" valueReference="40069" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 891 -->
+    <ScalarVariable name="window.liquid_fraction[5,7]" valueReference="40070" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 892 -->
+    <ScalarVariable name="window.liquid_fraction[6,7]" valueReference="40071" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 893 -->
+    <ScalarVariable name="window.liquid_fraction[7,7]" valueReference="40072" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 894 -->
+    <ScalarVariable name="window.liquid_fraction[8,7]" valueReference="40073" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 895 -->
+    <ScalarVariable name="window.liquid_fraction[9,7]" valueReference="40074" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 896 -->
+    <ScalarVariable name="window.liquid_fraction[10,7]" valueReference="40075" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 897 -->
+    <ScalarVariable name="window.liquid_fraction[11,7]" valueReference="40076" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 898 -->
+    <ScalarVariable name="window.liquid_fraction[1,8]" valueReference="40077" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 899 -->
+    <ScalarVariable name="window.liquid_fraction[2,8]" valueReference="40078" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 900 -->
+    <ScalarVariable name="window.liquid_fraction[3,8]" valueReference="40079" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 901 -->
+    <ScalarVariable name="window.liquid_fraction[4,8]" valueReference="40080" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 902 -->
+    <ScalarVariable name="window.liquid_fraction[5,8]" valueReference="40081" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 903 -->
+    <ScalarVariable name="window.liquid_fraction[6,8]" valueReference="40082" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 904 -->
+    <ScalarVariable name="window.liquid_fraction[7,8]" valueReference="40083" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 905 -->
+    <ScalarVariable name="window.liquid_fraction[8,8]" valueReference="40084" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 906 -->
+    <ScalarVariable name="window.liquid_fraction[9,8]" valueReference="40085" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 907 -->
+    <ScalarVariable name="window.liquid_fraction[10,8]" valueReference="40086" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 908 -->
+    <ScalarVariable name="window.liquid_fraction[11,8]" valueReference="40087" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 909 -->
+    <ScalarVariable name="window.liquid_fraction[1,9]" valueReference="40088" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 910 -->
+    <ScalarVariable name="window.liquid_fraction[2,9]" valueReference="40089" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 911 -->
+    <ScalarVariable name="window.liquid_fraction[3,9]" valueReference="40090" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 912 -->
+    <ScalarVariable name="window.liquid_fraction[4,9]" valueReference="40091" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 913 -->
+    <ScalarVariable name="window.liquid_fraction[5,9]" valueReference="40092" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 914 -->
+    <ScalarVariable name="window.liquid_fraction[6,9]" valueReference="40093" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 915 -->
+    <ScalarVariable name="window.liquid_fraction[7,9]" valueReference="40094" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 916 -->
+    <ScalarVariable name="window.liquid_fraction[8,9]" valueReference="40095" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 917 -->
+    <ScalarVariable name="window.liquid_fraction[9,9]" valueReference="40096" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 918 -->
+    <ScalarVariable name="window.liquid_fraction[10,9]" valueReference="40097" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 919 -->
+    <ScalarVariable name="window.liquid_fraction[11,9]" valueReference="40098" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 920 -->
+    <ScalarVariable name="window.liquid_fraction[1,10]" valueReference="40099" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 921 -->
+    <ScalarVariable name="window.liquid_fraction[2,10]" valueReference="40100" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 922 -->
+    <ScalarVariable name="window.liquid_fraction[3,10]" valueReference="40101" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 923 -->
+    <ScalarVariable name="window.liquid_fraction[4,10]" valueReference="40102" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 924 -->
+    <ScalarVariable name="window.liquid_fraction[5,10]" valueReference="40103" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 925 -->
+    <ScalarVariable name="window.liquid_fraction[6,10]" valueReference="40104" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 926 -->
+    <ScalarVariable name="window.liquid_fraction[7,10]" valueReference="40105" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 927 -->
+    <ScalarVariable name="window.liquid_fraction[8,10]" valueReference="40106" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 928 -->
+    <ScalarVariable name="window.liquid_fraction[9,10]" valueReference="40107" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 929 -->
+    <ScalarVariable name="window.liquid_fraction[10,10]" valueReference="40108" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 930 -->
+    <ScalarVariable name="window.liquid_fraction[11,10]" valueReference="40109" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 931 -->
+    <ScalarVariable name="window.liquid_fraction[1,11]" valueReference="40110" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 932 -->
+    <ScalarVariable name="window.liquid_fraction[2,11]" valueReference="40111" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 933 -->
+    <ScalarVariable name="window.liquid_fraction[3,11]" valueReference="40112" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 934 -->
+    <ScalarVariable name="window.liquid_fraction[4,11]" valueReference="40113" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 935 -->
+    <ScalarVariable name="window.liquid_fraction[5,11]" valueReference="40114" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 936 -->
+    <ScalarVariable name="window.liquid_fraction[6,11]" valueReference="40115" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 937 -->
+    <ScalarVariable name="window.liquid_fraction[7,11]" valueReference="40116" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 938 -->
+    <ScalarVariable name="window.liquid_fraction[8,11]" valueReference="40117" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 939 -->
+    <ScalarVariable name="window.liquid_fraction[9,11]" valueReference="40118" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 940 -->
+    <ScalarVariable name="window.liquid_fraction[10,11]" valueReference="40119" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 941 -->
+    <ScalarVariable name="window.liquid_fraction[11,11]" valueReference="40120" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 942 -->
+    <ScalarVariable name="window.liquid_fraction[1,12]" valueReference="40121" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 943 -->
+    <ScalarVariable name="window.liquid_fraction[2,12]" valueReference="40122" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 944 -->
+    <ScalarVariable name="window.liquid_fraction[3,12]" valueReference="40123" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 945 -->
+    <ScalarVariable name="window.liquid_fraction[4,12]" valueReference="40124" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 946 -->
+    <ScalarVariable name="window.liquid_fraction[5,12]" valueReference="40125" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 947 -->
+    <ScalarVariable name="window.liquid_fraction[6,12]" valueReference="40126" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 948 -->
+    <ScalarVariable name="window.liquid_fraction[7,12]" valueReference="40127" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 949 -->
+    <ScalarVariable name="window.liquid_fraction[8,12]" valueReference="40128" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 950 -->
+    <ScalarVariable name="window.liquid_fraction[9,12]" valueReference="40129" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 951 -->
+    <ScalarVariable name="window.liquid_fraction[10,12]" valueReference="40130" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 952 -->
+    <ScalarVariable name="window.liquid_fraction[11,12]" valueReference="40131" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 953 -->
+    <ScalarVariable name="window.liquid_fraction[1,13]" valueReference="40132" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 954 -->
+    <ScalarVariable name="window.liquid_fraction[2,13]" valueReference="40133" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 955 -->
+    <ScalarVariable name="window.liquid_fraction[3,13]" valueReference="40134" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 956 -->
+    <ScalarVariable name="window.liquid_fraction[4,13]" valueReference="40135" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 957 -->
+    <ScalarVariable name="window.liquid_fraction[5,13]" valueReference="40136" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 958 -->
+    <ScalarVariable name="window.liquid_fraction[6,13]" valueReference="40137" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 959 -->
+    <ScalarVariable name="window.liquid_fraction[7,13]" valueReference="40138" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 960 -->
+    <ScalarVariable name="window.liquid_fraction[8,13]" valueReference="40139" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 961 -->
+    <ScalarVariable name="window.liquid_fraction[9,13]" valueReference="40140" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 962 -->
+    <ScalarVariable name="window.liquid_fraction[10,13]" valueReference="40141" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 963 -->
+    <ScalarVariable name="window.liquid_fraction[11,13]" valueReference="40142" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 964 -->
+    <ScalarVariable name="window.liquid_fraction[1,14]" valueReference="40143" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 965 -->
+    <ScalarVariable name="window.liquid_fraction[2,14]" valueReference="40144" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 966 -->
+    <ScalarVariable name="window.liquid_fraction[3,14]" valueReference="40145" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 967 -->
+    <ScalarVariable name="window.liquid_fraction[4,14]" valueReference="40146" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 968 -->
+    <ScalarVariable name="window.liquid_fraction[5,14]" valueReference="40147" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 969 -->
+    <ScalarVariable name="window.liquid_fraction[6,14]" valueReference="40148" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 970 -->
+    <ScalarVariable name="window.liquid_fraction[7,14]" valueReference="40149" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 971 -->
+    <ScalarVariable name="window.liquid_fraction[8,14]" valueReference="40150" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 972 -->
+    <ScalarVariable name="window.liquid_fraction[9,14]" valueReference="40151" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 973 -->
+    <ScalarVariable name="window.liquid_fraction[10,14]" valueReference="40152" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 974 -->
+    <ScalarVariable name="window.liquid_fraction[11,14]" valueReference="40153" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 975 -->
+    <ScalarVariable name="window.liquid_fraction[1,15]" valueReference="40154" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 976 -->
+    <ScalarVariable name="window.liquid_fraction[2,15]" valueReference="40155" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 977 -->
+    <ScalarVariable name="window.liquid_fraction[3,15]" valueReference="40156" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 978 -->
+    <ScalarVariable name="window.liquid_fraction[4,15]" valueReference="40157" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 979 -->
+    <ScalarVariable name="window.liquid_fraction[5,15]" valueReference="40158" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 980 -->
+    <ScalarVariable name="window.liquid_fraction[6,15]" valueReference="40159" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 981 -->
+    <ScalarVariable name="window.liquid_fraction[7,15]" valueReference="40160" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 982 -->
+    <ScalarVariable name="window.liquid_fraction[8,15]" valueReference="40161" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 983 -->
+    <ScalarVariable name="window.liquid_fraction[9,15]" valueReference="40162" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 984 -->
+    <ScalarVariable name="window.liquid_fraction[10,15]" valueReference="40163" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 985 -->
+    <ScalarVariable name="window.liquid_fraction[11,15]" valueReference="40164" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 986 -->
+    <ScalarVariable name="window.liquid_fraction[1,16]" valueReference="40165" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 987 -->
+    <ScalarVariable name="window.liquid_fraction[2,16]" valueReference="40166" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 988 -->
+    <ScalarVariable name="window.liquid_fraction[3,16]" valueReference="40167" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 989 -->
+    <ScalarVariable name="window.liquid_fraction[4,16]" valueReference="40168" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 990 -->
+    <ScalarVariable name="window.liquid_fraction[5,16]" valueReference="40169" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 991 -->
+    <ScalarVariable name="window.liquid_fraction[6,16]" valueReference="40170" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 992 -->
+    <ScalarVariable name="window.liquid_fraction[7,16]" valueReference="40171" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 993 -->
+    <ScalarVariable name="window.liquid_fraction[8,16]" valueReference="40172" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 994 -->
+    <ScalarVariable name="window.liquid_fraction[9,16]" valueReference="40173" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 995 -->
+    <ScalarVariable name="window.liquid_fraction[10,16]" valueReference="40174" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 996 -->
+    <ScalarVariable name="window.liquid_fraction[11,16]" valueReference="40175" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 997 -->
+    <ScalarVariable name="window.liquid_fraction[1,17]" valueReference="40176" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 998 -->
+    <ScalarVariable name="window.liquid_fraction[2,17]" valueReference="40177" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 999 -->
+    <ScalarVariable name="window.liquid_fraction[3,17]" valueReference="40178" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1000 -->
+    <ScalarVariable name="window.liquid_fraction[4,17]" valueReference="40179" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1001 -->
+    <ScalarVariable name="window.liquid_fraction[5,17]" valueReference="40180" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1002 -->
+    <ScalarVariable name="window.liquid_fraction[6,17]" valueReference="40181" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1003 -->
+    <ScalarVariable name="window.liquid_fraction[7,17]" valueReference="40182" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1004 -->
+    <ScalarVariable name="window.liquid_fraction[8,17]" valueReference="40183" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1005 -->
+    <ScalarVariable name="window.liquid_fraction[9,17]" valueReference="40184" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1006 -->
+    <ScalarVariable name="window.liquid_fraction[10,17]" valueReference="40185" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1007 -->
+    <ScalarVariable name="window.liquid_fraction[11,17]" valueReference="40186" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1008 -->
+    <ScalarVariable name="window.liquid_fraction[1,18]" valueReference="40187" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1009 -->
+    <ScalarVariable name="window.liquid_fraction[2,18]" valueReference="40188" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1010 -->
+    <ScalarVariable name="window.liquid_fraction[3,18]" valueReference="40189" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1011 -->
+    <ScalarVariable name="window.liquid_fraction[4,18]" valueReference="40190" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1012 -->
+    <ScalarVariable name="window.liquid_fraction[5,18]" valueReference="40191" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1013 -->
+    <ScalarVariable name="window.liquid_fraction[6,18]" valueReference="40192" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1014 -->
+    <ScalarVariable name="window.liquid_fraction[7,18]" valueReference="40193" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1015 -->
+    <ScalarVariable name="window.liquid_fraction[8,18]" valueReference="40194" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1016 -->
+    <ScalarVariable name="window.liquid_fraction[9,18]" valueReference="40195" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1017 -->
+    <ScalarVariable name="window.liquid_fraction[10,18]" valueReference="40196" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1018 -->
+    <ScalarVariable name="window.liquid_fraction[11,18]" valueReference="40197" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1019 -->
+    <ScalarVariable name="window.liquid_fraction[1,19]" valueReference="40198" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1020 -->
+    <ScalarVariable name="window.liquid_fraction[2,19]" valueReference="40199" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1021 -->
+    <ScalarVariable name="window.liquid_fraction[3,19]" valueReference="40200" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1022 -->
+    <ScalarVariable name="window.liquid_fraction[4,19]" valueReference="40201" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1023 -->
+    <ScalarVariable name="window.liquid_fraction[5,19]" valueReference="40202" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1024 -->
+    <ScalarVariable name="window.liquid_fraction[6,19]" valueReference="40203" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1025 -->
+    <ScalarVariable name="window.liquid_fraction[7,19]" valueReference="40204" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1026 -->
+    <ScalarVariable name="window.liquid_fraction[8,19]" valueReference="40205" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1027 -->
+    <ScalarVariable name="window.liquid_fraction[9,19]" valueReference="40206" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1028 -->
+    <ScalarVariable name="window.liquid_fraction[10,19]" valueReference="40207" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1029 -->
+    <ScalarVariable name="window.liquid_fraction[11,19]" valueReference="40208" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1030 -->
+    <ScalarVariable name="window.liquid_fraction[1,20]" valueReference="40209" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1031 -->
+    <ScalarVariable name="window.liquid_fraction[2,20]" valueReference="40210" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1032 -->
+    <ScalarVariable name="window.liquid_fraction[3,20]" valueReference="40211" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1033 -->
+    <ScalarVariable name="window.liquid_fraction[4,20]" valueReference="40212" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1034 -->
+    <ScalarVariable name="window.liquid_fraction[5,20]" valueReference="40213" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1035 -->
+    <ScalarVariable name="window.liquid_fraction[6,20]" valueReference="40214" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1036 -->
+    <ScalarVariable name="window.liquid_fraction[7,20]" valueReference="40215" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1037 -->
+    <ScalarVariable name="window.liquid_fraction[8,20]" valueReference="40216" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1038 -->
+    <ScalarVariable name="window.liquid_fraction[9,20]" valueReference="40217" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1039 -->
+    <ScalarVariable name="window.liquid_fraction[10,20]" valueReference="40218" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1040 -->
+    <ScalarVariable name="window.liquid_fraction[11,20]" valueReference="40219" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1041 -->
+    <ScalarVariable name="window.liquid_fraction[1,21]" valueReference="40220" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1042 -->
+    <ScalarVariable name="window.liquid_fraction[2,21]" valueReference="40221" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1043 -->
+    <ScalarVariable name="window.liquid_fraction[3,21]" valueReference="40222" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1044 -->
+    <ScalarVariable name="window.liquid_fraction[4,21]" valueReference="40223" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1045 -->
+    <ScalarVariable name="window.liquid_fraction[5,21]" valueReference="40224" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1046 -->
+    <ScalarVariable name="window.liquid_fraction[6,21]" valueReference="40225" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1047 -->
+    <ScalarVariable name="window.liquid_fraction[7,21]" valueReference="40226" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1048 -->
+    <ScalarVariable name="window.liquid_fraction[8,21]" valueReference="40227" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1049 -->
+    <ScalarVariable name="window.liquid_fraction[9,21]" valueReference="40228" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1050 -->
+    <ScalarVariable name="window.liquid_fraction[10,21]" valueReference="40229" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1051 -->
+    <ScalarVariable name="window.liquid_fraction[11,21]" valueReference="40230" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1052 -->
+    <ScalarVariable name="window.porosity[1,1]" valueReference="50000" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1053 -->
+    <ScalarVariable name="window.porosity[2,1]" valueReference="50001" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1054 -->
+    <ScalarVariable name="window.porosity[3,1]" valueReference="50002" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1055 -->
+    <ScalarVariable name="window.porosity[4,1]" valueReference="50003" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1056 -->
+    <ScalarVariable name="window.porosity[5,1]" valueReference="50004" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1057 -->
+    <ScalarVariable name="window.porosity[6,1]" valueReference="50005" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1058 -->
+    <ScalarVariable name="window.porosity[7,1]" valueReference="50006" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1059 -->
+    <ScalarVariable name="window.porosity[8,1]" valueReference="50007" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1060 -->
+    <ScalarVariable name="window.porosity[9,1]" valueReference="50008" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1061 -->
+    <ScalarVariable name="window.porosity[10,1]" valueReference="50009" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1062 -->
+    <ScalarVariable name="window.porosity[11,1]" valueReference="50010" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1063 -->
+    <ScalarVariable name="window.porosity[1,2]" valueReference="50011" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1064 -->
+    <ScalarVariable name="window.porosity[2,2]" valueReference="50012" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1065 -->
+    <ScalarVariable name="window.porosity[3,2]" valueReference="50013" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1066 -->
+    <ScalarVariable name="window.porosity[4,2]" valueReference="50014" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1067 -->
+    <ScalarVariable name="window.porosity[5,2]" valueReference="50015" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1068 -->
+    <ScalarVariable name="window.porosity[6,2]" valueReference="50016" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1069 -->
+    <ScalarVariable name="window.porosity[7,2]" valueReference="50017" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1070 -->
+    <ScalarVariable name="window.porosity[8,2]" valueReference="50018" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1071 -->
+    <ScalarVariable name="window.porosity[9,2]" valueReference="50019" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1072 -->
+    <ScalarVariable name="window.porosity[10,2]" valueReference="50020" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1073 -->
+    <ScalarVariable name="window.porosity[11,2]" valueReference="50021" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1074 -->
+    <ScalarVariable name="window.porosity[1,3]" valueReference="50022" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1075 -->
+    <ScalarVariable name="window.porosity[2,3]" valueReference="50023" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1076 -->
+    <ScalarVariable name="window.porosity[3,3]" valueReference="50024" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1077 -->
+    <ScalarVariable name="window.porosity[4,3]" valueReference="50025" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1078 -->
+    <ScalarVariable name="window.porosity[5,3]" valueReference="50026" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1079 -->
+    <ScalarVariable name="window.porosity[6,3]" valueReference="50027" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1080 -->
+    <ScalarVariable name="window.porosity[7,3]" valueReference="50028" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1081 -->
+    <ScalarVariable name="window.porosity[8,3]" valueReference="50029" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1082 -->
+    <ScalarVariable name="window.porosity[9,3]" valueReference="50030" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1083 -->
+    <ScalarVariable name="window.porosity[10,3]" valueReference="50031" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1084 -->
+    <ScalarVariable name="window.porosity[11,3]" valueReference="50032" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1085 -->
+    <ScalarVariable name="window.porosity[1,4]" valueReference="50033" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1086 -->
+    <ScalarVariable name="window.porosity[2,4]" valueReference="50034" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1087 -->
+    <ScalarVariable name="window.porosity[3,4]" valueReference="50035" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1088 -->
+    <ScalarVariable name="window.porosity[4,4]" valueReference="50036" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1089 -->
+    <ScalarVariable name="window.porosity[5,4]" valueReference="50037" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1090 -->
+    <ScalarVariable name="window.porosity[6,4]" valueReference="50038" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1091 -->
+    <ScalarVariable name="window.porosity[7,4]" valueReference="50039" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1092 -->
+    <ScalarVariable name="window.porosity[8,4]" valueReference="50040" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1093 -->
+    <ScalarVariable name="window.porosity[9,4]" valueReference="50041" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1094 -->
+    <ScalarVariable name="window.porosity[10,4]" valueReference="50042" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1095 -->
+    <ScalarVariable name="window.porosity[11,4]" valueReference="50043" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1096 -->
+    <ScalarVariable name="window.porosity[1,5]" valueReference="50044" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1097 -->
+    <ScalarVariable name="window.porosity[2,5]" valueReference="50045" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1098 -->
+    <ScalarVariable name="window.porosity[3,5]" valueReference="50046" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1099 -->
+    <ScalarVariable name="window.porosity[4,5]" valueReference="50047" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1100 -->
+    <ScalarVariable name="window.porosity[5,5]" valueReference="50048" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1101 -->
+    <ScalarVariable name="window.porosity[6,5]" valueReference="50049" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1102 -->
+    <ScalarVariable name="window.porosity[7,5]" valueReference="50050" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1103 -->
+    <ScalarVariable name="window.porosity[8,5]" valueReference="50051" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1104 -->
+    <ScalarVariable name="window.porosity[9,5]" valueReference="50052" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1105 -->
+    <ScalarVariable name="window.porosity[10,5]" valueReference="50053" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1106 -->
+    <ScalarVariable name="window.porosity[11,5]" valueReference="50054" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1107 -->
+    <ScalarVariable name="window.porosity[1,6]" valueReference="50055" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1108 -->
+    <ScalarVariable name="window.porosity[2,6]" valueReference="50056" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1109 -->
+    <ScalarVariable name="window.porosity[3,6]" valueReference="50057" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1110 -->
+    <ScalarVariable name="window.porosity[4,6]" valueReference="50058" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1111 -->
+    <ScalarVariable name="window.porosity[5,6]" valueReference="50059" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1112 -->
+    <ScalarVariable name="window.porosity[6,6]" valueReference="50060" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1113 -->
+    <ScalarVariable name="window.porosity[7,6]" valueReference="50061" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1114 -->
+    <ScalarVariable name="window.porosity[8,6]" valueReference="50062" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1115 -->
+    <ScalarVariable name="window.porosity[9,6]" valueReference="50063" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1116 -->
+    <ScalarVariable name="window.porosity[10,6]" valueReference="50064" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1117 -->
+    <ScalarVariable name="window.porosity[11,6]" valueReference="50065" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1118 -->
+    <ScalarVariable name="window.porosity[1,7]" valueReference="50066" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1119 -->
+    <ScalarVariable name="window.porosity[2,7]" valueReference="50067" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1120 -->
+    <ScalarVariable name="window.porosity[3,7]" valueReference="50068" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1121 -->
+    <ScalarVariable name="window.porosity[4,7]" valueReference="50069" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1122 -->
+    <ScalarVariable name="window.porosity[5,7]" valueReference="50070" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1123 -->
+    <ScalarVariable name="window.porosity[6,7]" valueReference="50071" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1124 -->
+    <ScalarVariable name="window.porosity[7,7]" valueReference="50072" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1125 -->
+    <ScalarVariable name="window.porosity[8,7]" valueReference="50073" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1126 -->
+    <ScalarVariable name="window.porosity[9,7]" valueReference="50074" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1127 -->
+    <ScalarVariable name="window.porosity[10,7]" valueReference="50075" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1128 -->
+    <ScalarVariable name="window.porosity[11,7]" valueReference="50076" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1129 -->
+    <ScalarVariable name="window.porosity[1,8]" valueReference="50077" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1130 -->
+    <ScalarVariable name="window.porosity[2,8]" valueReference="50078" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1131 -->
+    <ScalarVariable name="window.porosity[3,8]" valueReference="50079" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1132 -->
+    <ScalarVariable name="window.porosity[4,8]" valueReference="50080" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1133 -->
+    <ScalarVariable name="window.porosity[5,8]" valueReference="50081" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1134 -->
+    <ScalarVariable name="window.porosity[6,8]" valueReference="50082" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1135 -->
+    <ScalarVariable name="window.porosity[7,8]" valueReference="50083" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1136 -->
+    <ScalarVariable name="window.porosity[8,8]" valueReference="50084" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1137 -->
+    <ScalarVariable name="window.porosity[9,8]" valueReference="50085" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1138 -->
+    <ScalarVariable name="window.porosity[10,8]" valueReference="50086" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1139 -->
+    <ScalarVariable name="window.porosity[11,8]" valueReference="50087" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1140 -->
+    <ScalarVariable name="window.porosity[1,9]" valueReference="50088" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1141 -->
+    <ScalarVariable name="window.porosity[2,9]" valueReference="50089" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1142 -->
+    <ScalarVariable name="window.porosity[3,9]" valueReference="50090" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1143 -->
+    <ScalarVariable name="window.porosity[4,9]" valueReference="50091" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1144 -->
+    <ScalarVariable name="window.porosity[5,9]" valueReference="50092" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1145 -->
+    <ScalarVariable name="window.porosity[6,9]" valueReference="50093" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1146 -->
+    <ScalarVariable name="window.porosity[7,9]" valueReference="50094" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1147 -->
+    <ScalarVariable name="window.porosity[8,9]" valueReference="50095" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1148 -->
+    <ScalarVariable name="window.porosity[9,9]" valueReference="50096" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1149 -->
+    <ScalarVariable name="window.porosity[10,9]" valueReference="50097" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1150 -->
+    <ScalarVariable name="window.porosity[11,9]" valueReference="50098" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1151 -->
+    <ScalarVariable name="window.porosity[1,10]" valueReference="50099" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1152 -->
+    <ScalarVariable name="window.porosity[2,10]" valueReference="50100" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1153 -->
+    <ScalarVariable name="window.porosity[3,10]" valueReference="50101" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1154 -->
+    <ScalarVariable name="window.porosity[4,10]" valueReference="50102" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1155 -->
+    <ScalarVariable name="window.porosity[5,10]" valueReference="50103" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1156 -->
+    <ScalarVariable name="window.porosity[6,10]" valueReference="50104" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1157 -->
+    <ScalarVariable name="window.porosity[7,10]" valueReference="50105" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1158 -->
+    <ScalarVariable name="window.porosity[8,10]" valueReference="50106" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1159 -->
+    <ScalarVariable name="window.porosity[9,10]" valueReference="50107" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1160 -->
+    <ScalarVariable name="window.porosity[10,10]" valueReference="50108" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1161 -->
+    <ScalarVariable name="window.porosity[11,10]" valueReference="50109" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1162 -->
+    <ScalarVariable name="window.porosity[1,11]" valueReference="50110" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1163 -->
+    <ScalarVariable name="window.porosity[2,11]" valueReference="50111" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1164 -->
+    <ScalarVariable name="window.porosity[3,11]" valueReference="50112" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1165 -->
+    <ScalarVariable name="window.porosity[4,11]" valueReference="50113" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1166 -->
+    <ScalarVariable name="window.porosity[5,11]" valueReference="50114" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1167 -->
+    <ScalarVariable name="window.porosity[6,11]" valueReference="50115" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1168 -->
+    <ScalarVariable name="window.porosity[7,11]" valueReference="50116" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1169 -->
+    <ScalarVariable name="window.porosity[8,11]" valueReference="50117" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1170 -->
+    <ScalarVariable name="window.porosity[9,11]" valueReference="50118" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1171 -->
+    <ScalarVariable name="window.porosity[10,11]" valueReference="50119" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1172 -->
+    <ScalarVariable name="window.porosity[11,11]" valueReference="50120" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1173 -->
+    <ScalarVariable name="window.porosity[1,12]" valueReference="50121" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1174 -->
+    <ScalarVariable name="window.porosity[2,12]" valueReference="50122" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1175 -->
+    <ScalarVariable name="window.porosity[3,12]" valueReference="50123" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1176 -->
+    <ScalarVariable name="window.porosity[4,12]" valueReference="50124" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1177 -->
+    <ScalarVariable name="window.porosity[5,12]" valueReference="50125" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1178 -->
+    <ScalarVariable name="window.porosity[6,12]" valueReference="50126" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1179 -->
+    <ScalarVariable name="window.porosity[7,12]" valueReference="50127" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1180 -->
+    <ScalarVariable name="window.porosity[8,12]" valueReference="50128" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1181 -->
+    <ScalarVariable name="window.porosity[9,12]" valueReference="50129" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1182 -->
+    <ScalarVariable name="window.porosity[10,12]" valueReference="50130" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1183 -->
+    <ScalarVariable name="window.porosity[11,12]" valueReference="50131" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1184 -->
+    <ScalarVariable name="window.porosity[1,13]" valueReference="50132" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1185 -->
+    <ScalarVariable name="window.porosity[2,13]" valueReference="50133" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1186 -->
+    <ScalarVariable name="window.porosity[3,13]" valueReference="50134" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1187 -->
+    <ScalarVariable name="window.porosity[4,13]" valueReference="50135" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1188 -->
+    <ScalarVariable name="window.porosity[5,13]" valueReference="50136" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1189 -->
+    <ScalarVariable name="window.porosity[6,13]" valueReference="50137" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1190 -->
+    <ScalarVariable name="window.porosity[7,13]" valueReference="50138" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1191 -->
+    <ScalarVariable name="window.porosity[8,13]" valueReference="50139" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1192 -->
+    <ScalarVariable name="window.porosity[9,13]" valueReference="50140" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1193 -->
+    <ScalarVariable name="window.porosity[10,13]" valueReference="50141" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1194 -->
+    <ScalarVariable name="window.porosity[11,13]" valueReference="50142" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1195 -->
+    <ScalarVariable name="window.porosity[1,14]" valueReference="50143" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1196 -->
+    <ScalarVariable name="window.porosity[2,14]" valueReference="50144" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1197 -->
+    <ScalarVariable name="window.porosity[3,14]" valueReference="50145" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1198 -->
+    <ScalarVariable name="window.porosity[4,14]" valueReference="50146" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1199 -->
+    <ScalarVariable name="window.porosity[5,14]" valueReference="50147" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1200 -->
+    <ScalarVariable name="window.porosity[6,14]" valueReference="50148" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1201 -->
+    <ScalarVariable name="window.porosity[7,14]" valueReference="50149" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1202 -->
+    <ScalarVariable name="window.porosity[8,14]" valueReference="50150" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1203 -->
+    <ScalarVariable name="window.porosity[9,14]" valueReference="50151" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1204 -->
+    <ScalarVariable name="window.porosity[10,14]" valueReference="50152" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1205 -->
+    <ScalarVariable name="window.porosity[11,14]" valueReference="50153" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1206 -->
+    <ScalarVariable name="window.porosity[1,15]" valueReference="50154" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1207 -->
+    <ScalarVariable name="window.porosity[2,15]" valueReference="50155" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1208 -->
+    <ScalarVariable name="window.porosity[3,15]" valueReference="50156" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1209 -->
+    <ScalarVariable name="window.porosity[4,15]" valueReference="50157" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1210 -->
+    <ScalarVariable name="window.porosity[5,15]" valueReference="50158" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1211 -->
+    <ScalarVariable name="window.porosity[6,15]" valueReference="50159" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1212 -->
+    <ScalarVariable name="window.porosity[7,15]" valueReference="50160" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1213 -->
+    <ScalarVariable name="window.porosity[8,15]" valueReference="50161" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1214 -->
+    <ScalarVariable name="window.porosity[9,15]" valueReference="50162" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1215 -->
+    <ScalarVariable name="window.porosity[10,15]" valueReference="50163" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1216 -->
+    <ScalarVariable name="window.porosity[11,15]" valueReference="50164" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1217 -->
+    <ScalarVariable name="window.porosity[1,16]" valueReference="50165" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1218 -->
+    <ScalarVariable name="window.porosity[2,16]" valueReference="50166" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1219 -->
+    <ScalarVariable name="window.porosity[3,16]" valueReference="50167" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1220 -->
+    <ScalarVariable name="window.porosity[4,16]" valueReference="50168" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1221 -->
+    <ScalarVariable name="window.porosity[5,16]" valueReference="50169" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1222 -->
+    <ScalarVariable name="window.porosity[6,16]" valueReference="50170" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1223 -->
+    <ScalarVariable name="window.porosity[7,16]" valueReference="50171" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1224 -->
+    <ScalarVariable name="window.porosity[8,16]" valueReference="50172" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1225 -->
+    <ScalarVariable name="window.porosity[9,16]" valueReference="50173" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1226 -->
+    <ScalarVariable name="window.porosity[10,16]" valueReference="50174" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1227 -->
+    <ScalarVariable name="window.porosity[11,16]" valueReference="50175" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1228 -->
+    <ScalarVariable name="window.porosity[1,17]" valueReference="50176" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1229 -->
+    <ScalarVariable name="window.porosity[2,17]" valueReference="50177" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1230 -->
+    <ScalarVariable name="window.porosity[3,17]" valueReference="50178" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1231 -->
+    <ScalarVariable name="window.porosity[4,17]" valueReference="50179" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1232 -->
+    <ScalarVariable name="window.porosity[5,17]" valueReference="50180" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1233 -->
+    <ScalarVariable name="window.porosity[6,17]" valueReference="50181" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1234 -->
+    <ScalarVariable name="window.porosity[7,17]" valueReference="50182" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1235 -->
+    <ScalarVariable name="window.porosity[8,17]" valueReference="50183" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1236 -->
+    <ScalarVariable name="window.porosity[9,17]" valueReference="50184" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1237 -->
+    <ScalarVariable name="window.porosity[10,17]" valueReference="50185" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1238 -->
+    <ScalarVariable name="window.porosity[11,17]" valueReference="50186" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1239 -->
+    <ScalarVariable name="window.porosity[1,18]" valueReference="50187" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1240 -->
+    <ScalarVariable name="window.porosity[2,18]" valueReference="50188" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1241 -->
+    <ScalarVariable name="window.porosity[3,18]" valueReference="50189" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1242 -->
+    <ScalarVariable name="window.porosity[4,18]" valueReference="50190" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1243 -->
+    <ScalarVariable name="window.porosity[5,18]" valueReference="50191" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1244 -->
+    <ScalarVariable name="window.porosity[6,18]" valueReference="50192" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1245 -->
+    <ScalarVariable name="window.porosity[7,18]" valueReference="50193" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1246 -->
+    <ScalarVariable name="window.porosity[8,18]" valueReference="50194" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1247 -->
+    <ScalarVariable name="window.porosity[9,18]" valueReference="50195" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1248 -->
+    <ScalarVariable name="window.porosity[10,18]" valueReference="50196" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1249 -->
+    <ScalarVariable name="window.porosity[11,18]" valueReference="50197" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1250 -->
+    <ScalarVariable name="window.porosity[1,19]" valueReference="50198" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1251 -->
+    <ScalarVariable name="window.porosity[2,19]" valueReference="50199" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1252 -->
+    <ScalarVariable name="window.porosity[3,19]" valueReference="50200" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1253 -->
+    <ScalarVariable name="window.porosity[4,19]" valueReference="50201" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1254 -->
+    <ScalarVariable name="window.porosity[5,19]" valueReference="50202" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1255 -->
+    <ScalarVariable name="window.porosity[6,19]" valueReference="50203" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1256 -->
+    <ScalarVariable name="window.porosity[7,19]" valueReference="50204" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1257 -->
+    <ScalarVariable name="window.porosity[8,19]" valueReference="50205" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1258 -->
+    <ScalarVariable name="window.porosity[9,19]" valueReference="50206" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1259 -->
+    <ScalarVariable name="window.porosity[10,19]" valueReference="50207" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1260 -->
+    <ScalarVariable name="window.porosity[11,19]" valueReference="50208" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1261 -->
+    <ScalarVariable name="window.porosity[1,20]" valueReference="50209" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1262 -->
+    <ScalarVariable name="window.porosity[2,20]" valueReference="50210" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1263 -->
+    <ScalarVariable name="window.porosity[3,20]" valueReference="50211" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1264 -->
+    <ScalarVariable name="window.porosity[4,20]" valueReference="50212" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1265 -->
+    <ScalarVariable name="window.porosity[5,20]" valueReference="50213" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1266 -->
+    <ScalarVariable name="window.porosity[6,20]" valueReference="50214" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1267 -->
+    <ScalarVariable name="window.porosity[7,20]" valueReference="50215" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1268 -->
+    <ScalarVariable name="window.porosity[8,20]" valueReference="50216" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1269 -->
+    <ScalarVariable name="window.porosity[9,20]" valueReference="50217" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1270 -->
+    <ScalarVariable name="window.porosity[10,20]" valueReference="50218" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1271 -->
+    <ScalarVariable name="window.porosity[11,20]" valueReference="50219" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1272 -->
+    <ScalarVariable name="window.porosity[1,21]" valueReference="50220" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1273 -->
+    <ScalarVariable name="window.porosity[2,21]" valueReference="50221" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1274 -->
+    <ScalarVariable name="window.porosity[3,21]" valueReference="50222" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1275 -->
+    <ScalarVariable name="window.porosity[4,21]" valueReference="50223" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1276 -->
+    <ScalarVariable name="window.porosity[5,21]" valueReference="50224" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1277 -->
+    <ScalarVariable name="window.porosity[6,21]" valueReference="50225" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1278 -->
+    <ScalarVariable name="window.porosity[7,21]" valueReference="50226" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1279 -->
+    <ScalarVariable name="window.porosity[8,21]" valueReference="50227" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1280 -->
+    <ScalarVariable name="window.porosity[9,21]" valueReference="50228" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1281 -->
+    <ScalarVariable name="window.porosity[10,21]" valueReference="50229" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1282 -->
+    <ScalarVariable name="window.porosity[11,21]" valueReference="50230" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 1283 -->
     <ScalarVariable name="origin.x" valueReference="100" description="x of the point where external pore origins are added (casting coordinates); read when origin.density has increased, then it must lie in [window.x0, window.x0 + window.width]" causality="input" variability="continuous">
       <Real unit="m" start="0.013000000000000001"/>
     </ScalarVariable>
-    <!-- 822 -->
+    <!-- 1284 -->
     <ScalarVariable name="origin.y" valueReference="101" description="y of the point where external pore origins are added; read when origin.density has increased, then it must lie in [window.y0, window.y0 + window.height]" causality="input" variability="continuous">
       <Real unit="m" start="0.06"/>
     </ScalarVariable>
-    <!-- 823 -->
+    <!-- 1285 -->
     <ScalarVariable name="origin.density" valueReference="102" description="Cumulative pore-origin density requested by an external model (the bifilm feedback): each fmi2DoStep adds the increase since the previous fmi2DoStep to the cell at (origin.x, origin.y) before advancing; these origins become pores where p + 2 sigma/r0 &lt; p_S (PHYSICS.md (2.5b)). Never decreases: a value below the one already applied, or an increase with physics.porosity off, is an fmi2Error" causality="input" variability="continuous">
       <Real unit="1/m3" start="0.0"/>
     </ScalarVariable>
@@ -4135,6 +5983,468 @@
       <Unknown index="818"/>
       <Unknown index="819"/>
       <Unknown index="820"/>
+      <Unknown index="821"/>
+      <Unknown index="822"/>
+      <Unknown index="823"/>
+      <Unknown index="824"/>
+      <Unknown index="825"/>
+      <Unknown index="826"/>
+      <Unknown index="827"/>
+      <Unknown index="828"/>
+      <Unknown index="829"/>
+      <Unknown index="830"/>
+      <Unknown index="831"/>
+      <Unknown index="832"/>
+      <Unknown index="833"/>
+      <Unknown index="834"/>
+      <Unknown index="835"/>
+      <Unknown index="836"/>
+      <Unknown index="837"/>
+      <Unknown index="838"/>
+      <Unknown index="839"/>
+      <Unknown index="840"/>
+      <Unknown index="841"/>
+      <Unknown index="842"/>
+      <Unknown index="843"/>
+      <Unknown index="844"/>
+      <Unknown index="845"/>
+      <Unknown index="846"/>
+      <Unknown index="847"/>
+      <Unknown index="848"/>
+      <Unknown index="849"/>
+      <Unknown index="850"/>
+      <Unknown index="851"/>
+      <Unknown index="852"/>
+      <Unknown index="853"/>
+      <Unknown index="854"/>
+      <Unknown index="855"/>
+      <Unknown index="856"/>
+      <Unknown index="857"/>
+      <Unknown index="858"/>
+      <Unknown index="859"/>
+      <Unknown index="860"/>
+      <Unknown index="861"/>
+      <Unknown index="862"/>
+      <Unknown index="863"/>
+      <Unknown index="864"/>
+      <Unknown index="865"/>
+      <Unknown index="866"/>
+      <Unknown index="867"/>
+      <Unknown index="868"/>
+      <Unknown index="869"/>
+      <Unknown index="870"/>
+      <Unknown index="871"/>
+      <Unknown index="872"/>
+      <Unknown index="873"/>
+      <Unknown index="874"/>
+      <Unknown index="875"/>
+      <Unknown index="876"/>
+      <Unknown index="877"/>
+      <Unknown index="878"/>
+      <Unknown index="879"/>
+      <Unknown index="880"/>
+      <Unknown index="881"/>
+      <Unknown index="882"/>
+      <Unknown index="883"/>
+      <Unknown index="884"/>
+      <Unknown index="885"/>
+      <Unknown index="886"/>
+      <Unknown index="887"/>
+      <Unknown index="888"/>
+      <Unknown index="889"/>
+      <Unknown index="890"/>
+      <Unknown index="891"/>
+      <Unknown index="892"/>
+      <Unknown index="893"/>
+      <Unknown index="894"/>
+      <Unknown index="895"/>
+      <Unknown index="896"/>
+      <Unknown index="897"/>
+      <Unknown index="898"/>
+      <Unknown index="899"/>
+      <Unknown index="900"/>
+      <Unknown index="901"/>
+      <Unknown index="902"/>
+      <Unknown index="903"/>
+      <Unknown index="904"/>
+      <Unknown index="905"/>
+      <Unknown index="906"/>
+      <Unknown index="907"/>
+      <Unknown index="908"/>
+      <Unknown index="909"/>
+      <Unknown index="910"/>
+      <Unknown index="911"/>
+      <Unknown index="912"/>
+      <Unknown index="913"/>
+      <Unknown index="914"/>
+      <Unknown index="915"/>
+      <Unknown index="916"/>
+      <Unknown index="917"/>
+      <Unknown index="918"/>
+      <Unknown index="919"/>
+      <Unknown index="920"/>
+      <Unknown index="921"/>
+      <Unknown index="922"/>
+      <Unknown index="923"/>
+      <Unknown index="924"/>
+      <Unknown index="925"/>
+      <Unknown index="926"/>
+      <Unknown index="927"/>
+      <Unknown index="928"/>
+      <Unknown index="929"/>
+      <Unknown index="930"/>
+      <Unknown index="931"/>
+      <Unknown index="932"/>
+      <Unknown index="933"/>
+      <Unknown index="934"/>
+      <Unknown index="935"/>
+      <Unknown index="936"/>
+      <Unknown index="937"/>
+      <Unknown index="938"/>
+      <Unknown index="939"/>
+      <Unknown index="940"/>
+      <Unknown index="941"/>
+      <Unknown index="942"/>
+      <Unknown index="943"/>
+      <Unknown index="944"/>
+      <Unknown index="945"/>
+      <Unknown index="946"/>
+      <Unknown index="947"/>
+      <Unknown index="948"/>
+      <Unknown index="949"/>
+      <Unknown index="950"/>
+      <Unknown index="951"/>
+      <Unknown index="952"/>
+      <Unknown index="953"/>
+      <Unknown index="954"/>
+      <Unknown index="955"/>
+      <Unknown index="956"/>
+      <Unknown index="957"/>
+      <Unknown index="958"/>
+      <Unknown index="959"/>
+      <Unknown index="960"/>
+      <Unknown index="961"/>
+      <Unknown index="962"/>
+      <Unknown index="963"/>
+      <Unknown index="964"/>
+      <Unknown index="965"/>
+      <Unknown index="966"/>
+      <Unknown index="967"/>
+      <Unknown index="968"/>
+      <Unknown index="969"/>
+      <Unknown index="970"/>
+      <Unknown index="971"/>
+      <Unknown index="972"/>
+      <Unknown index="973"/>
+      <Unknown index="974"/>
+      <Unknown index="975"/>
+      <Unknown index="976"/>
+      <Unknown index="977"/>
+      <Unknown index="978"/>
+      <Unknown index="979"/>
+      <Unknown index="980"/>
+      <Unknown index="981"/>
+      <Unknown index="982"/>
+      <Unknown index="983"/>
+      <Unknown index="984"/>
+      <Unknown index="985"/>
+      <Unknown index="986"/>
+      <Unknown index="987"/>
+      <Unknown index="988"/>
+      <Unknown index="989"/>
+      <Unknown index="990"/>
+      <Unknown index="991"/>
+      <Unknown index="992"/>
+      <Unknown index="993"/>
+      <Unknown index="994"/>
+      <Unknown index="995"/>
+      <Unknown index="996"/>
+      <Unknown index="997"/>
+      <Unknown index="998"/>
+      <Unknown index="999"/>
+      <Unknown index="1000"/>
+      <Unknown index="1001"/>
+      <Unknown index="1002"/>
+      <Unknown index="1003"/>
+      <Unknown index="1004"/>
+      <Unknown index="1005"/>
+      <Unknown index="1006"/>
+      <Unknown index="1007"/>
+      <Unknown index="1008"/>
+      <Unknown index="1009"/>
+      <Unknown index="1010"/>
+      <Unknown index="1011"/>
+      <Unknown index="1012"/>
+      <Unknown index="1013"/>
+      <Unknown index="1014"/>
+      <Unknown index="1015"/>
+      <Unknown index="1016"/>
+      <Unknown index="1017"/>
+      <Unknown index="1018"/>
+      <Unknown index="1019"/>
+      <Unknown index="1020"/>
+      <Unknown index="1021"/>
+      <Unknown index="1022"/>
+      <Unknown index="1023"/>
+      <Unknown index="1024"/>
+      <Unknown index="1025"/>
+      <Unknown index="1026"/>
+      <Unknown index="1027"/>
+      <Unknown index="1028"/>
+      <Unknown index="1029"/>
+      <Unknown index="1030"/>
+      <Unknown index="1031"/>
+      <Unknown index="1032"/>
+      <Unknown index="1033"/>
+      <Unknown index="1034"/>
+      <Unknown index="1035"/>
+      <Unknown index="1036"/>
+      <Unknown index="1037"/>
+      <Unknown index="1038"/>
+      <Unknown index="1039"/>
+      <Unknown index="1040"/>
+      <Unknown index="1041"/>
+      <Unknown index="1042"/>
+      <Unknown index="1043"/>
+      <Unknown index="1044"/>
+      <Unknown index="1045"/>
+      <Unknown index="1046"/>
+      <Unknown index="1047"/>
+      <Unknown index="1048"/>
+      <Unknown index="1049"/>
+      <Unknown index="1050"/>
+      <Unknown index="1051"/>
+      <Unknown index="1052"/>
+      <Unknown index="1053"/>
+      <Unknown index="1054"/>
+      <Unknown index="1055"/>
+      <Unknown index="1056"/>
+      <Unknown index="1057"/>
+      <Unknown index="1058"/>
+      <Unknown index="1059"/>
+      <Unknown index="1060"/>
+      <Unknown index="1061"/>
+      <Unknown index="1062"/>
+      <Unknown index="1063"/>
+      <Unknown index="1064"/>
+      <Unknown index="1065"/>
+      <Unknown index="1066"/>
+      <Unknown index="1067"/>
+      <Unknown index="1068"/>
+      <Unknown index="1069"/>
+      <Unknown index="1070"/>
+      <Unknown index="1071"/>
+      <Unknown index="1072"/>
+      <Unknown index="1073"/>
+      <Unknown index="1074"/>
+      <Unknown index="1075"/>
+      <Unknown index="1076"/>
+      <Unknown index="1077"/>
+      <Unknown index="1078"/>
+      <Unknown index="1079"/>
+      <Unknown index="1080"/>
+      <Unknown index="1081"/>
+      <Unknown index="1082"/>
+      <Unknown index="1083"/>
+      <Unknown index="1084"/>
+      <Unknown index="1085"/>
+      <Unknown index="1086"/>
+      <Unknown index="1087"/>
+      <Unknown index="1088"/>
+      <Unknown index="1089"/>
+      <Unknown index="1090"/>
+      <Unknown index="1091"/>
+      <Unknown index="1092"/>
+      <Unknown index="1093"/>
+      <Unknown index="1094"/>
+      <Unknown index="1095"/>
+      <Unknown index="1096"/>
+      <Unknown index="1097"/>
+      <Unknown index="1098"/>
+      <Unknown index="1099"/>
+      <Unknown index="1100"/>
+      <Unknown index="1101"/>
+      <Unknown index="1102"/>
+      <Unknown index="1103"/>
+      <Unknown index="1104"/>
+      <Unknown index="1105"/>
+      <Unknown index="1106"/>
+      <Unknown index="1107"/>
+      <Unknown index="1108"/>
+      <Unknown index="1109"/>
+      <Unknown index="1110"/>
+      <Unknown index="1111"/>
+      <Unknown index="1112"/>
+      <Unknown index="1113"/>
+      <Unknown index="1114"/>
+      <Unknown index="1115"/>
+      <Unknown index="1116"/>
+      <Unknown index="1117"/>
+      <Unknown index="1118"/>
+      <Unknown index="1119"/>
+      <Unknown index="1120"/>
+      <Unknown index="1121"/>
+      <Unknown index="1122"/>
+      <Unknown index="1123"/>
+      <Unknown index="1124"/>
+      <Unknown index="1125"/>
+      <Unknown index="1126"/>
+      <Unknown index="1127"/>
+      <Unknown index="1128"/>
+      <Unknown index="1129"/>
+      <Unknown index="1130"/>
+      <Unknown index="1131"/>
+      <Unknown index="1132"/>
+      <Unknown index="1133"/>
+      <Unknown index="1134"/>
+      <Unknown index="1135"/>
+      <Unknown index="1136"/>
+      <Unknown index="1137"/>
+      <Unknown index="1138"/>
+      <Unknown index="1139"/>
+      <Unknown index="1140"/>
+      <Unknown index="1141"/>
+      <Unknown index="1142"/>
+      <Unknown index="1143"/>
+      <Unknown index="1144"/>
+      <Unknown index="1145"/>
+      <Unknown index="1146"/>
+      <Unknown index="1147"/>
+      <Unknown index="1148"/>
+      <Unknown index="1149"/>
+      <Unknown index="1150"/>
+      <Unknown index="1151"/>
+      <Unknown index="1152"/>
+      <Unknown index="1153"/>
+      <Unknown index="1154"/>
+      <Unknown index="1155"/>
+      <Unknown index="1156"/>
+      <Unknown index="1157"/>
+      <Unknown index="1158"/>
+      <Unknown index="1159"/>
+      <Unknown index="1160"/>
+      <Unknown index="1161"/>
+      <Unknown index="1162"/>
+      <Unknown index="1163"/>
+      <Unknown index="1164"/>
+      <Unknown index="1165"/>
+      <Unknown index="1166"/>
+      <Unknown index="1167"/>
+      <Unknown index="1168"/>
+      <Unknown index="1169"/>
+      <Unknown index="1170"/>
+      <Unknown index="1171"/>
+      <Unknown index="1172"/>
+      <Unknown index="1173"/>
+      <Unknown index="1174"/>
+      <Unknown index="1175"/>
+      <Unknown index="1176"/>
+      <Unknown index="1177"/>
+      <Unknown index="1178"/>
+      <Unknown index="1179"/>
+      <Unknown index="1180"/>
+      <Unknown index="1181"/>
+      <Unknown index="1182"/>
+      <Unknown index="1183"/>
+      <Unknown index="1184"/>
+      <Unknown index="1185"/>
+      <Unknown index="1186"/>
+      <Unknown index="1187"/>
+      <Unknown index="1188"/>
+      <Unknown index="1189"/>
+      <Unknown index="1190"/>
+      <Unknown index="1191"/>
+      <Unknown index="1192"/>
+      <Unknown index="1193"/>
+      <Unknown index="1194"/>
+      <Unknown index="1195"/>
+      <Unknown index="1196"/>
+      <Unknown index="1197"/>
+      <Unknown index="1198"/>
+      <Unknown index="1199"/>
+      <Unknown index="1200"/>
+      <Unknown index="1201"/>
+      <Unknown index="1202"/>
+      <Unknown index="1203"/>
+      <Unknown index="1204"/>
+      <Unknown index="1205"/>
+      <Unknown index="1206"/>
+      <Unknown index="1207"/>
+      <Unknown index="1208"/>
+      <Unknown index="1209"/>
+      <Unknown index="1210"/>
+      <Unknown index="1211"/>
+      <Unknown index="1212"/>
+      <Unknown index="1213"/>
+      <Unknown index="1214"/>
+      <Unknown index="1215"/>
+      <Unknown index="1216"/>
+      <Unknown index="1217"/>
+      <Unknown index="1218"/>
+      <Unknown index="1219"/>
+      <Unknown index="1220"/>
+      <Unknown index="1221"/>
+      <Unknown index="1222"/>
+      <Unknown index="1223"/>
+      <Unknown index="1224"/>
+      <Unknown index="1225"/>
+      <Unknown index="1226"/>
+      <Unknown index="1227"/>
+      <Unknown index="1228"/>
+      <Unknown index="1229"/>
+      <Unknown index="1230"/>
+      <Unknown index="1231"/>
+      <Unknown index="1232"/>
+      <Unknown index="1233"/>
+      <Unknown index="1234"/>
+      <Unknown index="1235"/>
+      <Unknown index="1236"/>
+      <Unknown index="1237"/>
+      <Unknown index="1238"/>
+      <Unknown index="1239"/>
+      <Unknown index="1240"/>
+      <Unknown index="1241"/>
+      <Unknown index="1242"/>
+      <Unknown index="1243"/>
+      <Unknown index="1244"/>
+      <Unknown index="1245"/>
+      <Unknown index="1246"/>
+      <Unknown index="1247"/>
+      <Unknown index="1248"/>
+      <Unknown index="1249"/>
+      <Unknown index="1250"/>
+      <Unknown index="1251"/>
+      <Unknown index="1252"/>
+      <Unknown index="1253"/>
+      <Unknown index="1254"/>
+      <Unknown index="1255"/>
+      <Unknown index="1256"/>
+      <Unknown index="1257"/>
+      <Unknown index="1258"/>
+      <Unknown index="1259"/>
+      <Unknown index="1260"/>
+      <Unknown index="1261"/>
+      <Unknown index="1262"/>
+      <Unknown index="1263"/>
+      <Unknown index="1264"/>
+      <Unknown index="1265"/>
+      <Unknown index="1266"/>
+      <Unknown index="1267"/>
+      <Unknown index="1268"/>
+      <Unknown index="1269"/>
+      <Unknown index="1270"/>
+      <Unknown index="1271"/>
+      <Unknown index="1272"/>
+      <Unknown index="1273"/>
+      <Unknown index="1274"/>
+      <Unknown index="1275"/>
+      <Unknown index="1276"/>
+      <Unknown index="1277"/>
+      <Unknown index="1278"/>
+      <Unknown index="1279"/>
+      <Unknown index="1280"/>
+      <Unknown index="1281"/>
+      <Unknown index="1282"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="98"/>
@@ -4860,6 +7170,468 @@
       <Unknown index="818"/>
       <Unknown index="819"/>
       <Unknown index="820"/>
+      <Unknown index="821"/>
+      <Unknown index="822"/>
+      <Unknown index="823"/>
+      <Unknown index="824"/>
+      <Unknown index="825"/>
+      <Unknown index="826"/>
+      <Unknown index="827"/>
+      <Unknown index="828"/>
+      <Unknown index="829"/>
+      <Unknown index="830"/>
+      <Unknown index="831"/>
+      <Unknown index="832"/>
+      <Unknown index="833"/>
+      <Unknown index="834"/>
+      <Unknown index="835"/>
+      <Unknown index="836"/>
+      <Unknown index="837"/>
+      <Unknown index="838"/>
+      <Unknown index="839"/>
+      <Unknown index="840"/>
+      <Unknown index="841"/>
+      <Unknown index="842"/>
+      <Unknown index="843"/>
+      <Unknown index="844"/>
+      <Unknown index="845"/>
+      <Unknown index="846"/>
+      <Unknown index="847"/>
+      <Unknown index="848"/>
+      <Unknown index="849"/>
+      <Unknown index="850"/>
+      <Unknown index="851"/>
+      <Unknown index="852"/>
+      <Unknown index="853"/>
+      <Unknown index="854"/>
+      <Unknown index="855"/>
+      <Unknown index="856"/>
+      <Unknown index="857"/>
+      <Unknown index="858"/>
+      <Unknown index="859"/>
+      <Unknown index="860"/>
+      <Unknown index="861"/>
+      <Unknown index="862"/>
+      <Unknown index="863"/>
+      <Unknown index="864"/>
+      <Unknown index="865"/>
+      <Unknown index="866"/>
+      <Unknown index="867"/>
+      <Unknown index="868"/>
+      <Unknown index="869"/>
+      <Unknown index="870"/>
+      <Unknown index="871"/>
+      <Unknown index="872"/>
+      <Unknown index="873"/>
+      <Unknown index="874"/>
+      <Unknown index="875"/>
+      <Unknown index="876"/>
+      <Unknown index="877"/>
+      <Unknown index="878"/>
+      <Unknown index="879"/>
+      <Unknown index="880"/>
+      <Unknown index="881"/>
+      <Unknown index="882"/>
+      <Unknown index="883"/>
+      <Unknown index="884"/>
+      <Unknown index="885"/>
+      <Unknown index="886"/>
+      <Unknown index="887"/>
+      <Unknown index="888"/>
+      <Unknown index="889"/>
+      <Unknown index="890"/>
+      <Unknown index="891"/>
+      <Unknown index="892"/>
+      <Unknown index="893"/>
+      <Unknown index="894"/>
+      <Unknown index="895"/>
+      <Unknown index="896"/>
+      <Unknown index="897"/>
+      <Unknown index="898"/>
+      <Unknown index="899"/>
+      <Unknown index="900"/>
+      <Unknown index="901"/>
+      <Unknown index="902"/>
+      <Unknown index="903"/>
+      <Unknown index="904"/>
+      <Unknown index="905"/>
+      <Unknown index="906"/>
+      <Unknown index="907"/>
+      <Unknown index="908"/>
+      <Unknown index="909"/>
+      <Unknown index="910"/>
+      <Unknown index="911"/>
+      <Unknown index="912"/>
+      <Unknown index="913"/>
+      <Unknown index="914"/>
+      <Unknown index="915"/>
+      <Unknown index="916"/>
+      <Unknown index="917"/>
+      <Unknown index="918"/>
+      <Unknown index="919"/>
+      <Unknown index="920"/>
+      <Unknown index="921"/>
+      <Unknown index="922"/>
+      <Unknown index="923"/>
+      <Unknown index="924"/>
+      <Unknown index="925"/>
+      <Unknown index="926"/>
+      <Unknown index="927"/>
+      <Unknown index="928"/>
+      <Unknown index="929"/>
+      <Unknown index="930"/>
+      <Unknown index="931"/>
+      <Unknown index="932"/>
+      <Unknown index="933"/>
+      <Unknown index="934"/>
+      <Unknown index="935"/>
+      <Unknown index="936"/>
+      <Unknown index="937"/>
+      <Unknown index="938"/>
+      <Unknown index="939"/>
+      <Unknown index="940"/>
+      <Unknown index="941"/>
+      <Unknown index="942"/>
+      <Unknown index="943"/>
+      <Unknown index="944"/>
+      <Unknown index="945"/>
+      <Unknown index="946"/>
+      <Unknown index="947"/>
+      <Unknown index="948"/>
+      <Unknown index="949"/>
+      <Unknown index="950"/>
+      <Unknown index="951"/>
+      <Unknown index="952"/>
+      <Unknown index="953"/>
+      <Unknown index="954"/>
+      <Unknown index="955"/>
+      <Unknown index="956"/>
+      <Unknown index="957"/>
+      <Unknown index="958"/>
+      <Unknown index="959"/>
+      <Unknown index="960"/>
+      <Unknown index="961"/>
+      <Unknown index="962"/>
+      <Unknown index="963"/>
+      <Unknown index="964"/>
+      <Unknown index="965"/>
+      <Unknown index="966"/>
+      <Unknown index="967"/>
+      <Unknown index="968"/>
+      <Unknown index="969"/>
+      <Unknown index="970"/>
+      <Unknown index="971"/>
+      <Unknown index="972"/>
+      <Unknown index="973"/>
+      <Unknown index="974"/>
+      <Unknown index="975"/>
+      <Unknown index="976"/>
+      <Unknown index="977"/>
+      <Unknown index="978"/>
+      <Unknown index="979"/>
+      <Unknown index="980"/>
+      <Unknown index="981"/>
+      <Unknown index="982"/>
+      <Unknown index="983"/>
+      <Unknown index="984"/>
+      <Unknown index="985"/>
+      <Unknown index="986"/>
+      <Unknown index="987"/>
+      <Unknown index="988"/>
+      <Unknown index="989"/>
+      <Unknown index="990"/>
+      <Unknown index="991"/>
+      <Unknown index="992"/>
+      <Unknown index="993"/>
+      <Unknown index="994"/>
+      <Unknown index="995"/>
+      <Unknown index="996"/>
+      <Unknown index="997"/>
+      <Unknown index="998"/>
+      <Unknown index="999"/>
+      <Unknown index="1000"/>
+      <Unknown index="1001"/>
+      <Unknown index="1002"/>
+      <Unknown index="1003"/>
+      <Unknown index="1004"/>
+      <Unknown index="1005"/>
+      <Unknown index="1006"/>
+      <Unknown index="1007"/>
+      <Unknown index="1008"/>
+      <Unknown index="1009"/>
+      <Unknown index="1010"/>
+      <Unknown index="1011"/>
+      <Unknown index="1012"/>
+      <Unknown index="1013"/>
+      <Unknown index="1014"/>
+      <Unknown index="1015"/>
+      <Unknown index="1016"/>
+      <Unknown index="1017"/>
+      <Unknown index="1018"/>
+      <Unknown index="1019"/>
+      <Unknown index="1020"/>
+      <Unknown index="1021"/>
+      <Unknown index="1022"/>
+      <Unknown index="1023"/>
+      <Unknown index="1024"/>
+      <Unknown index="1025"/>
+      <Unknown index="1026"/>
+      <Unknown index="1027"/>
+      <Unknown index="1028"/>
+      <Unknown index="1029"/>
+      <Unknown index="1030"/>
+      <Unknown index="1031"/>
+      <Unknown index="1032"/>
+      <Unknown index="1033"/>
+      <Unknown index="1034"/>
+      <Unknown index="1035"/>
+      <Unknown index="1036"/>
+      <Unknown index="1037"/>
+      <Unknown index="1038"/>
+      <Unknown index="1039"/>
+      <Unknown index="1040"/>
+      <Unknown index="1041"/>
+      <Unknown index="1042"/>
+      <Unknown index="1043"/>
+      <Unknown index="1044"/>
+      <Unknown index="1045"/>
+      <Unknown index="1046"/>
+      <Unknown index="1047"/>
+      <Unknown index="1048"/>
+      <Unknown index="1049"/>
+      <Unknown index="1050"/>
+      <Unknown index="1051"/>
+      <Unknown index="1052"/>
+      <Unknown index="1053"/>
+      <Unknown index="1054"/>
+      <Unknown index="1055"/>
+      <Unknown index="1056"/>
+      <Unknown index="1057"/>
+      <Unknown index="1058"/>
+      <Unknown index="1059"/>
+      <Unknown index="1060"/>
+      <Unknown index="1061"/>
+      <Unknown index="1062"/>
+      <Unknown index="1063"/>
+      <Unknown index="1064"/>
+      <Unknown index="1065"/>
+      <Unknown index="1066"/>
+      <Unknown index="1067"/>
+      <Unknown index="1068"/>
+      <Unknown index="1069"/>
+      <Unknown index="1070"/>
+      <Unknown index="1071"/>
+      <Unknown index="1072"/>
+      <Unknown index="1073"/>
+      <Unknown index="1074"/>
+      <Unknown index="1075"/>
+      <Unknown index="1076"/>
+      <Unknown index="1077"/>
+      <Unknown index="1078"/>
+      <Unknown index="1079"/>
+      <Unknown index="1080"/>
+      <Unknown index="1081"/>
+      <Unknown index="1082"/>
+      <Unknown index="1083"/>
+      <Unknown index="1084"/>
+      <Unknown index="1085"/>
+      <Unknown index="1086"/>
+      <Unknown index="1087"/>
+      <Unknown index="1088"/>
+      <Unknown index="1089"/>
+      <Unknown index="1090"/>
+      <Unknown index="1091"/>
+      <Unknown index="1092"/>
+      <Unknown index="1093"/>
+      <Unknown index="1094"/>
+      <Unknown index="1095"/>
+      <Unknown index="1096"/>
+      <Unknown index="1097"/>
+      <Unknown index="1098"/>
+      <Unknown index="1099"/>
+      <Unknown index="1100"/>
+      <Unknown index="1101"/>
+      <Unknown index="1102"/>
+      <Unknown index="1103"/>
+      <Unknown index="1104"/>
+      <Unknown index="1105"/>
+      <Unknown index="1106"/>
+      <Unknown index="1107"/>
+      <Unknown index="1108"/>
+      <Unknown index="1109"/>
+      <Unknown index="1110"/>
+      <Unknown index="1111"/>
+      <Unknown index="1112"/>
+      <Unknown index="1113"/>
+      <Unknown index="1114"/>
+      <Unknown index="1115"/>
+      <Unknown index="1116"/>
+      <Unknown index="1117"/>
+      <Unknown index="1118"/>
+      <Unknown index="1119"/>
+      <Unknown index="1120"/>
+      <Unknown index="1121"/>
+      <Unknown index="1122"/>
+      <Unknown index="1123"/>
+      <Unknown index="1124"/>
+      <Unknown index="1125"/>
+      <Unknown index="1126"/>
+      <Unknown index="1127"/>
+      <Unknown index="1128"/>
+      <Unknown index="1129"/>
+      <Unknown index="1130"/>
+      <Unknown index="1131"/>
+      <Unknown index="1132"/>
+      <Unknown index="1133"/>
+      <Unknown index="1134"/>
+      <Unknown index="1135"/>
+      <Unknown index="1136"/>
+      <Unknown index="1137"/>
+      <Unknown index="1138"/>
+      <Unknown index="1139"/>
+      <Unknown index="1140"/>
+      <Unknown index="1141"/>
+      <Unknown index="1142"/>
+      <Unknown index="1143"/>
+      <Unknown index="1144"/>
+      <Unknown index="1145"/>
+      <Unknown index="1146"/>
+      <Unknown index="1147"/>
+      <Unknown index="1148"/>
+      <Unknown index="1149"/>
+      <Unknown index="1150"/>
+      <Unknown index="1151"/>
+      <Unknown index="1152"/>
+      <Unknown index="1153"/>
+      <Unknown index="1154"/>
+      <Unknown index="1155"/>
+      <Unknown index="1156"/>
+      <Unknown index="1157"/>
+      <Unknown index="1158"/>
+      <Unknown index="1159"/>
+      <Unknown index="1160"/>
+      <Unknown index="1161"/>
+      <Unknown index="1162"/>
+      <Unknown index="1163"/>
+      <Unknown index="1164"/>
+      <Unknown index="1165"/>
+      <Unknown index="1166"/>
+      <Unknown index="1167"/>
+      <Unknown index="1168"/>
+      <Unknown index="1169"/>
+      <Unknown index="1170"/>
+      <Unknown index="1171"/>
+      <Unknown index="1172"/>
+      <Unknown index="1173"/>
+      <Unknown index="1174"/>
+      <Unknown index="1175"/>
+      <Unknown index="1176"/>
+      <Unknown index="1177"/>
+      <Unknown index="1178"/>
+      <Unknown index="1179"/>
+      <Unknown index="1180"/>
+      <Unknown index="1181"/>
+      <Unknown index="1182"/>
+      <Unknown index="1183"/>
+      <Unknown index="1184"/>
+      <Unknown index="1185"/>
+      <Unknown index="1186"/>
+      <Unknown index="1187"/>
+      <Unknown index="1188"/>
+      <Unknown index="1189"/>
+      <Unknown index="1190"/>
+      <Unknown index="1191"/>
+      <Unknown index="1192"/>
+      <Unknown index="1193"/>
+      <Unknown index="1194"/>
+      <Unknown index="1195"/>
+      <Unknown index="1196"/>
+      <Unknown index="1197"/>
+      <Unknown index="1198"/>
+      <Unknown index="1199"/>
+      <Unknown index="1200"/>
+      <Unknown index="1201"/>
+      <Unknown index="1202"/>
+      <Unknown index="1203"/>
+      <Unknown index="1204"/>
+      <Unknown index="1205"/>
+      <Unknown index="1206"/>
+      <Unknown index="1207"/>
+      <Unknown index="1208"/>
+      <Unknown index="1209"/>
+      <Unknown index="1210"/>
+      <Unknown index="1211"/>
+      <Unknown index="1212"/>
+      <Unknown index="1213"/>
+      <Unknown index="1214"/>
+      <Unknown index="1215"/>
+      <Unknown index="1216"/>
+      <Unknown index="1217"/>
+      <Unknown index="1218"/>
+      <Unknown index="1219"/>
+      <Unknown index="1220"/>
+      <Unknown index="1221"/>
+      <Unknown index="1222"/>
+      <Unknown index="1223"/>
+      <Unknown index="1224"/>
+      <Unknown index="1225"/>
+      <Unknown index="1226"/>
+      <Unknown index="1227"/>
+      <Unknown index="1228"/>
+      <Unknown index="1229"/>
+      <Unknown index="1230"/>
+      <Unknown index="1231"/>
+      <Unknown index="1232"/>
+      <Unknown index="1233"/>
+      <Unknown index="1234"/>
+      <Unknown index="1235"/>
+      <Unknown index="1236"/>
+      <Unknown index="1237"/>
+      <Unknown index="1238"/>
+      <Unknown index="1239"/>
+      <Unknown index="1240"/>
+      <Unknown index="1241"/>
+      <Unknown index="1242"/>
+      <Unknown index="1243"/>
+      <Unknown index="1244"/>
+      <Unknown index="1245"/>
+      <Unknown index="1246"/>
+      <Unknown index="1247"/>
+      <Unknown index="1248"/>
+      <Unknown index="1249"/>
+      <Unknown index="1250"/>
+      <Unknown index="1251"/>
+      <Unknown index="1252"/>
+      <Unknown index="1253"/>
+      <Unknown index="1254"/>
+      <Unknown index="1255"/>
+      <Unknown index="1256"/>
+      <Unknown index="1257"/>
+      <Unknown index="1258"/>
+      <Unknown index="1259"/>
+      <Unknown index="1260"/>
+      <Unknown index="1261"/>
+      <Unknown index="1262"/>
+      <Unknown index="1263"/>
+      <Unknown index="1264"/>
+      <Unknown index="1265"/>
+      <Unknown index="1266"/>
+      <Unknown index="1267"/>
+      <Unknown index="1268"/>
+      <Unknown index="1269"/>
+      <Unknown index="1270"/>
+      <Unknown index="1271"/>
+      <Unknown index="1272"/>
+      <Unknown index="1273"/>
+      <Unknown index="1274"/>
+      <Unknown index="1275"/>
+      <Unknown index="1276"/>
+      <Unknown index="1277"/>
+      <Unknown index="1278"/>
+      <Unknown index="1279"/>
+      <Unknown index="1280"/>
+      <Unknown index="1281"/>
+      <Unknown index="1282"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

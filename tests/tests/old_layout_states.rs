@@ -1,8 +1,14 @@
-//! Serialized FMU states written by the build before the core's reorganisation
-//! (`tests/fixtures/make_old_layout_states.py` made them with those FMUs) still load
-//! into today's FMUs and continue as they did there: Casting.fmu bit for bit, Bifilm.fmu
-//! to the fluid tolerance (its LU cache is not part of the state, so a restored
-//! instance refactorises: the importer_bifilm bound, 1e-6 relative).
+//! Serialized FMU states written by an earlier build still load into today's FMUs
+//! and continue as they did there: Casting.fmu bit for bit, Bifilm.fmu to the fluid
+//! tolerance (its LU cache is not part of the state, so a restored instance
+//! refactorises: the importer_bifilm bound, 1e-6 relative).
+//!
+//! The continued outputs (`<model>_continued.txt`) are those of the build before the
+//! core's reorganisation (`tests/fixtures/make_old_layout_states.py` made them). A state
+//! carries the GUID it was written for, so the states themselves are rewritten when
+//! the model description changes on purpose — last when the chain made Casting.fmu's
+//! window tunable and Bifilm.fmu got `numerics.max_substeps` — and the rewritten states
+//! still continue to the old build's outputs.
 
 use castfmu::fmu::Fmu;
 use castfmu_tests::{load_fmu, vr, workspace_root};

@@ -10,7 +10,8 @@
 //!
 //! Inputs: the bifilm feedback [`origins`] (`origin.x`, `origin.y`,
 //! `origin.density`), pore origins an external model adds in the window; their
-//! semantics and refusals are documented there.
+//! semantics and refusals are documented there. The window's placement is tunable
+//! (docs/FMI.md "Casting.fmu: the moving window").
 
 pub mod origins;
 pub mod outputs;
@@ -166,8 +167,11 @@ fn build_model_info() -> ModelInfo {
                       cooling rate, thermal gradient, solidification time, Niyama criterion, \
                       optional mushy-zone flow, macrosegregation and hydrogen microporosity \
                       (physics.porosity: pore volume fraction and diameter at the probe, the \
-                      casting porosity f_P), and a sampling window of the temperature and \
-                      velocity fields (PHYSICS.md part A). Inputs origin.x, origin.y, \
+                      casting porosity f_P), and a sampling window of the temperature, \
+                      superficial velocity, liquid fraction and porosity fields (PHYSICS.md \
+                      part A); window.x0, window.y0, window.width and window.height are \
+                      tunable, so a master moves the window between steps. \
+                      Inputs origin.x, origin.y, \
                       origin.density: the bifilm feedback, pore origins an external model \
                       adds in the window; origin.density is cumulative (1/m3 requested so \
                       far), each fmi2DoStep adds its increase since the previous step at \
