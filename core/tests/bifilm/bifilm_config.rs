@@ -249,7 +249,8 @@ fn enum_codes_are_the_scene_words() {
             continue;
         };
         for &(code, word) in meanings {
-            if word == "from preset" {
+            // Codes that mean "no value" rather than a scene word.
+            if word == "from preset" || word == "unlimited" {
                 continue;
             }
             let mut cfg = BifilmConfig::default();

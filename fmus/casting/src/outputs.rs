@@ -378,6 +378,6 @@ mod tests {
         };
         assert_eq!(Output::Window(first).name(), "window.T[1,1]");
         let last = Output::all().last().map(Output::name);
-        assert_eq!(last, Some(format!("window.v[{GRID_NX},{GRID_NY}]")));
+        assert_eq!(last, Some(format!("window.porosity[{GRID_NX},{GRID_NY}]")));
     }
 }
