@@ -59,6 +59,10 @@ pub enum Command {
         /// Directory of Casting.fmu and Bifilm.fmu [default: target/fmu].
         #[arg(long, value_name = "DIR")]
         fmu_dir: Option<PathBuf>,
+        /// Run the same chain on the models linked into castfmu instead of the FMUs'
+        /// C ABI (no FMU needed): the reference the FMI route is compared with.
+        #[arg(long)]
+        in_process: bool,
     },
     /// Calibration aid for the pore model: run a porosity scene over a grid of d0, n0
     /// and alpha and tabulate the pores.

@@ -56,12 +56,14 @@ fn execute(cli: Cli) -> anyhow::Result<()> {
             out,
             preset,
             fmu_dir,
+            in_process,
         } => {
             let report = couple::couple(&couple::CoupleOptions {
                 scene,
                 out,
                 preset: preset.map(|p| p.name().to_string()),
                 fmu_dir,
+                in_process,
             })?;
             print!("{report}");
         }

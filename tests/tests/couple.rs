@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 
 use castfmu::couple::bifilm::BifilmRun;
 use castfmu::couple::scene::CoupleScene;
-use castfmu::couple::unit::{FmiUnit, StepStatus};
+use castfmu::couple::unit::{set_parameters, FmiUnit, StepStatus, Unit};
 use castfmu::couple::window::{self, CastingReferences};
 use castfmu::couple::{couple, CoupleOptions};
 use castfmu_core::casting::{casting_params, CastingSimulation};
@@ -54,6 +54,7 @@ fn run(scene: &Path, out: &Path) -> Result<castfmu::couple::CoupleReport, String
         out: Some(out.to_path_buf()),
         preset: None,
         fmu_dir: Some(fmu_dir()),
+        in_process: false,
     })
     .map_err(|e| format!("{e:#}"))
 }
@@ -103,12 +104,45 @@ fn the_tracer_chain_feeds_its_bifilms_back_as_pore_origins() {
         );
     }
     assert!(s["casting"]["porosity"] != s["casting"]["porosity_without_feedback"]);
+    // Hydrogen is conserved with the bifilm-made pores (2.12): the casting's own
+    // balance closes to ~1e-16 (bench porosity); 1e-8 is the bound, far above
+    // round-off and far below any missing or doubled origin's hydrogen.
+    for key in ["hydrogen_balance", "hydrogen_balance_without_feedback"] {
+        let balance = s["casting"][key].as_f64().unwrap();
+        assert!(balance.abs() <= 1e-8, "{key} = {balance}");
+    }
     for csv in ["casting.csv", "casting-reference.csv", "bifilm-chill.csv"] {
         let text = std::fs::read_to_string(out.join(csv)).unwrap();
         assert!(
             !text.contains("NaN") && !text.contains("inf"),
             "{csv} holds a non-finite value"
         );
+    }
+}
+
+#[test]
+fn the_fmi_route_equals_the_models_linked_in_bit_for_bit() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = scene_path("coupled-plate-tracer.toml");
+    let (fmi, linked) = (dir.path().join("fmi"), dir.path().join("linked"));
+    run(&scene, &fmi).expect("through the C ABI");
+    couple(&CoupleOptions {
+        scene,
+        out: Some(linked.clone()),
+        preset: None,
+        fmu_dir: None,
+        in_process: true,
+    })
+    .expect("linked in");
+    for csv in [
+        "casting.csv",
+        "casting-reference.csv",
+        "bifilm-riser.csv",
+        "bifilm-chill.csv",
+    ] {
+        let a = std::fs::read_to_string(fmi.join(csv)).unwrap();
+        let b = std::fs::read_to_string(linked.join(csv)).unwrap();
+        assert!(a == b, "{csv}: the C ABI changed a value");
     }
 }
 
@@ -146,9 +180,7 @@ fn the_far_field_is_the_window_over_the_liquid_fraction_unchanged() {
     let scene = CoupleScene::load(&path, None, &fmu_dir()).unwrap();
     let casting_fmu = load_fmu("Casting");
     let mut casting = FmiUnit::instantiate(&casting_fmu, "exchange-casting").unwrap();
-    casting
-        .set_parameters(casting_params(), &scene.casting)
-        .unwrap();
+    set_parameters(&mut casting, casting_params(), &scene.casting).unwrap();
     casting.initialize(0.0, (&[], &[])).unwrap();
     let mut native = CastingSimulation::new(&scene.casting).unwrap();
     for k in 0..17 {
@@ -156,6 +188,7 @@ fn the_far_field_is_the_window_over_the_liquid_fraction_unchanged() {
         native.advance(2.0).unwrap();
     }
     let refs = CastingReferences::of(&casting).unwrap();
+    let bifilm_fmu = load_fmu("Bifilm");
     let mut bifilm = BifilmRun::new(scene.bifilms[0].clone());
     let grid = bifilm.grid();
     let sample = window::sample(&mut casting, &refs, grid).unwrap();
@@ -173,7 +206,12 @@ fn the_far_field_is_the_window_over_the_liquid_fraction_unchanged() {
         .count();
     assert!(mushy > 0, "the window should reach into the mush at 34 s");
     bifilm
-        .immerse(&load_fmu("Bifilm"), 34.0, &sample, dir.path())
+        .immerse(
+            Box::new(FmiUnit::instantiate(&bifilm_fmu, "exchange-bifilm").unwrap()),
+            34.0,
+            &sample,
+            dir.path(),
+        )
         .unwrap();
     let unit = bifilm.unit_mut().unwrap();
     let mut names = Vec::new();

@@ -92,12 +92,14 @@ pub enum Output {
     MeanPorosity,
     MaxPorosity,
     PoreHydrogen,
+    DissolvedHydrogen,
+    FedHydrogen,
     /// A variable of the [`WINDOW`].
     Window(GridPoint),
 }
 
 /// (output, value reference, name, unit, description) of the scalar outputs.
-const SCALARS: [(Output, ValueReference, &str, &str, &str); 30] = [
+const SCALARS: [(Output, ValueReference, &str, &str, &str); 32] = [
     (Output::ProbeTemperature, 1, "probe.T", "K", "Temperature at the probe"),
     (Output::ProbeLiquidFraction, 2, "probe.liquid_fraction", "1", "Liquid volume fraction g_l at the probe"),
     (Output::ProbeCoolingRate, 3, "probe.cooling_rate", "K/s", "Local cooling rate -dT/dt at the probe"),
@@ -128,6 +130,8 @@ const SCALARS: [(Output, ValueReference, &str, &str, &str); 30] = [
     (Output::MeanPorosity, 33, "casting.porosity", "1", "Porosity of the whole casting f_P = (1/V) integral of N V_P (PHYSICS.md (2.11); zero when physics.porosity is off)"),
     (Output::MaxPorosity, 34, "casting.max_porosity", "1", "Largest pore volume fraction of any cell (zero when physics.porosity is off)"),
     (Output::PoreHydrogen, 35, "casting.pore_hydrogen", "kg/m", "Hydrogen held in the pores per metre of depth: with the dissolved hydrogen it closes the hydrogen balance (2.12) (zero when physics.porosity is off)"),
+    (Output::DissolvedHydrogen, 36, "casting.dissolved_hydrogen", "kg/m", "Hydrogen dissolved in liquid and solid per metre of depth (zero unless physics.solutes.h)"),
+    (Output::FedHydrogen, 37, "casting.fed_hydrogen", "kg/m", "Hydrogen carried in by the melt fed through open walls since the start, per metre of depth: dissolved + pores - fed is the hydrogen at t = 0 (2.12)"),
 ];
 
 impl Output {
@@ -315,6 +319,8 @@ pub fn output_values(sim: &CastingSimulation, start_time: f64, substeps: i32) ->
             Output::MeanPorosity => sim.mean_porosity(),
             Output::MaxPorosity => max_porosity,
             Output::PoreHydrogen => sim.pore_hydrogen_mass(),
+            Output::DissolvedHydrogen => sim.solute_mass("H").unwrap_or(0.0),
+            Output::FedHydrogen => sim.solute_boundary_inflow("H").unwrap_or(0.0),
             Output::Window(..) => f64::NAN,
         })
         .collect();

@@ -48,8 +48,8 @@ fn the_variable_table_is_valid_fmi() {
         .iter()
         .filter(|v| v.causality == Causality::Output)
         .count();
-    // 30 scalars and the 11 × 21 window of T, u, v, liquid fraction and porosity.
-    assert_eq!(outputs, 30 + 5 * GRID_NX * GRID_NY);
+    // 32 scalars and the 11 × 21 window of T, u, v, liquid fraction and porosity.
+    assert_eq!(outputs, 32 + 5 * GRID_NX * GRID_NY);
     let inputs: Vec<&str> = info
         .variables
         .iter()

@@ -8,6 +8,7 @@
 
 pub mod bifilm;
 pub mod cavity;
+pub mod couple;
 pub mod disk;
 pub mod fmu_overhead;
 pub mod plate;
@@ -35,6 +36,7 @@ pub const BENCHMARKS: &[&str] = &[
     "modes",
     "plate-flow",
     "porosity",
+    "couple",
 ];
 
 /// Options of `castfmu bench`.
@@ -65,6 +67,7 @@ pub fn bench_with(name: &str, options: BenchOptions) -> anyhow::Result<BenchTabl
         "modes" => bifilm::modes(),
         "plate-flow" => plate_flow::plate_flow(options.accurate),
         "porosity" => porosity::porosity(options.accurate),
+        "couple" => couple::couple_bench(),
         _ => bail!(
             "unknown benchmark `{name}`; known: {}",
             BENCHMARKS.join(", ")

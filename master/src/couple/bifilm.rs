@@ -8,9 +8,8 @@ use castfmu_core::bifilm::bifilm_params;
 use castfmu_core::exchange::{ExchangeGrid, GRID_NX, GRID_NY, GRID_POINTS};
 
 use super::scene::{BifilmSpec, Feedback};
-use super::unit::{FmiUnit, UnitError};
+use super::unit::{set_parameters, Unit, UnitError};
 use super::window::WindowSample;
-use crate::fmu::Fmu;
 use crate::output::csv::TimeSeriesWriter;
 
 /// Columns the master adds to a bifilm's CSV after the FMU's outputs.
@@ -62,7 +61,7 @@ impl EndReason {
 pub struct BifilmRun {
     pub spec: BifilmSpec,
     pub phase: Phase,
-    unit: Option<FmiUnit>,
+    unit: Option<Box<dyn Unit>>,
     /// farfield.u[...] then farfield.v[...].
     farfield: Vec<u32>,
     outputs: Vec<u32>,
@@ -118,21 +117,26 @@ impl BifilmRun {
         self.phase == Phase::Immersed
     }
 
-    pub fn unit_mut(&mut self) -> Option<&mut FmiUnit> {
-        self.unit.as_mut()
+    pub fn unit_mut(&mut self) -> Option<&mut (dyn Unit + 'static)> {
+        self.unit.as_deref_mut()
     }
 
-    /// Immerses it at `time`: instantiates its FMU, sets its scene's parameters, and
-    /// initialises it with the far field of `window` (the casting at `time`).
+    /// The instance name of its unit.
+    pub fn unit_name(&self) -> String {
+        format!("bifilm-{}", self.spec.name)
+    }
+
+    /// Immerses it at `time` in `unit` (a fresh Bifilm instance): sets its scene's
+    /// parameters and initialises it with the far field of `window` (the casting at
+    /// `time`).
     pub fn immerse(
         &mut self,
-        fmu: &Fmu,
+        mut unit: Box<dyn Unit>,
         time: f64,
         window: &WindowSample,
         out_dir: &Path,
     ) -> anyhow::Result<()> {
-        let mut unit = FmiUnit::instantiate(fmu, &format!("bifilm-{}", self.spec.name))?;
-        unit.set_parameters(bifilm_params(), &self.spec.config)?;
+        set_parameters(unit.as_mut(), bifilm_params(), &self.spec.config)?;
         let grid = ExchangeGrid::fmu(1.0, 1.0);
         let mut farfield = Vec::with_capacity(2 * GRID_POINTS);
         for field in ["farfield.u", "farfield.v"] {
@@ -161,7 +165,7 @@ impl BifilmRun {
     /// Sends the far field of `window` for the coming step.
     pub fn send(&mut self, window: &WindowSample) -> Result<(), UnitError> {
         self.sent = window.interstitial();
-        match self.unit.as_mut() {
+        match self.unit.as_deref_mut() {
             Some(unit) => unit.set_reals(&self.farfield, &self.sent),
             None => Ok(()),
         }
@@ -170,7 +174,7 @@ impl BifilmRun {
     /// Reads its outputs at `time` and where it is in `window` (its domain), writes
     /// its CSV row.
     pub fn read(&mut self, time: f64, window: &WindowSample) -> anyhow::Result<()> {
-        let Some(unit) = self.unit.as_mut() else {
+        let Some(unit) = self.unit.as_deref_mut() else {
             return Ok(());
         };
         let mut values = vec![0.0; self.outputs.len()];

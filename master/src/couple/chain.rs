@@ -4,7 +4,6 @@
 
 use std::collections::VecDeque;
 use std::path::Path;
-use std::rc::Rc;
 use std::time::{Duration, Instant};
 
 use anyhow::bail;
@@ -12,10 +11,10 @@ use castfmu_core::casting::casting_params;
 use castfmu_core::exchange::{ExchangeGrid, GRID_NX, GRID_NY, GRID_POINTS};
 
 use super::bifilm::{BifilmRun, EndReason, Phase};
+use super::in_process::UnitSource;
 use super::scene::{Algorithm, CoupleScene};
-use super::unit::{FmiUnit, StepStatus};
+use super::unit::{set_parameters, StepStatus, Unit};
 use super::window::{self, CastingReferences, WindowSample};
-use crate::fmu::Fmu;
 use crate::output::csv::TimeSeriesWriter;
 use crate::output::progress::Progress;
 
@@ -63,18 +62,20 @@ enum Attempt {
 /// The chain while it runs.
 pub struct Chain {
     pub scene: CoupleScene,
-    pub casting: FmiUnit,
+    pub casting: Box<dyn Unit>,
     /// The casting without the feedback, on the same step grid.
-    pub reference: Option<FmiUnit>,
+    pub reference: Option<Box<dyn Unit>>,
     refs: CastingReferences,
     pub bifilms: Vec<BifilmRun>,
-    bifilm_fmus: Vec<Rc<Fmu>>,
+    source: Box<dyn UnitSource>,
     scalar_vrs: Vec<u32>,
     casting_csv: Option<TimeSeriesWriter>,
     reference_csv: Option<TimeSeriesWriter>,
     pending: VecDeque<PendingOrigin>,
     /// Cumulative origin.density sent to the casting (1/m³).
     pub origins_sent: f64,
+    /// Hydrogen dissolved in the casting at t = 0 (kg/m; 0 without hydrogen).
+    pub initial_hydrogen: f64,
     pub time: f64,
     pub timing: MasterTiming,
     pub counts: ChainCounts,
@@ -90,16 +91,19 @@ pub fn casting_scalar_names() -> Vec<String> {
 }
 
 impl Chain {
-    /// Loads the FMUs, instantiates and initialises the casting (and its reference).
-    pub fn new(scene: CoupleScene, out_dir: &Path) -> anyhow::Result<Self> {
-        let casting_fmu = Fmu::load(&scene.casting_fmu)?;
-        let casting = casting_unit(&casting_fmu, "casting", &scene)?;
+    /// Instantiates and initialises the casting (and its reference) from `source`.
+    pub fn new(
+        scene: CoupleScene,
+        out_dir: &Path,
+        source: Box<dyn UnitSource>,
+    ) -> anyhow::Result<Self> {
+        let casting = casting_unit(source.as_ref(), "casting", &scene)?;
         let reference = if scene.master.reference {
-            Some(casting_unit(&casting_fmu, "casting-reference", &scene)?)
+            Some(casting_unit(source.as_ref(), "casting-reference", &scene)?)
         } else {
             None
         };
-        let refs = CastingReferences::of(&casting)?;
+        let refs = CastingReferences::of(casting.as_ref())?;
         let names = casting_scalar_names();
         let scalar_vrs = names
             .iter()
@@ -117,19 +121,6 @@ impl Chain {
             )?),
             None => None,
         };
-        let mut loaded: Vec<(std::path::PathBuf, Rc<Fmu>)> = Vec::new();
-        let mut bifilm_fmus = Vec::new();
-        for b in &scene.bifilms {
-            let fmu = match loaded.iter().find(|(p, _)| *p == b.fmu) {
-                Some((_, f)) => f.clone(),
-                None => {
-                    let f = Rc::new(Fmu::load(&b.fmu)?);
-                    loaded.push((b.fmu.clone(), f.clone()));
-                    f
-                }
-            };
-            bifilm_fmus.push(fmu);
-        }
         let bifilms = scene.bifilms.iter().cloned().map(BifilmRun::new).collect();
         let mut chain = Self {
             scene,
@@ -137,12 +128,13 @@ impl Chain {
             reference,
             refs,
             bifilms,
-            bifilm_fmus,
+            source,
             scalar_vrs,
             casting_csv,
             reference_csv,
             pending: VecDeque::new(),
             origins_sent: 0.0,
+            initial_hydrogen: 0.0,
             time: 0.0,
             timing: MasterTiming::default(),
             counts: ChainCounts {
@@ -152,6 +144,8 @@ impl Chain {
             out_dir: out_dir.to_path_buf(),
         };
         chain.write_casting_rows()?;
+        let dissolved = chain.casting.vr("casting.dissolved_hydrogen")?;
+        chain.initial_hydrogen = chain.casting.get_real(dissolved)?;
         Ok(chain)
     }
 
@@ -260,9 +254,9 @@ impl Chain {
                 continue;
             }
             let clock = Instant::now();
-            let sample = window::sample(&mut self.casting, &self.refs, self.bifilms[k].grid())?;
-            let fmu = self.bifilm_fmus[k].clone();
-            self.bifilms[k].immerse(&fmu, self.time, &sample, &self.out_dir)?;
+            let sample = window::sample(self.casting.as_mut(), &self.refs, self.bifilms[k].grid())?;
+            let unit = self.source.bifilm(k, &self.bifilms[k].unit_name())?;
+            self.bifilms[k].immerse(unit, self.time, &sample, &self.out_dir)?;
             self.timing.setup += clock.elapsed();
             // Immersed where the dendrites already hold it: its run ends at once.
             if let Some(reason) = self.bifilms[k].end_reason(self.time, tol) {
@@ -280,7 +274,7 @@ impl Chain {
         let mut samples = Vec::with_capacity(self.bifilms.len());
         for b in &self.bifilms {
             samples.push(if b.is_immersed() {
-                Some(window::sample(&mut self.casting, &self.refs, b.grid())?)
+                Some(window::sample(self.casting.as_mut(), &self.refs, b.grid())?)
             } else {
                 None
             });
@@ -292,10 +286,10 @@ impl Chain {
     /// Every unit that steps: the casting, its reference, the immersed bifilms.
     fn for_each_unit(
         &mut self,
-        mut f: impl FnMut(&mut FmiUnit) -> anyhow::Result<()>,
+        mut f: impl FnMut(&mut dyn Unit) -> anyhow::Result<()>,
     ) -> anyhow::Result<()> {
-        f(&mut self.casting)?;
-        if let Some(r) = self.reference.as_mut() {
+        f(self.casting.as_mut())?;
+        if let Some(r) = self.reference.as_deref_mut() {
             f(r)?;
         }
         for b in self.bifilms.iter_mut().filter(|b| b.is_immersed()) {
@@ -366,7 +360,7 @@ impl Chain {
         self.send_pending_origin()?;
         let clock = Instant::now();
         let mut status = vec![("casting".to_string(), self.casting.do_step(t, h))];
-        if let Some(r) = self.reference.as_mut() {
+        if let Some(r) = self.reference.as_deref_mut() {
             status.push((r.name().to_string(), r.do_step(t, h)));
         }
         self.timing.units += clock.elapsed();
@@ -403,7 +397,7 @@ impl Chain {
         let b = &self.bifilms[p.bifilm];
         let grid = b.grid();
         let [x, y] = b.position;
-        window::place(&mut self.casting, &self.refs, grid)?;
+        window::place(self.casting.as_mut(), &self.refs, grid)?;
         let refs = [
             self.refs.origin_x,
             self.refs.origin_y,
@@ -463,7 +457,7 @@ impl Chain {
         if let Some(csv) = self.casting_csv.as_mut() {
             csv.write_row(time, &values)?;
         }
-        if let Some(r) = self.reference.as_mut() {
+        if let Some(r) = self.reference.as_deref_mut() {
             r.get_reals(&self.scalar_vrs, &mut values)?;
             if let Some(csv) = self.reference_csv.as_mut() {
                 csv.write_row(time, &values)?;
@@ -515,8 +509,8 @@ impl Chain {
             nx: GRID_NX,
             ny: GRID_NY,
         };
-        let with = window::sample(&mut self.casting, &self.refs, grid)?;
-        let without = match self.reference.as_mut() {
+        let with = window::sample(self.casting.as_mut(), &self.refs, grid)?;
+        let without = match self.reference.as_deref_mut() {
             Some(r) => Some(window::sample(r, &self.refs, grid)?),
             None => None,
         };
@@ -527,12 +521,37 @@ impl Chain {
     }
 }
 
-/// A Casting.fmu instance with the scene's parameters, initialised at t = 0.
-fn casting_unit(fmu: &Fmu, name: &str, scene: &CoupleScene) -> anyhow::Result<FmiUnit> {
-    let mut unit = FmiUnit::instantiate(fmu, name)?;
-    unit.set_parameters(casting_params(), &scene.casting)?;
+/// A Casting instance with the scene's parameters, initialised at t = 0.
+fn casting_unit(
+    source: &dyn UnitSource,
+    name: &str,
+    scene: &CoupleScene,
+) -> anyhow::Result<Box<dyn Unit>> {
+    let mut unit = source.casting(name)?;
+    set_parameters(unit.as_mut(), casting_params(), &scene.casting)?;
     unit.initialize(0.0, (&[], &[]))?;
     Ok(unit)
+}
+
+/// The relative hydrogen balance (2.12) of a Casting unit: (dissolved + in pores −
+/// fed through the walls − `initial`) / `initial`; NaN without hydrogen.
+pub fn hydrogen_balance(casting: &mut dyn Unit, initial: f64) -> anyhow::Result<f64> {
+    let mut v = [0.0; 3];
+    let names = [
+        "casting.dissolved_hydrogen",
+        "casting.pore_hydrogen",
+        "casting.fed_hydrogen",
+    ];
+    let vrs = names
+        .map(|n| casting.vr(n))
+        .into_iter()
+        .collect::<anyhow::Result<Vec<_>>>()?;
+    casting.get_reals(&vrs, &mut v)?;
+    Ok(if initial > 0.0 {
+        (v[0] + v[1] - v[2] - initial) / initial
+    } else {
+        f64::NAN
+    })
 }
 
 /// The first discarded unit's name and reason; an error ends the run.

@@ -4,11 +4,13 @@
 //! [`scene`] reads the coupled scene and the scenes it names; [`unit`] is an FMU
 //! instance as the master sees it; [`window`] the exchange through Casting.fmu's
 //! moving window (and which velocity a bifilm sees); [`bifilm`] one bifilm's life in
-//! the chain; [`chain`] the master algorithm. This module runs them and writes
+//! the chain; [`chain`] the master algorithm; [`in_process`] where the units come
+//! from (the FMUs, or the same models linked in). This module runs them and writes
 //! summary.json.
 
 pub mod bifilm;
 pub mod chain;
+pub mod in_process;
 pub mod scene;
 pub mod unit;
 pub mod window;
@@ -33,6 +35,9 @@ pub struct CoupleOptions {
     /// Where Casting.fmu and Bifilm.fmu are when the scene names no path (default
     /// `target/fmu` of the workspace).
     pub fmu_dir: Option<PathBuf>,
+    /// Run the models linked in instead of the FMUs ([`in_process`]): the reference
+    /// the FMI route is compared with.
+    pub in_process: bool,
 }
 
 /// The outcome: summary.json's content and where the files are.
@@ -114,18 +119,14 @@ pub fn couple(opts: &CoupleOptions) -> anyhow::Result<CoupleReport> {
     });
     std::fs::create_dir_all(&out_dir)
         .with_context(|| format!("cannot create the output directory `{}`", out_dir.display()))?;
-    for fmu in std::iter::once(&scene.casting_fmu).chain(scene.bifilms.iter().map(|b| &b.fmu)) {
-        if !fmu.is_file() {
-            anyhow::bail!(
-                "{} is missing: run `cargo run --release -p castfmu -- pack` first, or name the \
-                 FMU in the scene (casting.fmu, bifilm.fmu)",
-                fmu.display()
-            );
-        }
-    }
+    let source: Box<dyn in_process::UnitSource> = if opts.in_process {
+        Box::new(in_process::InProcessSource)
+    } else {
+        Box::new(fmu_source(&scene)?)
+    };
     let wall = std::time::Instant::now();
     let progress = Progress::start("couple", scene.master.end);
-    let mut chain = Chain::new(scene, &out_dir)?;
+    let mut chain = Chain::new(scene, &out_dir, source)?;
     let outcome = chain.run(&progress);
     progress.finish();
     let mut files = chain.finish()?;
@@ -153,13 +154,34 @@ pub fn couple(opts: &CoupleOptions) -> anyhow::Result<CoupleReport> {
     })
 }
 
+/// The scene's FMUs, loaded once each; a missing one is named with the command that
+/// makes it.
+fn fmu_source(scene: &CoupleScene) -> anyhow::Result<in_process::FmuSource> {
+    let bifilms: Vec<PathBuf> = scene.bifilms.iter().map(|b| b.fmu.clone()).collect();
+    for fmu in std::iter::once(&scene.casting_fmu).chain(&bifilms) {
+        if !fmu.is_file() {
+            anyhow::bail!(
+                "{} is missing: run `cargo run --release -p castfmu -- pack` first, or name the \
+                 FMU in the scene (casting.fmu, bifilm.fmu)",
+                fmu.display()
+            );
+        }
+    }
+    in_process::FmuSource::load(&scene.casting_fmu, &bifilms)
+}
+
 fn summarise(chain: &mut Chain, status: &str, wall_time: f64) -> anyhow::Result<serde_json::Value> {
     let t = chain.timing;
     let master_time = (t.exchange + t.states).as_secs_f64();
     let porosity_vr = chain.casting.vr("casting.porosity")?;
     let porosity = chain.casting.get_real(porosity_vr)?;
-    let reference_porosity = match chain.reference.as_mut() {
+    let reference_porosity = match chain.reference.as_deref_mut() {
         Some(r) => Some(r.get_real(porosity_vr)?),
+        None => None,
+    };
+    let balance = chain::hydrogen_balance(chain.casting.as_mut(), chain.initial_hydrogen)?;
+    let reference_balance = match chain.reference.as_deref_mut() {
+        Some(r) => Some(chain::hydrogen_balance(r, chain.initial_hydrogen)?),
         None => None,
     };
     let mut bifilms = Vec::new();
@@ -217,6 +239,8 @@ fn summarise(chain: &mut Chain, status: &str, wall_time: f64) -> anyhow::Result<
             "porosity": porosity,
             "porosity_without_feedback": reference_porosity,
             "origins_sent": chain.origins_sent,
+            "hydrogen_balance": finite_or_null(balance),
+            "hydrogen_balance_without_feedback": reference_balance.map(finite_or_null),
             "origins_unapplied": chain.unapplied_origins(),
         },
         "bifilms": bifilms,

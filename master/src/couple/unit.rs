@@ -1,6 +1,8 @@
-//! A unit of the chain: one FMU instance behind the C ABI ([`FmiUnit`], loaded by the
-//! `fmi` crate's importer as any outside master loads it), seen by the master only
-//! through value references, a step, and one saved state to roll back to.
+//! A unit of the chain: one model instance seen by the master only through value
+//! references, a step, and one saved state to roll back to ([`Unit`]). [`FmiUnit`] is
+//! an FMU instance behind the C ABI, loaded by the `fmi` crate's importer as any
+//! outside master loads it — the chain's units; `in_process` holds the same models
+//! linked in, the reference the FMI route is compared with.
 
 use std::collections::HashMap;
 use std::sync::{Mutex, OnceLock};
@@ -35,6 +37,59 @@ pub struct UnitError {
     pub messages: String,
 }
 
+/// A model instance as the master drives it. Value references are those of the
+/// model's modelDescription.xml.
+pub trait Unit {
+    /// The instance name (unique in a chain: the FMU logs under it).
+    fn name(&self) -> &str;
+    /// The value reference of `variable`, or an error naming both.
+    fn vr(&self, variable: &str) -> anyhow::Result<u32>;
+    /// Whether the model declares `variable`.
+    fn declares(&self, variable: &str) -> bool;
+    fn set_reals(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), UnitError>;
+    fn set_integers(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), UnitError>;
+    fn set_booleans(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), UnitError>;
+    fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), UnitError>;
+    fn get_boolean(&mut self, vr: u32) -> Result<bool, UnitError>;
+    /// Setup at `start` (no stop time: the master decides), enter and exit
+    /// initialization with `inputs` set in between.
+    fn initialize(&mut self, start: f64, inputs: (&[u32], &[f64])) -> Result<(), UnitError>;
+    /// One communication step from `t` by `h`.
+    fn do_step(&mut self, t: f64, h: f64) -> StepStatus;
+    /// Saves the state into the unit's one slot (overwritten each time).
+    fn save(&mut self) -> Result<(), UnitError>;
+    /// Restores the state [`Unit::save`] saved.
+    fn restore(&mut self) -> Result<(), UnitError>;
+
+    fn get_real(&mut self, vr: u32) -> Result<f64, UnitError> {
+        let mut v = [0.0];
+        self.get_reals(&[vr], &mut v)?;
+        Ok(v[0])
+    }
+}
+
+/// Sets every parameter of `registry` that `unit` declares to its value in `config`.
+pub fn set_parameters<C>(
+    unit: &mut dyn Unit,
+    registry: &[ParamSpec<C>],
+    config: &C,
+) -> Result<(), UnitError> {
+    for spec in registry {
+        if !unit.declares(spec.key) {
+            continue;
+        }
+        let Ok(vr) = unit.vr(spec.key) else {
+            continue;
+        };
+        match (spec.get)(config) {
+            ParamValue::Real(x) => unit.set_reals(&[vr], &[x])?,
+            ParamValue::Integer(i) => unit.set_integers(&[vr], &[i])?,
+            ParamValue::Boolean(b) => unit.set_booleans(&[vr], &[b])?,
+        }
+    }
+    Ok(())
+}
+
 /// An FMU instance of the chain.
 pub struct FmiUnit {
     name: String,
@@ -64,18 +119,6 @@ impl FmiUnit {
         })
     }
 
-    /// The instance name.
-    pub fn name(&self) -> &str {
-        &self.name
-    }
-
-    /// The value reference of `variable`, or an error naming both.
-    pub fn vr(&self, variable: &str) -> anyhow::Result<u32> {
-        self.references.get(variable).copied().ok_or_else(|| {
-            anyhow::anyhow!("{}: the FMU declares no variable `{variable}`", self.name)
-        })
-    }
-
     fn error(&self, call: &str, e: Fmi2Error) -> UnitError {
         UnitError {
             unit: self.name.clone(),
@@ -84,30 +127,64 @@ impl FmiUnit {
             messages: take_messages(&self.name).join("; "),
         }
     }
+}
 
-    /// Sets every parameter of `registry` that the FMU declares to its value in `config`.
-    pub fn set_parameters<C>(
-        &mut self,
-        registry: &[ParamSpec<C>],
-        config: &C,
-    ) -> Result<(), UnitError> {
-        for spec in registry {
-            let Some(&vr) = self.references.get(spec.key) else {
-                continue;
-            };
-            let result = match (spec.get)(config) {
-                ParamValue::Real(x) => self.instance.set_real(&[vr], &[x]),
-                ParamValue::Integer(i) => self.instance.set_integer(&[vr], &[i]),
-                ParamValue::Boolean(b) => self.instance.set_boolean(&[vr], &[i32::from(b)]),
-            };
-            result.map_err(|e| self.error(&format!("fmi2Set of {}", spec.key), e))?;
-        }
-        Ok(())
+impl Unit for FmiUnit {
+    fn name(&self) -> &str {
+        &self.name
     }
 
-    /// fmi2SetupExperiment at `start` (no stop time: the master decides), enter and
-    /// exit initialization with `inputs` set in between.
-    pub fn initialize(&mut self, start: f64, inputs: (&[u32], &[f64])) -> Result<(), UnitError> {
+    fn vr(&self, variable: &str) -> anyhow::Result<u32> {
+        self.references.get(variable).copied().ok_or_else(|| {
+            anyhow::anyhow!("{}: the FMU declares no variable `{variable}`", self.name)
+        })
+    }
+
+    fn declares(&self, variable: &str) -> bool {
+        self.references.contains_key(variable)
+    }
+
+    fn set_reals(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), UnitError> {
+        if vrs.is_empty() {
+            return Ok(());
+        }
+        self.instance
+            .set_real(vrs, values)
+            .map(|_| ())
+            .map_err(|e| self.error("fmi2SetReal", e))
+    }
+
+    fn set_integers(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), UnitError> {
+        self.instance
+            .set_integer(vrs, values)
+            .map(|_| ())
+            .map_err(|e| self.error("fmi2SetInteger", e))
+    }
+
+    fn set_booleans(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), UnitError> {
+        let values: Vec<i32> = values.iter().map(|&b| i32::from(b)).collect();
+        self.instance
+            .set_boolean(vrs, &values)
+            .map(|_| ())
+            .map_err(|e| self.error("fmi2SetBoolean", e))
+    }
+
+    fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), UnitError> {
+        self.instance
+            .get_real(vrs, values)
+            .map(|_| ())
+            .map_err(|e| self.error("fmi2GetReal", e))
+    }
+
+    fn get_boolean(&mut self, vr: u32) -> Result<bool, UnitError> {
+        let mut v = [0];
+        self.instance
+            .get_boolean(&[vr], &mut v)
+            .map_err(|e| self.error("fmi2GetBoolean", e))?;
+        Ok(v[0] != 0)
+    }
+
+    fn initialize(&mut self, start: f64, inputs: (&[u32], &[f64])) -> Result<(), UnitError> {
         self.instance
             .setup_experiment(None, start, None)
             .map_err(|e| self.error("fmi2SetupExperiment", e))?;
@@ -121,39 +198,7 @@ impl FmiUnit {
         Ok(())
     }
 
-    pub fn set_reals(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), UnitError> {
-        if vrs.is_empty() {
-            return Ok(());
-        }
-        self.instance
-            .set_real(vrs, values)
-            .map(|_| ())
-            .map_err(|e| self.error("fmi2SetReal", e))
-    }
-
-    pub fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), UnitError> {
-        self.instance
-            .get_real(vrs, values)
-            .map(|_| ())
-            .map_err(|e| self.error("fmi2GetReal", e))
-    }
-
-    pub fn get_real(&mut self, vr: u32) -> Result<f64, UnitError> {
-        let mut v = [0.0];
-        self.get_reals(&[vr], &mut v)?;
-        Ok(v[0])
-    }
-
-    pub fn get_boolean(&mut self, vr: u32) -> Result<bool, UnitError> {
-        let mut v = [0];
-        self.instance
-            .get_boolean(&[vr], &mut v)
-            .map_err(|e| self.error("fmi2GetBoolean", e))?;
-        Ok(v[0] != 0)
-    }
-
-    /// fmi2DoStep from `t` by `h`.
-    pub fn do_step(&mut self, t: f64, h: f64) -> StepStatus {
+    fn do_step(&mut self, t: f64, h: f64) -> StepStatus {
         match self.instance.do_step(t, h, true) {
             Ok(_) => StepStatus::Completed,
             Err(Fmi2Error::Discard) => StepStatus::Discarded(take_messages(&self.name).join("; ")),
@@ -161,8 +206,7 @@ impl FmiUnit {
         }
     }
 
-    /// fmi2GetFMUstate into the unit's one slot (overwritten each time).
-    pub fn save(&mut self) -> Result<(), UnitError> {
+    fn save(&mut self) -> Result<(), UnitError> {
         match &self.saved {
             Some(state) => {
                 let status = self.instance.update_fmu_state(state);
@@ -182,21 +226,25 @@ impl FmiUnit {
         }
     }
 
-    /// fmi2SetFMUstate of the slot [`Self::save`] filled.
-    pub fn restore(&mut self) -> Result<(), UnitError> {
+    fn restore(&mut self) -> Result<(), UnitError> {
         let Some(state) = &self.saved else {
-            return Err(UnitError {
-                unit: self.name.clone(),
-                call: "fmi2SetFMUstate".into(),
-                status: "no state saved".into(),
-                messages: String::new(),
-            });
+            return Err(no_state(&self.name));
         };
         let status = self.instance.set_fmu_state(state);
         status
             .ok()
             .map(|_| ())
             .map_err(|e| self.error("fmi2SetFMUstate", e))
+    }
+}
+
+/// The error of a restore without a saved state.
+pub(super) fn no_state(unit: &str) -> UnitError {
+    UnitError {
+        unit: unit.to_string(),
+        call: "fmi2SetFMUstate".into(),
+        status: "no state saved".into(),
+        messages: String::new(),
     }
 }
 

@@ -9,7 +9,7 @@
 
 use castfmu_core::exchange::{ExchangeGrid, GRID_POINTS};
 
-use super::unit::{FmiUnit, UnitError};
+use super::unit::{Unit, UnitError};
 
 /// The window fields the chain reads, in Casting.fmu's field order.
 pub const WINDOW_FIELDS: [&str; 5] = [
@@ -36,7 +36,7 @@ pub struct CastingReferences {
 }
 
 impl CastingReferences {
-    pub fn of(unit: &FmiUnit) -> anyhow::Result<Self> {
+    pub fn of(unit: &dyn Unit) -> anyhow::Result<Self> {
         let grid = ExchangeGrid::fmu(1.0, 1.0);
         let mut fields = Vec::with_capacity(WINDOW_FIELDS.len() * GRID_POINTS);
         for field in WINDOW_FIELDS {
@@ -101,7 +101,7 @@ impl WindowSample {
 
 /// Places Casting.fmu's window on `grid` (casting coordinates) and reads its fields.
 pub fn sample(
-    casting: &mut FmiUnit,
+    casting: &mut dyn Unit,
     refs: &CastingReferences,
     grid: ExchangeGrid,
 ) -> Result<WindowSample, UnitError> {
@@ -121,7 +121,7 @@ pub fn sample(
 
 /// Places Casting.fmu's window on `grid`.
 pub fn place(
-    casting: &mut FmiUnit,
+    casting: &mut dyn Unit,
     refs: &CastingReferences,
     grid: ExchangeGrid,
 ) -> Result<(), UnitError> {
