@@ -378,3 +378,72 @@ fn bad_coupled_scenes_are_refused_naming_the_key_and_what_would_be_right() {
         "{message}"
     );
 }
+
+/// Every number of a summary is finite or null (no NaN, no inf slipped through).
+fn assert_finite(value: &serde_json::Value, path: &str) {
+    match value {
+        serde_json::Value::Number(n) => {
+            assert!(n.as_f64().is_some_and(f64::is_finite), "{path} = {n}")
+        }
+        serde_json::Value::Array(a) => {
+            for (k, v) in a.iter().enumerate() {
+                assert_finite(v, &format!("{path}[{k}]"));
+            }
+        }
+        serde_json::Value::Object(o) => {
+            for (k, v) in o {
+                assert_finite(v, &format!("{path}.{k}"));
+            }
+        }
+        _ => {}
+    }
+}
+
+#[test]
+fn extremes_give_a_valid_result_at_the_wall_overlapping_after_solidification_and_at_any_step() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = scene_path("bifilm-tracer-melt.toml");
+    // The whole immersion in one communication step; a bifilm against the casting's
+    // left wall (x0 = 0) and one against the chill (y0 = 0); two whose boxes are the
+    // same; one immersed in the mush; one immersed after the casting is solid
+    // (complete solidification at ~515 s, scenes/coupled-plate-tracer.toml).
+    let bifilms = tracer("whole", &scene, 0.15, 20.0, 1.0, "")
+        + &tracer("wall", &scene, 0.1, 20.0, 1.0, "").replace("x0 = 0.008", "x0 = 0.0")
+        + &tracer("chill", &scene, 0.0, 20.0, 1.0, "")
+        + &tracer("twin-a", &scene, 0.2, 20.0, 1.0, "")
+        + &tracer("twin-b", &scene, 0.2, 20.0, 1.0, "")
+        + &tracer("mush", &scene, 0.0, 40.0, 1.0, "")
+        + &tracer("solid", &scene, 0.1, 560.0, 1.0, "");
+    let path = write_scene(dir.path(), "immersed_step = 1.0\nend = 600.0", &bifilms);
+    let out = dir.path().join("whole");
+    run(&path, &out).expect("one step per immersion");
+    let s = summary(&out);
+    assert_finite(&s, "summary");
+    let reason = |name: &str| {
+        s["bifilms"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|b| b["name"] == name)
+            .map(|b| b["end_reason"].as_str().unwrap().to_string())
+            .unwrap()
+    };
+    assert_eq!(reason("whole"), "immersion over");
+    assert_eq!(reason("twin-a"), "immersion over");
+    assert_eq!(reason("mush"), "held by the dendrites");
+    assert_eq!(reason("solid"), "held by the dendrites");
+    // Seven bifilms' origins, one request per step, all applied.
+    assert_eq!(s["casting"]["origins_sent"].as_f64(), Some(7.0 * 2e11));
+    assert!(s["casting"]["hydrogen_balance"].as_f64().unwrap().abs() <= 1e-8);
+    // The smallest communication step: 1e-4 s over a short immersion.
+    let path = write_scene(
+        dir.path(),
+        "immersed_step = 1e-4\nmin_step = 1e-5\nend = 22.0",
+        &tracer("tiny", &scene, 0.15, 20.0, 0.01, ""),
+    );
+    let out = dir.path().join("tiny");
+    run(&path, &out).expect("1e-4 s steps");
+    let s = summary(&out);
+    assert_finite(&s, "summary");
+    assert_eq!(s["bifilms"][0]["steps"].as_u64(), Some(100));
+}

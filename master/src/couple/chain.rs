@@ -486,7 +486,7 @@ impl Chain {
 
     /// Pore origins requested but never applied (the chain ended first), 1/m³.
     pub fn unapplied_origins(&self) -> f64 {
-        self.pending.iter().map(|p| p.density).sum()
+        self.pending.iter().fold(0.0, |sum, p| sum + p.density)
     }
 
     /// The porosity at casting point (x, y) of the casting and of its reference: the
