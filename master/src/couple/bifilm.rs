@@ -75,6 +75,8 @@ pub struct BifilmRun {
     /// Pore origins (1/m³) it sent back, and whether the casting has them.
     pub origins: f64,
     pub steps: u64,
+    /// Its centroid in the casting (m) at every communication point of its run.
+    pub track: Vec<[f64; 2]>,
     csv: Option<TimeSeriesWriter>,
 }
 
@@ -96,6 +98,7 @@ impl BifilmRun {
             sent: vec![0.0; 2 * GRID_POINTS],
             origins: 0.0,
             steps: 0,
+            track: Vec::new(),
             csv: None,
         }
     }
@@ -185,6 +188,7 @@ impl BifilmRun {
             values[index("solid.centroid_y")],
         );
         self.position = [self.spec.x0 + cx, self.spec.y0 + cy];
+        self.track.push(self.position);
         self.liquid_fraction =
             window.at(&window.liquid_fraction, self.position[0], self.position[1]);
         let far_max = (0..GRID_POINTS)

@@ -16,6 +16,7 @@ use super::scene::{Algorithm, CoupleScene};
 use super::unit::{set_parameters, StepStatus, Unit};
 use super::window::{self, CastingReferences, WindowSample};
 use crate::output::csv::TimeSeriesWriter;
+use crate::output::png::Track;
 use crate::output::progress::Progress;
 
 /// Times closer than this fraction of the smallest step are the same instant.
@@ -482,6 +483,32 @@ impl Chain {
             files.push(csv.finish()?);
         }
         Ok(files)
+    }
+
+    /// The pictures of the casting with the bifilms' tracks (`pictures`).
+    pub fn write_pictures(&mut self) -> anyhow::Result<Vec<std::path::PathBuf>> {
+        let size = (
+            self.scene.casting.domain.width,
+            self.scene.casting.domain.height,
+        );
+        let tracks: Vec<Track> = self
+            .bifilms
+            .iter()
+            .filter(|b| !b.track.is_empty())
+            .map(|b| Track {
+                label: &b.spec.name,
+                points: &b.track,
+            })
+            .collect();
+        super::pictures::write_pictures(
+            &self.out_dir,
+            self.casting.as_mut(),
+            self.reference.as_mut(),
+            &self.refs,
+            size,
+            &tracks,
+            self.time,
+        )
     }
 
     /// Pore origins requested but never applied (the chain ended first), 1/m³.

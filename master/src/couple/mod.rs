@@ -5,12 +5,14 @@
 //! instance as the master sees it; [`window`] the exchange through Casting.fmu's
 //! moving window (and which velocity a bifilm sees); [`bifilm`] one bifilm's life in
 //! the chain; [`chain`] the master algorithm; [`in_process`] where the units come
-//! from (the FMUs, or the same models linked in). This module runs them and writes
+//! from (the FMUs, or the same models linked in); [`pictures`] the casting's porosity
+//! with the bifilms' paths. This module runs them and writes
 //! summary.json.
 
 pub mod bifilm;
 pub mod chain;
 pub mod in_process;
+pub mod pictures;
 pub mod scene;
 pub mod unit;
 pub mod window;
@@ -147,6 +149,7 @@ pub fn couple(opts: &CoupleOptions) -> anyhow::Result<CoupleReport> {
         .with_context(|| format!("cannot write `{}`", summary_path.display()))?;
     files.push(summary_path);
     outcome?;
+    files.extend(chain.write_pictures()?);
     Ok(CoupleReport {
         out_dir,
         summary,

@@ -130,6 +130,16 @@ pub struct FieldMapStyle<'a> {
     /// fraction), one per cell in cell order; scaled so the longest spans one
     /// sampling interval.
     pub arrows: Option<&'a [[f64; 2]]>,
+    /// Paths drawn over the colours (bodies carried through the field), each ending
+    /// in a labelled dot.
+    pub tracks: &'a [Track<'a>],
+}
+
+/// A labelled path on a field map: points (m) in order, the last one marked.
+#[derive(Debug, Clone)]
+pub struct Track<'a> {
+    pub label: &'a str,
+    pub points: &'a [[f64; 2]],
 }
 
 impl Default for FieldMapStyle<'_> {
@@ -141,6 +151,7 @@ impl Default for FieldMapStyle<'_> {
             map_size: 700,
             range: None,
             arrows: None,
+            tracks: &[],
         }
     }
 }
@@ -237,10 +248,56 @@ pub fn write_field_map(
     if let Some(vectors) = style.arrows {
         draw_arrows(&mut chart, field, vectors, path)?;
     }
+    draw_tracks(&mut chart, style.tracks, path)?;
     let py_range = py.clone();
     draw_color_bar(&bar, py_range, lo, hi, style.unit, path)?;
     root.present().map_err(&e)?;
     Ok((width, height))
+}
+
+/// Tracks as red paths (white-edged so they show on any colour) ending in a dot with
+/// the track's label beside it.
+fn draw_tracks<DB: DrawingBackend>(
+    chart: &mut ChartContext<
+        '_,
+        DB,
+        Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+    >,
+    tracks: &[Track],
+    path: &Path,
+) -> Result<(), PngError> {
+    let e = draw_err(path);
+    let mm = 1e3;
+    let red = RGBColor(220, 30, 30);
+    for track in tracks {
+        let points: Vec<(f64, f64)> = track
+            .points
+            .iter()
+            .filter(|p| p[0].is_finite() && p[1].is_finite())
+            .map(|p| (p[0] * mm, p[1] * mm))
+            .collect();
+        let Some(&last) = points.last() else {
+            continue;
+        };
+        chart
+            .draw_series(LineSeries::new(points.clone(), WHITE.stroke_width(4)))
+            .map_err(&e)?;
+        chart
+            .draw_series(LineSeries::new(points, red.stroke_width(2)))
+            .map_err(&e)?;
+        chart
+            .draw_series(std::iter::once(Circle::new(last, 5, red.filled())))
+            .map_err(&e)?;
+        chart
+            .draw_series(std::iter::once(Text::new(
+                track.label.to_string(),
+                // Beside the dot, not on it.
+                (last.0 + 1.5, last.1),
+                (FAMILY, 14).into_font().color(&BLACK),
+            )))
+            .map_err(&e)?;
+    }
+    Ok(())
 }
 
 /// Arrows drawn along the shorter side of a map at most (cells sub-sampled beyond).
