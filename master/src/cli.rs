@@ -63,6 +63,10 @@ pub enum Command {
         /// C ABI (no FMU needed): the reference the FMI route is compared with.
         #[arg(long)]
         in_process: bool,
+        /// Write the chain as an SSP 1.0 package (SystemStructure.ssd and the FMUs) to
+        /// this file instead of running it; docs/COUPLING.md says what SSP can hold.
+        #[arg(long, value_name = "FILE.ssp")]
+        export_ssp: Option<PathBuf>,
     },
     /// Calibration aid for the pore model: run a porosity scene over a grid of d0, n0
     /// and alpha and tabulate the pores.

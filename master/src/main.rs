@@ -53,10 +53,27 @@ fn execute(cli: Cli) -> anyhow::Result<()> {
         }
         Command::Couple {
             scene,
+            preset,
+            fmu_dir,
+            export_ssp: Some(ssp),
+            ..
+        } => {
+            let dir = match fmu_dir {
+                Some(d) => d,
+                None => couple::default_fmu_dir()?,
+            };
+            let preset = preset.map(|p| p.name());
+            let scene = couple::CoupleScene::load(&scene, preset, &dir)?;
+            couple::ssp::export(&scene, &ssp)?;
+            println!("wrote {}", ssp.display());
+        }
+        Command::Couple {
+            scene,
             out,
             preset,
             fmu_dir,
             in_process,
+            export_ssp: None,
         } => {
             let report = couple::couple(&couple::CoupleOptions {
                 scene,

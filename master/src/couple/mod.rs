@@ -14,6 +14,7 @@ pub mod chain;
 pub mod in_process;
 pub mod pictures;
 pub mod scene;
+pub mod ssp;
 pub mod unit;
 pub mod window;
 
