@@ -951,9 +951,10 @@ class Chain:
 
     def finish(self):
         """Ends the runs still going, closes every CSV (after an error too)."""
-        for b in self.bifilms:
+        for k, b in enumerate(self.bifilms):
             if b.is_immersed():
-                b.end(self.time, CHAIN_ENDED)
+                # Its origins can no longer be applied: they count as unapplied.
+                self.end_bifilm(k, CHAIN_ENDED)
         files = [self.casting_csv.finish()]
         if self.reference_csv:
             files.append(self.reference_csv.finish())

@@ -472,7 +472,8 @@ impl Chain {
     pub fn finish(&mut self) -> anyhow::Result<Vec<std::path::PathBuf>> {
         for k in 0..self.bifilms.len() {
             if self.bifilms[k].is_immersed() {
-                self.bifilms[k].end(self.time, EndReason::ChainEnded)?;
+                // Its origins can no longer be applied: they count as unapplied.
+                self.end_bifilm(k, EndReason::ChainEnded)?;
             }
         }
         let mut files = Vec::new();

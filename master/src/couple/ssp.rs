@@ -347,3 +347,76 @@ pub fn export(scene: &CoupleScene, path: &Path) -> anyhow::Result<()> {
         .with_context(|| format!("cannot finish `{}`", path.display()))?;
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn tracer_scene() -> CoupleScene {
+        let root = crate::pack::workspace_root().unwrap();
+        let path = root.join("scenes/coupled-plate-tracer.toml");
+        CoupleScene::load(&path, None, &root.join("target/fmu")).unwrap()
+    }
+
+    #[test]
+    fn the_system_structure_names_every_component_parameter_and_connection() {
+        let scene = tracer_scene();
+        let text = ssd_text(&scene, "chain").unwrap();
+        let doc = roxmltree::Document::parse(&text).expect("well-formed XML");
+        let root = doc.root_element();
+        assert_eq!(root.tag_name().namespace(), Some(NS_SSD));
+        assert_eq!(root.tag_name().name(), "SystemStructureDescription");
+        let named = |name: &str| {
+            doc.descendants()
+                .filter(|n| n.tag_name().name() == name)
+                .collect::<Vec<_>>()
+        };
+        // A casting and a bifilm per bifilm.
+        let components = named("Component");
+        assert_eq!(components.len(), 2 * scene.bifilms.len());
+        // Every window velocity to the far field of the same point.
+        let connections = named("Connection");
+        assert_eq!(connections.len(), scene.bifilms.len() * 2 * GRID_NX * GRID_NY);
+        for c in &connections {
+            let from = c.attribute("startConnector").unwrap();
+            let to = c.attribute("endConnector").unwrap();
+            assert_eq!(from.replace("window.", "farfield."), to);
+            assert_eq!(
+                c.attribute("startElement").unwrap(),
+                format!("casting-{}", c.attribute("endElement").unwrap())
+            );
+        }
+        // The riser's casting has its window over the riser's box, exactly.
+        let riser = components
+            .iter()
+            .find(|c| c.attribute("name") == Some("casting-riser"))
+            .unwrap();
+        let x0 = riser
+            .descendants()
+            .find(|n| n.attribute("name") == Some("window.x0"))
+            .and_then(|p| p.first_element_child())
+            .and_then(|v| v.attribute("value"))
+            .unwrap();
+        assert_eq!(x0.parse::<f64>().unwrap(), scene.bifilms[0].x0);
+        let stop = named("DefaultExperiment")[0].attribute("stopTime").unwrap();
+        assert_eq!(stop.parse::<f64>().unwrap(), scene.master.end);
+    }
+
+    #[test]
+    fn every_real_parameter_reads_back_to_the_same_double() {
+        let scene = tracer_scene();
+        let text = ssd_text(&scene, "chain").unwrap();
+        let doc = roxmltree::Document::parse(&text).unwrap();
+        let mut checked = 0;
+        for p in doc.descendants().filter(|n| n.tag_name().name() == "Parameter") {
+            let Some(value) = p.first_element_child() else { continue };
+            if value.tag_name().name() == "Real" {
+                let text = value.attribute("value").unwrap();
+                let x: f64 = text.parse().unwrap();
+                assert_eq!(format!("{x:e}"), text);
+                checked += 1;
+            }
+        }
+        assert!(checked > 100, "{checked} Real parameters");
+    }
+}
