@@ -22,6 +22,10 @@ pub type BifilmParam = ParamSpec<BifilmConfig>;
 /// Registry entry type the shared `real_param!`/`optional_real_param!` build.
 type Spec = BifilmParam;
 
+/// Densities from a light gas (0.1 kg/m³) to 1e5 kg/m³: the IEFGM extremes reach
+/// 1e3 × ρf with a dense fluid, and a body lighter than the liquid is allowed.
+const DENSITY: ParamKind = real(0.1, 1e5, false, false);
+
 /// Looks a bifilm parameter up by key.
 pub fn find_bifilm_param(key: &str) -> Result<&'static BifilmParam, ConfigError> {
     bifilm_params()
@@ -161,7 +165,7 @@ fn fluid_params() -> Vec<BifilmParam> {
             "fluid.density",
             "kg/m3",
             "Fluid density rho_f",
-            positive(1e5),
+            DENSITY,
             fluid.density
         ),
         real_param!(
@@ -229,7 +233,7 @@ fn solid_params() -> Vec<BifilmParam> {
             "solid.density",
             "kg/m3",
             "Solid density rho_s",
-            positive(1e5),
+            DENSITY,
             solid.density
         ),
         real_param!(

@@ -33,6 +33,24 @@ const WINDOW_COUNT: ParamKind = ParamKind::Integer {
 };
 const TEMPERATURE: ParamKind = positive(1e4);
 
+// Physical ranges of the material properties: liquid and solid metals and alloys from
+// Li to Os and Hg to W (CRC Handbook of Chemistry and Physics, "Properties of the
+// elements"), the scenes' A356 and Pb–Sn well inside. A value outside is refused where
+// it is set, instead of failing later as a non-finite residual.
+/// Solvent melting point: Hg 234 K … W 3695 K.
+const MELTING_POINT: ParamKind = real(200.0, 4000.0, false, false);
+/// Densities: liquid Li 512 … Os 22 590 kg/m³.
+const DENSITY: ParamKind = real(100.0, 3e4, false, false);
+/// Specific heats: Bi, Pb about 125 … liquid Li about 4 200 J/(kg K).
+const SPECIFIC_HEAT: ParamKind = real(50.0, 1e4, false, false);
+/// Thermal conductivities: liquid alloys of a few W/(m K) … Ag 430, with room for
+/// composites.
+const CONDUCTIVITY: ParamKind = real(0.1, 2000.0, false, false);
+/// Melt viscosities: liquid alkali metals about 4e-4 … slags and glassy melts 10 Pa s.
+const VISCOSITY: ParamKind = real(1e-4, 10.0, false, false);
+/// Liquid-metal surface tensions: Hg 0.48 … W 2.5 N/m, with room on both sides.
+const SURFACE_TENSION: ParamKind = real(0.01, 5.0, false, false);
+
 macro_rules! wall_params {
     ($w:ident) => {
         [
@@ -194,7 +212,7 @@ fn alloy_params() -> Vec<CastingParam> {
             "alloy.t_melt",
             "K",
             "Melting point of the solvent (pure Al 933.5 K)",
-            TEMPERATURE,
+            MELTING_POINT,
             alloy.t_melt
         ),
         real_param!(
@@ -208,42 +226,42 @@ fn alloy_params() -> Vec<CastingParam> {
             "alloy.rho_l",
             "kg/m3",
             "Liquid density",
-            positive(1e5),
+            DENSITY,
             alloy.rho_l
         ),
         real_param!(
             "alloy.rho_s",
             "kg/m3",
             "Solid density",
-            positive(1e5),
+            DENSITY,
             alloy.rho_s
         ),
         real_param!(
             "alloy.c_l",
             "J/(kg.K)",
             "Liquid specific heat",
-            positive(1e5),
+            SPECIFIC_HEAT,
             alloy.c_l
         ),
         real_param!(
             "alloy.c_s",
             "J/(kg.K)",
             "Solid specific heat",
-            positive(1e5),
+            SPECIFIC_HEAT,
             alloy.c_s
         ),
         real_param!(
             "alloy.k_l",
             "W/(m.K)",
             "Liquid thermal conductivity",
-            positive(1e4),
+            CONDUCTIVITY,
             alloy.k_l
         ),
         real_param!(
             "alloy.k_s",
             "W/(m.K)",
             "Solid thermal conductivity",
-            positive(1e4),
+            CONDUCTIVITY,
             alloy.k_s
         ),
         enum_param!(
@@ -523,7 +541,7 @@ fn flow_params() -> Vec<CastingParam> {
             "flow.viscosity",
             "Pa.s",
             "Liquid dynamic viscosity",
-            positive(10.0),
+            VISCOSITY,
             flow.viscosity
         ),
         real_param!(
@@ -619,7 +637,7 @@ fn pore_params() -> Vec<CastingParam> {
             "porosity.sigma",
             "N/m",
             "Pore-liquid surface tension",
-            real(0.0, 10.0, false, false),
+            SURFACE_TENSION,
             porosity.sigma
         ),
         real_param!(

@@ -7,8 +7,13 @@ use thiserror::Error;
 /// and the unit.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum ConfigError {
-    /// A scalar outside its allowed range (or NaN / infinite).
-    #[error("{key} = {value} {unit} is not allowed: must be in {range} {unit}")]
+    /// A scalar outside its allowed range (or NaN / infinite). A dimensionless
+    /// value (unit `1` or none) prints no unit word.
+    #[error(
+        "{key} = {value}{} is not allowed: must be in {range}{}",
+        unit_suffix(unit),
+        unit_suffix(unit)
+    )]
     OutOfRange {
         /// Parameter key, e.g. `alloy.k_l`.
         key: String,
@@ -46,6 +51,14 @@ pub enum ConfigError {
     UnknownKey(String),
 }
 
+/// ` unit` for a unit with a name, nothing for a dimensionless one (`1`, empty).
+fn unit_suffix(unit: &str) -> String {
+    match unit {
+        "" | "1" => String::new(),
+        u => format!(" {u}"),
+    }
+}
+
 /// Parses a TOML scene into a model's configuration `T`; a parse error (syntax, an
 /// unknown key, a wrong type) carries its line, column and dotted key.
 pub fn parse_toml<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, ConfigError> {
@@ -72,13 +85,10 @@ fn key_at(text: &str, offset: usize) -> String {
         .rev()
         .map(str::trim)
         .find(|l| l.starts_with('['))
-        .map(|l| l.trim_matches(|c| c == '[' || c == ']').trim().to_string());
+        .map(header_name);
     let line = line.trim();
     if line.starts_with('[') {
-        return line
-            .trim_matches(|c| c == '[' || c == ']')
-            .trim()
-            .to_string();
+        return header_name(line);
     }
     match line.split_once('=') {
         Some((k, _)) => {
@@ -92,6 +102,24 @@ fn key_at(text: &str, offset: usize) -> String {
     }
 }
 
+/// The table of a `[table]` or `[[array]]` header line, a trailing comment dropped
+/// (`[alloy]  # A356 defaults` is `alloy`).
+fn header_name(line: &str) -> String {
+    let mut quoted = false;
+    let comment = line.char_indices().find(|&(_, c)| {
+        if c == '"' {
+            quoted = !quoted;
+        }
+        c == '#' && !quoted
+    });
+    let header = comment.map_or(line, |(i, _)| &line[..i]);
+    header
+        .trim()
+        .trim_matches(|c| c == '[' || c == ']')
+        .trim()
+        .to_string()
+}
+
 /// 1-based (line, column) of a byte offset.
 fn line_column(text: &str, offset: usize) -> (usize, usize) {
     let before = &text[..offset.min(text.len())];
@@ -101,4 +129,58 @@ fn line_column(text: &str, offset: usize) -> (usize, usize) {
         .map_or(before.len(), |p| before.len() - p - 1)
         + 1;
     (line, column)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[derive(Debug, serde::Deserialize)]
+    #[allow(dead_code)]
+    struct Scene {
+        alloy: Alloy,
+    }
+
+    #[derive(Debug, serde::Deserialize)]
+    #[allow(dead_code)]
+    struct Alloy {
+        rho_l: f64,
+    }
+
+    #[test]
+    fn a_header_comment_stays_out_of_the_key_path() {
+        let text = "[alloy]          # A356 property defaults [of PHYSICS.md]\nrho_l = true\n";
+        let e = parse_toml::<Scene>(text).unwrap_err();
+        match &e {
+            ConfigError::Parse { key, line, .. } => {
+                assert_eq!(key, "alloy.rho_l");
+                assert_eq!(*line, 2);
+            }
+            other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
+    fn a_dimensionless_range_prints_no_unit_word() {
+        let e = ConfigError::OutOfRange {
+            key: "alloy.mg.k".into(),
+            value: "inf".into(),
+            range: "(0, 1)".into(),
+            unit: "1".into(),
+        };
+        assert_eq!(
+            e.to_string(),
+            "alloy.mg.k = inf is not allowed: must be in (0, 1)"
+        );
+        let e = ConfigError::OutOfRange {
+            key: "alloy.c_s".into(),
+            value: "1e-300".into(),
+            range: "[50, 1e4]".into(),
+            unit: "J/(kg.K)".into(),
+        };
+        assert_eq!(
+            e.to_string(),
+            "alloy.c_s = 1e-300 J/(kg.K) is not allowed: must be in [50, 1e4] J/(kg.K)"
+        );
+    }
 }

@@ -100,7 +100,7 @@ fn validation_names_key_value_range_and_unit() {
     cfg.solid.poisson = 0.5;
     assert_eq!(
         cfg.validate().unwrap_err().to_string(),
-        "solid.poisson = 0.5 1 is not allowed: must be in [0, 0.5) 1"
+        "solid.poisson = 0.5 is not allowed: must be in [0, 0.5)"
     );
     // NaN is not "0 = from preset"
     for v in [f64::NAN, f64::INFINITY, -1e-3] {

@@ -19,8 +19,47 @@ fn negative_conductivity_message_names_key_value_range_unit() {
     let e = cfg.validate().expect_err("refused");
     assert_eq!(
         e.to_string(),
-        "alloy.k_l = -3 W/(m.K) is not allowed: must be in (0, 1e4] W/(m.K)"
+        "alloy.k_l = -3 W/(m.K) is not allowed: must be in [0.1, 2000] W/(m.K)"
     );
+}
+
+#[test]
+fn properties_outside_their_physical_range_are_refused_where_they_are_set() {
+    // Issue 19: alloy.c_s = 1e-300 passed validation and failed at t = 0 as a
+    // non-finite residual. Each of these is a number no metal has.
+    let cases: [(&str, fn(&mut CastingConfig), &str); 5] = [
+        (
+            "alloy.c_s",
+            |c| c.alloy.c_s = 1e-300,
+            "alloy.c_s = 1e-300 J/(kg.K) is not allowed: must be in [50, 1e4] J/(kg.K)",
+        ),
+        (
+            "alloy.rho_l",
+            |c| c.alloy.rho_l = 1.0,
+            "alloy.rho_l = 1 kg/m3 is not allowed: must be in [100, 3e4] kg/m3",
+        ),
+        (
+            "alloy.t_melt",
+            |c| c.alloy.t_melt = 1e4,
+            "alloy.t_melt = 1e4 K is not allowed: must be in [200, 4000] K",
+        ),
+        (
+            "flow.viscosity",
+            |c| c.flow.viscosity = 1e-9,
+            "flow.viscosity = 1e-9 Pa.s is not allowed: must be in [1e-4, 10] Pa.s",
+        ),
+        (
+            "porosity.sigma",
+            |c| c.porosity.sigma = 0.0,
+            "porosity.sigma = 0 N/m is not allowed: must be in [0.01, 5] N/m",
+        ),
+    ];
+    for (key, set, message) in cases {
+        let mut cfg = CastingConfig::default();
+        set(&mut cfg);
+        let e = cfg.validate().expect_err(key);
+        assert_eq!(e.to_string(), message, "{key}");
+    }
 }
 
 #[test]

@@ -243,7 +243,10 @@ fn system_structure(scene: &CoupleScene, name: &str) -> Ssd {
             connectors: Connectors {
                 connectors: velocity_connectors("window", "output"),
             },
-            bindings: binding(&casting_name, parameters(casting::parameters().specs(), &casting)),
+            bindings: binding(
+                &casting_name,
+                parameters(casting::parameters().specs(), &casting),
+            ),
         });
         components.push(Component {
             name: b.name.clone(),
@@ -324,7 +327,10 @@ pub fn export(scene: &CoupleScene, path: &Path) -> anyhow::Result<()> {
     let ssd = ssd_text(scene, &name)?;
     let read = |p: &Path| {
         std::fs::read(p).with_context(|| {
-            format!("cannot read {}: run `cargo run --release -p castfmu -- pack` first", p.display())
+            format!(
+                "cannot read {}: run `cargo run --release -p castfmu -- pack` first",
+                p.display()
+            )
         })
     };
     let entries = [
@@ -376,7 +382,10 @@ mod tests {
         assert_eq!(components.len(), 2 * scene.bifilms.len());
         // Every window velocity to the far field of the same point.
         let connections = named("Connection");
-        assert_eq!(connections.len(), scene.bifilms.len() * 2 * GRID_NX * GRID_NY);
+        assert_eq!(
+            connections.len(),
+            scene.bifilms.len() * 2 * GRID_NX * GRID_NY
+        );
         for c in &connections {
             let from = c.attribute("startConnector").unwrap();
             let to = c.attribute("endConnector").unwrap();
@@ -408,8 +417,13 @@ mod tests {
         let text = ssd_text(&scene, "chain").unwrap();
         let doc = roxmltree::Document::parse(&text).unwrap();
         let mut checked = 0;
-        for p in doc.descendants().filter(|n| n.tag_name().name() == "Parameter") {
-            let Some(value) = p.first_element_child() else { continue };
+        for p in doc
+            .descendants()
+            .filter(|n| n.tag_name().name() == "Parameter")
+        {
+            let Some(value) = p.first_element_child() else {
+                continue;
+            };
             if value.tag_name().name() == "Real" {
                 let text = value.attribute("value").unwrap();
                 let x: f64 = text.parse().unwrap();
