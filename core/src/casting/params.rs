@@ -46,6 +46,8 @@ const SPECIFIC_HEAT: ParamKind = real(50.0, 1e4, false, false);
 /// Thermal conductivities: liquid alloys of a few W/(m K) … Ag 430, with room for
 /// composites.
 const CONDUCTIVITY: ParamKind = real(0.1, 2000.0, false, false);
+/// A casting's extent: 0.1 mm (a thin section) … 10 m.
+const CASTING_SIZE: ParamKind = real(1e-4, 10.0, false, false);
 /// Melt viscosities: liquid alkali metals about 4e-4 … slags and glassy melts 10 Pa s.
 const VISCOSITY: ParamKind = real(1e-4, 10.0, false, false);
 /// Liquid-metal surface tensions: Hg 0.48 … W 2.5 N/m, with room on both sides.
@@ -154,14 +156,14 @@ fn geometry_params() -> Vec<CastingParam> {
             "domain.width",
             "m",
             "Casting width along x",
-            positive(10.0),
+            CASTING_SIZE,
             domain.width
         ),
         real_param!(
             "domain.height",
             "m",
             "Casting height along y (gravity along -y)",
-            positive(10.0),
+            CASTING_SIZE,
             domain.height
         ),
         Spec {

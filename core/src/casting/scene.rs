@@ -39,7 +39,7 @@ impl CastingConfig {
                 "probe.x",
                 self.probe.x,
                 format!(
-                    "the probe must lie inside the domain, x in [0, {}] m",
+                    "the probe must lie inside the domain, x in [0, domain.width = {} m]",
                     format_number(w)
                 ),
             ));
@@ -49,7 +49,7 @@ impl CastingConfig {
                 "probe.y",
                 self.probe.y,
                 format!(
-                    "the probe must lie inside the domain, y in [0, {}] m",
+                    "the probe must lie inside the domain, y in [0, domain.height = {} m]",
                     format_number(h)
                 ),
             ));
@@ -62,10 +62,10 @@ impl CastingConfig {
         let alloy = self.alloy.to_alloy();
         let table = crate::casting::solidification::EnthalpyTable::new(&alloy);
         if table.solidus() <= 0.0 {
-            return Err(inconsistent("alloy.t_melt", self.alloy.t_melt, format!("the end of solidification would be at {} K, below 0 K: check the liquidus slopes and compositions", format_number(table.solidus()))));
+            return Err(inconsistent("alloy.t_melt", self.alloy.t_melt, format!("the end of solidification would be at {} K, below 0 K: check the compositions and liquidus slopes alloy.si.c0, alloy.si.k, alloy.si.m, alloy.si.c_eutectic, alloy.mg.c0, alloy.mg.k, alloy.mg.m", format_number(table.solidus()))));
         }
         if self.physics.solutes.any() && self.initial.temperature < table.liquidus() {
-            return Err(inconsistent("initial.temperature", self.initial.temperature, format!("transported solutes start from a fully liquid casting: must be at or above the liquidus {} K", format_number(table.liquidus()))));
+            return Err(inconsistent("initial.temperature", self.initial.temperature, format!("transported solutes start from a fully liquid casting: must be at or above the liquidus {} K of alloy.t_melt with the composition alloy.si.c0, alloy.mg.c0", format_number(table.liquidus()))));
         }
         if self.physics.porosity && !self.physics.solutes.h {
             return Err(ConfigError::Inconsistent {

@@ -8,4 +8,5 @@ mod iefgm;
 mod iefgm_disk;
 mod iefgm_extremes;
 mod iefgm_soft;
+mod scene_mutations;
 mod solid;

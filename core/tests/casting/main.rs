@@ -12,6 +12,7 @@ mod mushy_flow;
 mod pore_closure;
 mod pore_growth;
 mod porosity;
+mod scene_mutations;
 mod scheil;
 mod solute;
 mod stability;
