@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Bifilm"
-  guid="{58d961f1-0520-5eb3-a1ae-797fb41e3c3a}"
+  guid="{c298bebf-aa24-5474-a35a-e2341de124bb}"
   description="Bifilm-scale fluid-structure interaction by the Immersed Element-Free Galerkin method: a Q4 penalty/SUPG Navier-Stokes fluid on a fixed mesh, a meshfree EFG solid (tracer, rigid, Hooke or neo-Hooke) moving on top of it, coupled by moving least squares; far-field velocities on an 11 x 21 grid as wall data (PHYSICS.md part B)"
   version="0.1.0"
   generationTool="castfmu-fmi2 0.1.0"
@@ -92,7 +92,7 @@
     </ScalarVariable>
     <!-- 7 -->
     <ScalarVariable name="fluid.density" valueReference="1006" description="Fluid density rho_f" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m3" min="0.0" max="100000.0" start="8800.0"/>
+      <Real unit="kg/m3" min="0.1" max="100000.0" start="8800.0"/>
     </ScalarVariable>
     <!-- 8 -->
     <ScalarVariable name="fluid.viscosity" valueReference="1007" description="Fluid dynamic viscosity mu" causality="parameter" variability="fixed" initial="exact">
@@ -132,7 +132,7 @@
     </ScalarVariable>
     <!-- 17 -->
     <ScalarVariable name="solid.density" valueReference="1016" description="Solid density rho_s" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m3" min="0.0" max="100000.0" start="12000.0"/>
+      <Real unit="kg/m3" min="0.1" max="100000.0" start="12000.0"/>
     </ScalarVariable>
     <!-- 18 -->
     <ScalarVariable name="solid.youngs_modulus" valueReference="1017" description="Young&apos;s modulus E of the solid" causality="parameter" variability="fixed" initial="exact">

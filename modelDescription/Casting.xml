@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Casting"
-  guid="{6bbf91bf-0167-5991-929a-352da196555a}"
+  guid="{0f9f5d21-b5bf-5b50-b4bf-639482307e0a}"
   description="Casting-scale solidification of an A356 plate: energy with latent heat, multicomponent mushy zone (lever rule or Scheil), eutectic plateau; cooling rate, thermal gradient, solidification time, Niyama criterion, optional mushy-zone flow, macrosegregation and hydrogen microporosity (physics.porosity: pore volume fraction and diameter at the probe, the casting porosity f_P), and a sampling window of the temperature, superficial velocity, liquid fraction and porosity fields (PHYSICS.md part A); window.x0, window.y0, window.width and window.height are tunable, so a master moves the window between steps. Inputs origin.x, origin.y, origin.density: the bifilm feedback, pore origins an external model adds in the window; origin.density is cumulative (1/m3 requested so far), each fmi2DoStep adds its increase since the previous step at (origin.x, origin.y) before advancing; a decrease, a non-finite value, an increase with physics.porosity off or with the point outside the window is an fmi2Error that leaves the state untouched"
   version="0.1.0"
   generationTool="castfmu-fmi2 0.1.0"
@@ -123,11 +123,11 @@
     </ScalarVariable>
     <!-- 2 -->
     <ScalarVariable name="domain.width" valueReference="1001" description="Casting width along x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" max="10.0" start="0.026"/>
+      <Real unit="m" min="0.0001" max="10.0" start="0.026"/>
     </ScalarVariable>
     <!-- 3 -->
     <ScalarVariable name="domain.height" valueReference="1002" description="Casting height along y (gravity along -y)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" max="10.0" start="0.3"/>
+      <Real unit="m" min="0.0001" max="10.0" start="0.3"/>
     </ScalarVariable>
     <!-- 4 -->
     <ScalarVariable name="mesh.nx" valueReference="1003" description="Cells along x (0 = from preset) (0 = from preset)" causality="parameter" variability="fixed" initial="exact">
@@ -147,7 +147,7 @@
     </ScalarVariable>
     <!-- 8 -->
     <ScalarVariable name="alloy.t_melt" valueReference="1007" description="Melting point of the solvent (pure Al 933.5 K)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="K" min="0.0" max="10000.0" start="933.5"/>
+      <Real unit="K" min="200.0" max="4000.0" start="933.5"/>
     </ScalarVariable>
     <!-- 9 -->
     <ScalarVariable name="alloy.latent_heat" valueReference="1008" description="Latent heat of fusion at t_melt" causality="parameter" variability="fixed" initial="exact">
@@ -155,27 +155,27 @@
     </ScalarVariable>
     <!-- 10 -->
     <ScalarVariable name="alloy.rho_l" valueReference="1009" description="Liquid density" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m3" min="0.0" max="100000.0" start="2420.0"/>
+      <Real unit="kg/m3" min="100.0" max="30000.0" start="2420.0"/>
     </ScalarVariable>
     <!-- 11 -->
     <ScalarVariable name="alloy.rho_s" valueReference="1010" description="Solid density" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m3" min="0.0" max="100000.0" start="2580.0"/>
+      <Real unit="kg/m3" min="100.0" max="30000.0" start="2580.0"/>
     </ScalarVariable>
     <!-- 12 -->
     <ScalarVariable name="alloy.c_l" valueReference="1011" description="Liquid specific heat" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="J/(kg.K)" min="0.0" max="100000.0" start="1180.0"/>
+      <Real unit="J/(kg.K)" min="50.0" max="10000.0" start="1180.0"/>
     </ScalarVariable>
     <!-- 13 -->
     <ScalarVariable name="alloy.c_s" valueReference="1012" description="Solid specific heat" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="J/(kg.K)" min="0.0" max="100000.0" start="1100.0"/>
+      <Real unit="J/(kg.K)" min="50.0" max="10000.0" start="1100.0"/>
     </ScalarVariable>
     <!-- 14 -->
     <ScalarVariable name="alloy.k_l" valueReference="1013" description="Liquid thermal conductivity" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="W/(m.K)" min="0.0" max="10000.0" start="80.0"/>
+      <Real unit="W/(m.K)" min="0.1" max="2000.0" start="80.0"/>
     </ScalarVariable>
     <!-- 15 -->
     <ScalarVariable name="alloy.k_s" valueReference="1014" description="Solid thermal conductivity" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="W/(m.K)" min="0.0" max="10000.0" start="150.0"/>
+      <Real unit="W/(m.K)" min="0.1" max="2000.0" start="150.0"/>
     </ScalarVariable>
     <!-- 16 -->
     <ScalarVariable name="alloy.microsegregation" valueReference="1015" description="Microsegregation model of the solutes (0 = lever, 1 = scheil)" causality="parameter" variability="fixed" initial="exact">
@@ -379,7 +379,7 @@
     </ScalarVariable>
     <!-- 66 -->
     <ScalarVariable name="flow.viscosity" valueReference="1065" description="Liquid dynamic viscosity" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa.s" min="0.0" max="10.0" start="0.0013"/>
+      <Real unit="Pa.s" min="0.0001" max="10.0" start="0.0013"/>
     </ScalarVariable>
     <!-- 67 -->
     <ScalarVariable name="flow.lambda2" valueReference="1066" description="Secondary dendrite arm spacing of the Kozeny-Carman permeability" causality="parameter" variability="fixed" initial="exact">
@@ -431,7 +431,7 @@
     </ScalarVariable>
     <!-- 79 -->
     <ScalarVariable name="porosity.sigma" valueReference="1078" description="Pore-liquid surface tension" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="0.0" max="10.0" start="0.86"/>
+      <Real unit="N/m" min="0.01" max="5.0" start="0.86"/>
     </ScalarVariable>
     <!-- 80 -->
     <ScalarVariable name="porosity.solubility_factor" valueReference="1079" description="Alloy correction f of the hydrogen solubility C = f S(T) sqrt(p/p0)" causality="parameter" variability="fixed" initial="exact">
