@@ -27,7 +27,8 @@ fn negative_conductivity_message_names_key_value_range_unit() {
 fn properties_outside_their_physical_range_are_refused_where_they_are_set() {
     // Issue 19: alloy.c_s = 1e-300 passed validation and failed at t = 0 as a
     // non-finite residual. Each of these is a number no metal has.
-    let cases: [(&str, fn(&mut CastingConfig), &str); 5] = [
+    type Case = (&'static str, fn(&mut CastingConfig), &'static str);
+    let cases: [Case; 5] = [
         (
             "alloy.c_s",
             |c| c.alloy.c_s = 1e-300,

@@ -2,7 +2,7 @@
 //! and the rigid chain through the FMUs' C ABI, the tracer chain on the models linked
 //! in, each to the casting's complete solidification (medians of repeated runs).
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use anyhow::Context as _;
 
@@ -18,7 +18,7 @@ struct ChainTiming {
     smallest_step: f64,
 }
 
-fn time_chain(scene: &PathBuf, in_process: bool, repeats: usize) -> anyhow::Result<ChainTiming> {
+fn time_chain(scene: &Path, in_process: bool, repeats: usize) -> anyhow::Result<ChainTiming> {
     let out = tempdir()?;
     let mut walls = Vec::new();
     let mut shares = Vec::new();
@@ -26,7 +26,7 @@ fn time_chain(scene: &PathBuf, in_process: bool, repeats: usize) -> anyhow::Resu
     let mut smallest_step = f64::NAN;
     for _ in 0..repeats {
         let report = couple(&CoupleOptions {
-            scene: scene.clone(),
+            scene: scene.to_path_buf(),
             out: Some(out.clone()),
             preset: None,
             fmu_dir: None,
