@@ -32,6 +32,7 @@ pub mod units;
 pub mod variables;
 
 pub use description::{documentation_html, guid, model_description_xml};
+pub use export::EXPORTED_FUNCTIONS_SOURCE;
 pub use instance::COMMUNICATION_POINT_TOLERANCE;
 pub use model::{Fmi2Model, Log, LogLevel, SetPhase, StepOutcome, ValueReference, VariableError};
 pub use variables::{
