@@ -49,10 +49,17 @@ impl GridPoint {
 }
 
 impl Grid {
-    /// Every variable, field by field, each in value-reference order.
+    /// Every variable, field by field, each in value-reference order (i fastest).
+    ///
+    /// One counter over every point rather than nested `flat_map`s: valgrind's memcheck
+    /// reports an "uninitialised value" in the optimised code of `FlatMap`'s inner
+    /// `Option` states (a false positive of the kind of rust-lang/rust#63023), and a
+    /// master that runs the FMUs under valgrind should see only its own errors.
     pub fn points(&self) -> impl Iterator<Item = GridPoint> {
-        (0..self.fields.len()).flat_map(|field| {
-            (0..GRID_NY).flat_map(move |j| (0..GRID_NX).map(move |i| GridPoint { field, i, j }))
+        (0..self.fields.len() * GRID_POINTS).map(|k| GridPoint {
+            field: k / GRID_POINTS,
+            i: k % GRID_NX,
+            j: k % GRID_POINTS / GRID_NX,
         })
     }
 
