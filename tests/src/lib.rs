@@ -1,4 +1,8 @@
-//! Cross-crate tests live in `tests/tests/`; this library holds what they share.
+//! Cross-crate tests live in `tests/tests/`; this library holds what they share, and
+//! the generator of the C header of the exports ([`c_header`], the `c-header` binary).
+
+pub mod c;
+pub mod c_header;
 
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
