@@ -2,7 +2,8 @@
 # Installs everything castfmu needs on a fresh machine of this kind (Debian 12, rustup
 # toolchain, CPython 3.11). Idempotent: a second run only checks.
 #  - Debian: unzip for inspecting FMUs, binutils (readelf) for the glibc check,
-#    libclang-dev for bindgen (fmi-sys), fonts-dejavu-core (the font of the PNG pictures)
+#    libclang-dev for bindgen (fmi-sys), fonts-dejavu-core (the font of the PNG pictures),
+#    a C compiler and valgrind for the C master of the tests (tests/c/)
 #  - Python venv .venv: fmpy (FMI master + validator), pytest, ziglang (a linker that
 #    targets glibc 2.28, so the FMU binaries load on older Linux)
 #  - cargo-zigbuild: drives cargo with zig as the linker
@@ -16,6 +17,9 @@ command -v unzip >/dev/null || need_apt+=(unzip)
 [ -f /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf ] || need_apt+=(fonts-dejavu-core)
 # fmi-sys (FMI 2.0 C types, used by the importer and the header check) runs bindgen
 dpkg -s libclang-dev >/dev/null 2>&1 || need_apt+=(libclang-dev)
+# the C master (tests/c/master.c) is compiled with the system compiler and run under valgrind
+command -v cc >/dev/null || need_apt+=(gcc libc6-dev)
+command -v valgrind >/dev/null || need_apt+=(valgrind)
 if [ ${#need_apt[@]} -gt 0 ]; then
   export DEBIAN_FRONTEND=noninteractive
   apt-get update -qq
