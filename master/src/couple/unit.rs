@@ -93,6 +93,10 @@ pub fn set_parameters<C>(
 /// An FMU instance of the chain.
 pub struct FmiUnit {
     name: String,
+    /// The name the FMU logs under: `name` made unique in the process, so that
+    /// instances of one name in parallel chains (tests) never read each other's
+    /// messages.
+    log_name: String,
     instance: Instance<CS>,
     references: HashMap<String, u32>,
     saved: Option<FmuState>,
@@ -102,7 +106,10 @@ impl FmiUnit {
     /// Instantiates `fmu` as `name` (the name the FMU logs under: unique in a chain).
     pub fn instantiate(fmu: &Fmu, name: &str) -> anyhow::Result<Self> {
         install_message_recorder();
-        let instance = fmu.instantiate(name, false)?;
+        static INSTANCES: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+        let id = INSTANCES.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        let log_name = format!("{name}#{id}");
+        let instance = fmu.instantiate(&log_name, false)?;
         let references = fmu
             .import()
             .model_description()
@@ -113,6 +120,7 @@ impl FmiUnit {
             .collect();
         Ok(Self {
             name: name.to_string(),
+            log_name,
             instance,
             references,
             saved: None,
@@ -124,7 +132,7 @@ impl FmiUnit {
             unit: self.name.clone(),
             call: call.to_string(),
             status: format!("{e:?}"),
-            messages: take_messages(&self.name).join("; "),
+            messages: take_messages(&self.log_name).join("; "),
         }
     }
 }
@@ -201,7 +209,9 @@ impl Unit for FmiUnit {
     fn do_step(&mut self, t: f64, h: f64) -> StepStatus {
         match self.instance.do_step(t, h, true) {
             Ok(_) => StepStatus::Completed,
-            Err(Fmi2Error::Discard) => StepStatus::Discarded(take_messages(&self.name).join("; ")),
+            Err(Fmi2Error::Discard) => {
+                StepStatus::Discarded(take_messages(&self.log_name).join("; "))
+            }
             Err(e) => StepStatus::Failed(self.error("fmi2DoStep", e).to_string()),
         }
     }
