@@ -4,30 +4,15 @@
 
 use castfmu_core::bifilm::iefgm::IefgmSimulation;
 use castfmu_core::bifilm::BifilmConfig;
-use castfmu_core::config::{scene_model, SceneModel};
+use castfmu_core::config::SceneModel;
 
 #[path = "../support/mutations.rs"]
 mod mutations;
 
-use mutations::{leaf_paths, runner, set_leaf, values, Tally};
+use mutations::{leaf_paths, runner, scenes_of, set_leaf, values, Tally};
 
 /// Fluid elements a mutated scene may have and still be stepped here.
 const MAX_ELEMENTS: u64 = 4_000;
-
-fn bifilm_scenes() -> Vec<(String, toml::Table)> {
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenes");
-    let mut scenes = Vec::new();
-    for entry in std::fs::read_dir(dir).unwrap() {
-        let path = entry.unwrap().path();
-        let text = std::fs::read_to_string(&path).unwrap();
-        if scene_model(&text) == Ok(SceneModel::Bifilm) {
-            let name = path.file_name().unwrap().to_string_lossy().into_owned();
-            scenes.push((name, text.parse::<toml::Table>().unwrap()));
-        }
-    }
-    scenes.sort_by(|a, b| a.0.cmp(&b.0));
-    scenes
-}
 
 fn check(tally: &mut Tally, name: &str, path: &str, table: &toml::Table) -> Result<(), String> {
     tally.tried += 1;
@@ -90,7 +75,7 @@ fn check(tally: &mut Tally, name: &str, path: &str, table: &toml::Table) -> Resu
 
 #[test]
 fn mutated_bifilm_scenes_are_refused_naming_the_key_or_step_finitely() {
-    let scenes = bifilm_scenes();
+    let scenes = scenes_of(SceneModel::Bifilm);
     assert!(scenes.len() >= 6, "{} bifilm scenes", scenes.len());
     let tally = std::cell::RefCell::new(Tally::default());
     let mut runner = runner(600);

@@ -3,31 +3,16 @@
 //! short step with finite outputs (or a clear error) — never a panic, a NaN or a hang.
 
 use castfmu_core::casting::{CastingConfig, CastingSimulation};
-use castfmu_core::config::{scene_model, SceneModel};
+use castfmu_core::config::SceneModel;
 
 #[path = "../support/mutations.rs"]
 mod mutations;
 
-use mutations::{leaf_paths, runner, set_leaf, values, Tally};
+use mutations::{leaf_paths, runner, scenes_of, set_leaf, values, Tally};
 
 /// Cells a mutated scene may have and still be stepped here (a 4000 × 4000 mesh is a
 /// valid scene, not a unit test).
 const MAX_CELLS: u64 = 20_000;
-
-fn casting_scenes() -> Vec<(String, toml::Table)> {
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenes");
-    let mut scenes = Vec::new();
-    for entry in std::fs::read_dir(dir).unwrap() {
-        let path = entry.unwrap().path();
-        let text = std::fs::read_to_string(&path).unwrap();
-        if scene_model(&text) == Ok(SceneModel::Casting) {
-            let name = path.file_name().unwrap().to_string_lossy().into_owned();
-            scenes.push((name, text.parse::<toml::Table>().unwrap()));
-        }
-    }
-    scenes.sort_by(|a, b| a.0.cmp(&b.0));
-    scenes
-}
 
 /// Loads the mutated scene; refused: the message names the key; accepted: a short
 /// step, finite probe values.
@@ -83,7 +68,7 @@ fn check(tally: &mut Tally, name: &str, path: &str, table: &toml::Table) -> Resu
 
 #[test]
 fn mutated_casting_scenes_are_refused_naming_the_key_or_run_finitely() {
-    let scenes = casting_scenes();
+    let scenes = scenes_of(SceneModel::Casting);
     assert!(scenes.len() >= 8, "{} casting scenes", scenes.len());
     let tally = std::cell::RefCell::new(Tally::default());
     let mut runner = runner(1000);

@@ -3,6 +3,7 @@
 //! subnormal, a random number over 600 decades, a random integer, a string, an array
 //! or a boolean. Deterministic: the runner's seed is fixed, so a failure repeats.
 
+use castfmu_core::config::{scene_model, SceneModel};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
 
@@ -78,4 +79,20 @@ pub struct Tally {
     pub step_refused: u32,
     /// Accepted but too large to step in a unit test (the cell count is printed).
     pub too_large: u32,
+}
+
+/// Every scene in `scenes/` of `model`, parsed, sorted by file name.
+pub fn scenes_of(model: SceneModel) -> Vec<(String, toml::Table)> {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenes");
+    let mut scenes = Vec::new();
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let path = entry.unwrap().path();
+        let text = std::fs::read_to_string(&path).unwrap();
+        if scene_model(&text) == Ok(model) {
+            let name = path.file_name().unwrap().to_string_lossy().into_owned();
+            scenes.push((name, text.parse::<toml::Table>().unwrap()));
+        }
+    }
+    scenes.sort_by(|a, b| a.0.cmp(&b.0));
+    scenes
 }
