@@ -14,6 +14,7 @@
 //! matrix both ways, the implicit scheme): `docs/NUMERICS.md`, "IEFGM coupling".
 
 pub mod coupling;
+pub mod rigid;
 
 use crate::bifilm::solid::{ElasticSolid, SolidError, SolidState};
 use crate::flow::{
@@ -23,12 +24,14 @@ use crate::numerics::mls::{MlsError, MlsScratch};
 use crate::numerics::neighbours::CellList;
 use crate::numerics::node_mesh::NodeMesh;
 use coupling::{CouplingMap, Footprint, MovedParticles, RigidMotion};
+use rigid::{BodyPose, FluidNodes, RigidBody, RigidConstraint};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 /// Rigidity penalty factor κ of the rigid mode (dimensionless): the
-/// constraint force (κ M_s/Δt)(I − P)v removes the non-rigid part of the
-/// interpolated velocity to O(1/κ) each step (measured in tests/iefgm.rs).
+/// constraint force (κ W/Δt)(I − P)v on the constraint points
+/// ([`rigid::RigidConstraint`]) removes the non-rigid part of their velocity
+/// to O(1/κ) each step (measured in tests/iefgm.rs).
 pub const RIGID_PENALTY: f64 = 1e3;
 
 /// Node rings added around the footprint of the augmentation block (the
@@ -338,6 +341,8 @@ pub struct IefgmSimulation {
     driven_walls: bool,
     neighbours: Vec<usize>,
     mls: MlsScratch,
+    /// Rigid mode: the body (reference geometry, excess mass and moment).
+    body: Option<RigidBody>,
 }
 
 fn invalid(
@@ -452,13 +457,13 @@ struct ParticleOperator {
     diagonal: Vec<f64>,
     /// Triplets (row dof, col dof, value).
     triplets: Vec<(usize, usize, f64)>,
-    /// Rigidity penalty κ/Δt with the rigid motion about which P projects.
-    rigid: Option<(f64, RigidMotion)>,
+    /// Rigid mode: the penalty κ/Δt, the constraint and the body centroid.
+    rigid: Option<(f64, RigidConstraint, [f64; 2])>,
 }
 
 impl ParticleOperator {
     /// X u per particle.
-    fn apply(&self, mass: &[f64], x: &[[f64; 2]], u: &[[f64; 2]]) -> Vec<[f64; 2]> {
+    fn apply(&self, u: &[[f64; 2]]) -> Vec<[f64; 2]> {
         let mut out: Vec<[f64; 2]> = u
             .iter()
             .zip(&self.diagonal)
@@ -467,36 +472,20 @@ impl ParticleOperator {
         for &(r, c, v) in &self.triplets {
             out[r / 2][r % 2] += v * u[c / 2][c % 2];
         }
-        if let Some((k, about)) = &self.rigid {
-            // κ/Δt M (u − P u): P u is the least-squares rigid motion of u.
-            let p = RigidMotion::project(mass, x, u);
-            let p = RigidMotion {
-                centroid: about.centroid,
-                ..p
-            };
-            for (i, o) in out.iter_mut().enumerate() {
-                let pu = p.velocity_at(x[i]);
-                o[0] += k * mass[i] * (u[i][0] - pu[0]);
-                o[1] += k * mass[i] * (u[i][1] - pu[1]);
-            }
-        }
+        // The rigidity constraint's forces have no resultant (its weighted
+        // residuals are orthogonal to the rigid motions): not part of X u.
         out
     }
 
     /// B = Φᵀ X Φ over the footprint dofs (row-major): X pulled back to the
     /// fluid nodes by the MLS map of (3.18)/(3.21).
-    fn pull_back(
-        &self,
-        map: &CouplingMap,
-        fp: &Footprint,
-        mass: &[f64],
-        x: &[[f64; 2]],
-    ) -> Vec<f64> {
+    fn pull_back(&self, map: &CouplingMap, fp: &Footprint) -> Vec<f64> {
         let mut block = vec![0.0; fp.len() * fp.len()];
         coupling::pull_back_diagonal(map, fp, &self.diagonal, &mut block);
         coupling::pull_back_triplets(map, fp, &self.triplets, &mut block);
-        if let Some((k, about)) = &self.rigid {
-            coupling::pull_back_rigid_penalty(map, fp, mass, x, about, *k, &mut block);
+        if let Some((k, con, about)) = &self.rigid {
+            let rows = con.rows(fp, *about);
+            con.pull_back_penalty(fp, &rows, *about, *k, &mut block);
         }
         block
     }
@@ -543,6 +532,8 @@ impl IefgmSimulation {
         let mass: Vec<f64> = areas.iter().map(|a| solid_density * a).collect();
         let n = x.len();
         let (lo, hi) = bounding_box(&x);
+        let body = (mode == CouplingMode::Rigid)
+            .then(|| RigidBody::new(&solid, solid_density, &mass, &excess_mass));
         let sim = Self {
             fluid: fluid_solver,
             area0: solid.area(),
@@ -575,6 +566,7 @@ impl IefgmSimulation {
             driven_walls,
             neighbours: Vec::new(),
             mls: MlsScratch::default(),
+            body,
         };
         sim.start()
     }
@@ -779,21 +771,24 @@ impl IefgmSimulation {
         let loads = self.distribute_force(&map, &forces);
         // The implicit part X of the particle equations, pulled back to the fluid.
         let op = self.particle_operator(&x, dt)?;
-        let block = self.assemble_block(&map, &op, &x)?;
+        let block = self.assemble_block(&map, &op)?;
         // (f) fluid solve.
         let solve = self.fluid.step(dt)?;
         let vf = self.fluid.velocity().to_vec();
         // (d) interpolate the solid velocity.
         let u = self.interpolate_velocity(&map, &vf, t_new)?;
         // Action–reaction: Σ_k (F_k − (B v)_k) against Σ_I (F_I − (X u)_I).
-        let xu = op.apply(&self.mass, &x, &u);
+        let xu = op.apply(&u);
         let block = block.as_ref().map(|(fp, b)| (&fp.dofs[..], &b[..]));
         let (total_force, residual) = coupling::action_reaction(&forces, &xu, &loads, block, &vf);
         report.action_reaction_residual = residual;
         report.total_force = total_force;
         // (e) move the particles.
         let moved = self.move_particles(&x, &u, dt);
-        report.non_rigid = moved.non_rigid;
+        report.non_rigid = match &op.rigid {
+            Some((_, con, _)) => con.non_rigid(&vf),
+            None => moved.non_rigid,
+        };
         self.check_domain(&moved.positions, t_new)?;
         report.fluid = Some(solve);
         self.commit(moved, dt, t_new, report)
@@ -928,18 +923,55 @@ impl IefgmSimulation {
             }
         }
         if self.mode == CouplingMode::Rigid {
-            let rigid_now = RigidMotion::project(&self.mass, x, &self.v);
-            op.rigid = Some((RIGID_PENALTY / dt, rigid_now));
+            let (con, pose) = self.rigid_constraint(x)?;
+            op.rigid = Some((RIGID_PENALTY / dt, con, pose.centroid));
         }
         Ok(op)
+    }
+
+    /// The rigid body's pose at the particles `x` (mass centroid, integrated
+    /// rotation) and its constraint there ([`RigidConstraint::build`]).
+    fn rigid_constraint(
+        &mut self,
+        x: &[[f64; 2]],
+    ) -> Result<(RigidConstraint, BodyPose), IefgmError> {
+        let centroid = RigidMotion::project(&self.mass, x, &vec![[0.0; 2]; x.len()]).centroid;
+        let pose = BodyPose {
+            centroid,
+            angle: self.angle,
+        };
+        let mesh = self.fluid.mesh();
+        let fluid = FluidNodes {
+            mesh,
+            xy: &self.node_xy,
+            cells: &self.node_cells,
+            support: self.fluid_support,
+            density: self.fluid.properties().density,
+        };
+        let body = self.body.as_mut().expect("rigid mode has a body");
+        let h = coupling::local_spacing(mesh, centroid);
+        let con =
+            RigidConstraint::build(body, &pose, h, &fluid, &mut self.neighbours, &mut self.mls)
+                .map_err(|e| IefgmError::SingularMls {
+                    particle: e.particle,
+                    position: e.position,
+                    time: self.time,
+                    source: e.source,
+                })?;
+        Ok((con, pose))
     }
 
     /// Nodes of the augmentation block: the current set while it still covers
     /// the footprint of Φ, else the footprint padded by [`FOOTPRINT_PAD`]
     /// node rings, so that the pattern and its symbolic LU change only every
     /// few steps.
-    fn block_footprint(&self, map: &CouplingMap) -> Footprint {
-        let needed = map.footprint();
+    fn block_footprint(&self, map: &CouplingMap, op: &ParticleOperator) -> Footprint {
+        let mut needed = map.footprint();
+        if let Some((_, con, _)) = &op.rigid {
+            needed.extend(con.footprint());
+            needed.sort_unstable();
+            needed.dedup();
+        }
         let current: Vec<usize> = self
             .fluid
             .augmentation_dofs()
@@ -956,17 +988,17 @@ impl IefgmSimulation {
         Footprint::from_nodes(nodes, self.node_xy.len())
     }
 
-    /// Block assembly: B = Φᵀ X Φ ((3.18), (3.21)) set as the fluid's
-    /// augmentation when X is used (implicit or rigid), else cleared.
+    /// Block assembly: B = Φᵀ X Φ ((3.18), (3.21)) plus the rigidity
+    /// constraint, set as the fluid's augmentation when used (implicit or
+    /// rigid), else cleared.
     fn assemble_block(
         &mut self,
         map: &CouplingMap,
         op: &ParticleOperator,
-        x: &[[f64; 2]],
     ) -> Result<Option<(Footprint, Vec<f64>)>, IefgmError> {
         if self.scheme == CouplingScheme::Implicit || self.mode == CouplingMode::Rigid {
-            let fp = self.block_footprint(map);
-            let block = op.pull_back(map, &fp, &self.mass, x);
+            let fp = self.block_footprint(map, op);
+            let block = op.pull_back(map, &fp);
             self.fluid.set_augmentation(&fp.dofs, &block)?;
             Ok(Some((fp, block)))
         } else {

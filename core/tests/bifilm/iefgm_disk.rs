@@ -33,10 +33,11 @@ fn reference_odes_match_physics_md() {
 
 /// Creeping flow (μ = 2 Pa s, Re ≈ 0.025): the rigid disk midway between the
 /// walls (10 mm apart, d/W = 0.2, end walls 1 W away) settles within 5 % of
-/// Faxén's wall-corrected drag on the 81 × 161 mesh. Measured ratios 0.777 /
-/// 0.905 / 0.965 on 21×41 / 41×81 / 81×161: first-order convergence (the MLS
-/// coupling smears the interface over ~h_f, enlarging the effective
-/// diameter); Richardson extrapolation 1.017.
+/// Faxén's wall-corrected drag on the 41 × 81 and 81 × 161 meshes. Measured
+/// ratios (t = 0.1 s) 0.985 / 1.032 / 1.027 on 21×41 / 41×81 / 81×161 with
+/// the ring constraint (docs/NUMERICS.md, "IEFGM coupling"; the penalty at
+/// every particle gave 0.777 / 0.905 / 0.965, a body ~h_f too large): the
+/// viscous boundary of the ring lies a fraction of h_f inside the body.
 #[test]
 fn creeping_settling_within_five_percent_of_faxen() {
     let mut ratios = Vec::new();
@@ -65,6 +66,7 @@ fn creeping_settling_within_five_percent_of_faxen() {
         );
         ratios.push(v / faxen);
     }
-    assert!(ratios[0] < ratios[1], "converges from below");
-    assert!((ratios[1] - 1.0).abs() < 0.05, "81x161: {}", ratios[1]);
+    for (r, mesh) in ratios.iter().zip(["41x81", "81x161"]) {
+        assert!((r - 1.0).abs() < 0.05, "{mesh}: {r}");
+    }
 }

@@ -30,8 +30,10 @@ pub struct CouplingMap {
 /// Failure to build the coupling map at one particle.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MapError {
-    /// Particle index.
+    /// Particle (or constraint point) index.
     pub particle: usize,
+    /// Its position (m).
+    pub position: [f64; 2],
     /// The MLS failure (names the point and the neighbour count).
     pub source: MlsError,
 }
@@ -69,8 +71,13 @@ impl CouplingMap {
         for (particle, &p) in x.iter().enumerate() {
             let support = MlsSupport::new(fluid_support, local_spacing(mesh, p));
             cells.within(p, support.radius(), neighbours);
-            shape_functions(p, nodes, neighbours, &support, scratch)
-                .map_err(|source| MapError { particle, source })?;
+            shape_functions(p, nodes, neighbours, &support, scratch).map_err(|source| {
+                MapError {
+                    particle,
+                    position: p,
+                    source,
+                }
+            })?;
             for (k, &node) in neighbours.iter().enumerate() {
                 if scratch.phi[k] != 0.0 {
                     map.node.push(node);
