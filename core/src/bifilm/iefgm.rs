@@ -457,8 +457,6 @@ struct ParticleOperator {
     diagonal: Vec<f64>,
     /// Triplets (row dof, col dof, value).
     triplets: Vec<(usize, usize, f64)>,
-    /// Rigid mode: the penalty κ/Δt, the constraint and the body centroid.
-    rigid: Option<(f64, RigidConstraint, [f64; 2])>,
 }
 
 impl ParticleOperator {
@@ -472,8 +470,6 @@ impl ParticleOperator {
         for &(r, c, v) in &self.triplets {
             out[r / 2][r % 2] += v * u[c / 2][c % 2];
         }
-        // The rigidity constraint's forces have no resultant (its weighted
-        // residuals are orthogonal to the rigid motions): not part of X u.
         out
     }
 
@@ -483,10 +479,6 @@ impl ParticleOperator {
         let mut block = vec![0.0; fp.len() * fp.len()];
         coupling::pull_back_diagonal(map, fp, &self.diagonal, &mut block);
         coupling::pull_back_triplets(map, fp, &self.triplets, &mut block);
-        if let Some((k, con, about)) = &self.rigid {
-            let rows = con.rows(fp, *about);
-            con.pull_back_penalty(fp, &rows, *about, *k, &mut block);
-        }
         block
     }
 }
@@ -759,10 +751,18 @@ impl IefgmSimulation {
     /// stages; the caller restores the fluid on error.
     fn try_step(&mut self, dt: f64, t_new: f64) -> Result<IefgmStepReport, IefgmError> {
         let x = self.x.clone();
-        let map = self.map(&x, self.time)?;
+        // The rigid body couples through its constraint, not through Φ.
+        let map = if self.mode == CouplingMode::Rigid {
+            CouplingMap::default()
+        } else {
+            self.map(&x, self.time)?
+        };
         let mut report = IefgmStepReport::empty(dt);
         if self.mode == CouplingMode::Tracer {
             return self.tracer_step(&map, x, dt, t_new, report);
+        }
+        if self.mode == CouplingMode::Rigid {
+            return self.rigid_body_step(x, dt, t_new, report);
         }
         // (b) interaction force at the particles, from the state at tⁿ.
         let fint = self.internal_force(&x, t_new)?;
@@ -785,13 +785,116 @@ impl IefgmSimulation {
         report.total_force = total_force;
         // (e) move the particles.
         let moved = self.move_particles(&x, &u, dt);
-        report.non_rigid = match &op.rigid {
-            Some((_, con, _)) => con.non_rigid(&vf),
-            None => moved.non_rigid,
-        };
         self.check_domain(&moved.positions, t_new)?;
         report.fluid = Some(solve);
         self.commit(moved, dt, t_new, report)
+    }
+
+    /// Rigid step (PHYSICS.md part B, (3.3)/(3.7) and (3.24) generalised, on
+    /// the rigid modes q = (U, ω) of the constraint, [`rigid`]): (b) the body's
+    /// weight and inertia load on q, (c) distributed by the rows ℓ of
+    /// q = L v, the constraint and the inertia Σ_a M̃_a ℓ_aᵀℓ_a/Δt (the
+    /// consistent Φᵀ M̃ P Φ/Δt: inertia on the rigid modes only) pulled back,
+    /// (f) the fluid solve, (d) q^{n+1} = L v^{n+1}, (e) the exact rigid move.
+    fn rigid_body_step(
+        &mut self,
+        x: Vec<[f64; 2]>,
+        dt: f64,
+        t_new: f64,
+        mut report: IefgmStepReport,
+    ) -> Result<IefgmStepReport, IefgmError> {
+        let (con, pose) = self.rigid_constraint(&x)?;
+        let fp = self.block_footprint(con.footprint());
+        let rows = con.rows(&fp, pose.centroid);
+        // (b) generalised load on q from the state at tⁿ.
+        let (load, inertia) = self.rigid_load(&x, dt);
+        // (c) F_k = Σ_a ℓ_a,k load_a: the partition of unity of ℓ (Σ_k ℓ_x = 1
+        // on the x dofs, 0 for ℓ_y and ℓ_ω) makes Σ_k F_k the body's force.
+        let mut loads = vec![[0.0; 2]; self.node_xy.len()];
+        for (p, &d) in fp.dofs.iter().enumerate() {
+            loads[d / 2][d % 2] = (0..3).map(|a| rows[a][p] * load[a]).sum();
+        }
+        self.fluid.nodal_load.copy_from_slice(&loads);
+        let mut block = vec![0.0; fp.len() * fp.len()];
+        con.pull_back_penalty(&fp, &rows, pose.centroid, RIGID_PENALTY / dt, &mut block);
+        for (row, m) in rows.iter().zip(inertia) {
+            if m != 0.0 {
+                coupling::rank_one(&mut block, row, m / dt);
+            }
+        }
+        self.fluid.set_augmentation(&fp.dofs, &block)?;
+        // (f) fluid solve.
+        let solve = self.fluid.step(dt)?;
+        let vf = self.fluid.velocity().to_vec();
+        // (d) the body's motion: the constraint's own rigid motion.
+        let q = rigid::apply_rows(&rows, &fp, &vf);
+        if q.iter().any(|c| !c.is_finite()) {
+            return Err(IefgmError::NonFinite {
+                what: "rigid-body velocity",
+                location: format!("body at ({:e}, {:e}) m", pose.centroid[0], pose.centroid[1]),
+                time: t_new,
+            });
+        }
+        // Action–reaction: the body's force (load − M̃ U^{n+1}/Δt) against
+        // Σ_k (F_k − (B v)_k) (the constraint's forces have no resultant).
+        let body_force = [[load[0], load[1]]];
+        let body_inertia = [[inertia[0] * q[0] / dt, inertia[1] * q[1] / dt]];
+        let (total, residual) = coupling::action_reaction(
+            &body_force,
+            &body_inertia,
+            &loads,
+            Some((&fp.dofs, &block)),
+            &vf,
+        );
+        report.action_reaction_residual = residual;
+        report.total_force = total;
+        // (e) move by the exact rigid motion.
+        let motion = RigidMotion {
+            centroid: pose.centroid,
+            velocity: [q[0], q[1]],
+            angular_velocity: q[2],
+            mass: 0.0,
+            inertia: 0.0,
+        };
+        let mut moved = coupling::rigid_move(&motion, &x, dt);
+        moved.non_rigid = con.non_rigid(&vf);
+        report.non_rigid = moved.non_rigid;
+        self.check_domain(&moved.positions, t_new)?;
+        report.fluid = Some(solve);
+        self.commit(moved, dt, t_new, report)
+    }
+
+    /// (3.3)/(3.7) on the rigid modes: the generalised load (F_x, F_y, T)
+    /// on q and the inertia (m̃, m̃, Ĩ) kept in the matrix (zero explicit).
+    /// Implicit: load M̃ qⁿ/Δt + m̃ g (the −M̃ q^{n+1}/Δt part in the matrix);
+    /// explicit: m̃ g − M̃ aⁿ, aⁿ the rigid fit of the lagged accelerations.
+    fn rigid_load(&self, x: &[[f64; 2]], dt: f64) -> ([f64; 3], [f64; 3]) {
+        let body = self.body.as_ref().expect("rigid mode has a body");
+        let (m, j) = (body.excess_mass(), body.excess_inertia());
+        let g = self.gravity;
+        if self.scheme == CouplingScheme::Implicit {
+            // self.v is a rigid field: its projection is exact.
+            let now = RigidMotion::project(&self.mass, x, &self.v);
+            let u = now.velocity;
+            (
+                [
+                    m * (u[0] / dt + g[0]),
+                    m * (u[1] / dt + g[1]),
+                    j * now.angular_velocity / dt,
+                ],
+                [m, m, j],
+            )
+        } else {
+            let a = RigidMotion::project(&self.mass, x, &self.accel);
+            (
+                [
+                    m * (g[0] - a.velocity[0]),
+                    m * (g[1] - a.velocity[1]),
+                    -j * a.angular_velocity,
+                ],
+                [0.0; 3],
+            )
+        }
     }
 
     /// Tracer step ((3.18), (3.22)): the fluid alone (not solved while at
@@ -900,8 +1003,8 @@ impl IefgmSimulation {
         loads
     }
 
-    /// Particle operator X = M̃/Δt + Δt K_t (implicit) + κ M_s/Δt (I − P)
-    /// (rigid): the part of (3.7) taken into the fluid matrix.
+    /// Particle operator X = M̃/Δt + Δt K_t (implicit elastic): the part of
+    /// (3.7) taken into the fluid matrix.
     fn particle_operator(
         &mut self,
         x: &[[f64; 2]],
@@ -910,7 +1013,6 @@ impl IefgmSimulation {
         let mut op = ParticleOperator {
             diagonal: vec![0.0; x.len()],
             triplets: Vec::new(),
-            rigid: None,
         };
         if self.scheme == CouplingScheme::Implicit {
             for (d, m) in op.diagonal.iter_mut().zip(&self.excess_mass) {
@@ -921,10 +1023,6 @@ impl IefgmSimulation {
                 self.solid.tangent(x, &mut k)?;
                 op.triplets = k.into_iter().map(|(r, c, v)| (r, c, dt * v)).collect();
             }
-        }
-        if self.mode == CouplingMode::Rigid {
-            let (con, pose) = self.rigid_constraint(x)?;
-            op.rigid = Some((RIGID_PENALTY / dt, con, pose.centroid));
         }
         Ok(op)
     }
@@ -965,13 +1063,7 @@ impl IefgmSimulation {
     /// the footprint of Φ, else the footprint padded by [`FOOTPRINT_PAD`]
     /// node rings, so that the pattern and its symbolic LU change only every
     /// few steps.
-    fn block_footprint(&self, map: &CouplingMap, op: &ParticleOperator) -> Footprint {
-        let mut needed = map.footprint();
-        if let Some((_, con, _)) = &op.rigid {
-            needed.extend(con.footprint());
-            needed.sort_unstable();
-            needed.dedup();
-        }
+    fn block_footprint(&self, needed: Vec<usize>) -> Footprint {
         let current: Vec<usize> = self
             .fluid
             .augmentation_dofs()
@@ -988,16 +1080,15 @@ impl IefgmSimulation {
         Footprint::from_nodes(nodes, self.node_xy.len())
     }
 
-    /// Block assembly: B = Φᵀ X Φ ((3.18), (3.21)) plus the rigidity
-    /// constraint, set as the fluid's augmentation when used (implicit or
-    /// rigid), else cleared.
+    /// Block assembly: B = Φᵀ X Φ ((3.18), (3.21)) set as the fluid's
+    /// augmentation when X is used (implicit), else cleared.
     fn assemble_block(
         &mut self,
         map: &CouplingMap,
         op: &ParticleOperator,
     ) -> Result<Option<(Footprint, Vec<f64>)>, IefgmError> {
-        if self.scheme == CouplingScheme::Implicit || self.mode == CouplingMode::Rigid {
-            let fp = self.block_footprint(map, op);
+        if self.scheme == CouplingScheme::Implicit {
+            let fp = self.block_footprint(map.footprint());
             let block = op.pull_back(map, &fp);
             self.fluid.set_augmentation(&fp.dofs, &block)?;
             Ok(Some((fp, block)))
@@ -1023,12 +1114,8 @@ impl IefgmSimulation {
         Ok(u)
     }
 
-    /// (e) (3.22) x^{n+1} = xⁿ + Δt v_I; rigid: the rigid projection of the
-    /// interpolated velocities and its exact motion ([`coupling::rigid_step`]).
+    /// (e) (3.22) x^{n+1} = xⁿ + Δt v_I.
     fn move_particles(&self, x: &[[f64; 2]], u: &[[f64; 2]], dt: f64) -> MovedParticles {
-        if self.mode == CouplingMode::Rigid {
-            return coupling::rigid_step(&self.mass, x, u, dt);
-        }
         let mut positions = x.to_vec();
         coupling::move_particles(&mut positions, u, dt);
         MovedParticles {

@@ -288,19 +288,28 @@ pub fn non_rigid_fraction(
 /// velocities that motion at the new positions.
 pub fn rigid_step(mass: &[f64], x: &[[f64; 2]], u: &[[f64; 2]], dt: f64) -> MovedParticles {
     let rigid = RigidMotion::project(mass, x, u);
-    let non_rigid = non_rigid_fraction(mass, x, u, &rigid);
+    MovedParticles {
+        non_rigid: non_rigid_fraction(mass, x, u, &rigid),
+        ..rigid_move(&rigid, x, dt)
+    }
+}
+
+/// (3.22) for a rigid body: the particles `x` moved by the exact rotation
+/// and translation of `motion` over `dt`, their velocities that motion at the
+/// new positions (non-rigid fraction 0).
+pub fn rigid_move(motion: &RigidMotion, x: &[[f64; 2]], dt: f64) -> MovedParticles {
     let mut positions = x.to_vec();
-    let cn = rigid.advance(&mut positions, dt);
+    let cn = motion.advance(&mut positions, dt);
     let moved = RigidMotion {
         centroid: cn,
-        ..rigid
+        ..*motion
     };
     let velocities = positions.iter().map(|p| moved.velocity_at(*p)).collect();
     MovedParticles {
         positions,
         velocities,
-        rotation: rigid.angular_velocity * dt,
-        non_rigid,
+        rotation: motion.angular_velocity * dt,
+        non_rigid: 0.0,
     }
 }
 

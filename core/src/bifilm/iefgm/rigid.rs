@@ -29,9 +29,11 @@ use crate::numerics::node_mesh::NodeMesh;
 /// spacings h_f (capped at half the inradius). Chosen by measurement
 /// (docs/NUMERICS.md, "IEFGM coupling"): with the MLS support of 2 h_f and
 /// the excess inertia on the rigid modes, the potential-flow (added-mass)
-/// boundary of the ring lies ≈ 0.6 h_f outside it, so the first-step
-/// acceleration of the Table 3.1 disk is within 2 % of the wall-corrected
-/// (ρs − ρf) g/(ρs + C_a ρf) at d/h_f = 8 and 16 (mean over mesh offsets).
+/// boundary of the ring lies ≈ 0.6 h_f outside it: the first-step
+/// acceleration of the Table 3.1 disk is 0.976 and 1.013 of the
+/// wall-corrected (ρs − ρf) g/(ρs + C_a ρf) at d/h_f = 8 and 16 (means over
+/// 9 positions on the mesh; 0.5 h_f gives 0.945 and 0.989, 0.75 h_f 1.042
+/// and 1.044).
 pub const RING_INSET: f64 = 0.6;
 
 /// Spacing of the ring points along the inset boundary, in fluid spacings
@@ -162,7 +164,9 @@ impl RigidBody {
         let target = (RING_SPACING * h).min(perimeter / 6.0);
         let mut ring = Vec::new();
         for l in &loops {
-            let n = ((loop_length(l) / target).round() as usize).max(3);
+            // An even count keeps a shape's mirror symmetries (with the
+            // origin of `resample_loop`): a symmetric body gets no torque.
+            let n = 2 * ((0.5 * loop_length(l) / target).round() as usize).max(2);
             for (p, nrm) in resample_loop(l, n) {
                 ring.push([p[0] - inset * nrm[0], p[1] - inset * nrm[1]]);
             }
@@ -213,14 +217,22 @@ fn loop_length(l: &[([f64; 2], [f64; 2])]) -> f64 {
         .sum()
 }
 
-/// `n` points equally spaced in arc length along the closed polygon `l`
-/// (at (k + ½)/n of its length), with the normals interpolated and rescaled.
+/// `n` points equally spaced in arc length along the closed polygon `l`,
+/// at (k + ½)/n of its length from an origin half the closing gap before the
+/// first point (the origin of the shapes' boundary parametrisation: θ = 0 of
+/// the disk, near the first corner of the square), with the normals
+/// interpolated and rescaled.
 fn resample_loop(l: &[([f64; 2], [f64; 2])], n: usize) -> Vec<([f64; 2], [f64; 2])> {
     let total = loop_length(l);
+    let (first, last) = (l[0].0, l[l.len() - 1].0);
+    let origin = 0.5 * (first[0] - last[0]).hypot(first[1] - last[1]);
     let mut out = Vec::with_capacity(n);
     let (mut seg, mut start) = (0, 0.0);
     for k in 0..n {
-        let s = (k as f64 + 0.5) / n as f64 * total;
+        let s = ((k as f64 + 0.5) / n as f64 * total - origin).rem_euclid(total);
+        if s < start {
+            (seg, start) = (0, 0.0);
+        }
         loop {
             let (p, q) = (l[seg].0, l[(seg + 1) % l.len()].0);
             let len = (p[0] - q[0]).hypot(p[1] - q[1]);
