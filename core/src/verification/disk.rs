@@ -126,6 +126,55 @@ pub fn faxen_settling_velocity(s: &Settling, width: f64) -> f64 {
     weight * denom / (4.0 * PI * s.mu)
 }
 
+/// Potential-flow added-mass coefficient C_a (added mass C_a ρf πR² per unit
+/// length) of a cylinder of radius `radius` at `centre` in the closed box
+/// [0, W] × [0, H] (`domain` = [W, H]), moving along y, to first order in the
+/// wall interaction (method of images: a doublet's image in a plane wall is
+/// its mirror doublet, Milne-Thomson, Theoretical Hydrodynamics):
+///
+///   C_a = 1 + 2k,   k = −v_i/V,   v_i = V R² Σ σ (Δy² − Δx²)/r⁴,
+///
+/// the velocity the image doublets induce at the centre: a y-doublet reflects
+/// with the same sign in the side walls and the opposite sign in the end
+/// walls, so the images sit at (2nW ± x₀, 2mH + y₀) with σ = +1 and
+/// (2nW ± x₀, 2mH − y₀) with σ = −1. The sum is taken column by column
+/// (each column's alternating doublets decay like 1/m³, the column sums
+/// exponentially in n once 2nW exceeds H: 40 columns serve H ≤ 20 W; the
+/// Table 3.1 box converges to 1e-9 with 10). Checks: a single wall at distance h gives
+/// C_a = 1 + R²/(2h²), a concentric circular wall of radius b gives
+/// 1 + 2R²/b², the first term of the exact (b² + R²)/(b² − R²). The neglected
+/// terms (images of the reflected doublet, the non-uniformity of the image
+/// flow over the body) are O((R/L)⁴), L the distance to the nearest wall.
+pub fn added_mass_in_box(radius: f64, centre: [f64; 2], domain: [f64; 2]) -> f64 {
+    let ([x0, y0], [w, h]) = (centre, domain);
+    let (columns, rows) = (40i64, 1000i64);
+    let mut v = 0.0;
+    for n in -columns..=columns {
+        for sx in [1.0, -1.0] {
+            let dx = 2.0 * n as f64 * w + sx * x0 - x0;
+            for m in -rows..=rows {
+                for (sy, sigma) in [(1.0, 1.0), (-1.0, -1.0)] {
+                    let dy = 2.0 * m as f64 * h + sy * y0 - y0;
+                    let r2 = dx * dx + dy * dy;
+                    if r2 == 0.0 {
+                        continue; // the body itself
+                    }
+                    v += sigma * (dy * dy - dx * dx) / (r2 * r2);
+                }
+            }
+        }
+    }
+    1.0 - 2.0 * radius * radius * v
+}
+
+/// Initial acceleration from rest (m/s², downward) of a cylinder released in
+/// a fluid at rest, with added-mass coefficient `c_a`: the weight balanced by
+/// the inertia of the body and of the potential flow it starts,
+/// a₀ = (ρs − ρf) g / (ρs + C_a ρf) (drag and history forces vanish at t = 0).
+pub fn initial_acceleration(s: &Settling, c_a: f64) -> f64 {
+    (s.rho_s - s.rho_f) * s.gravity / (s.rho_s + c_a * s.rho_f)
+}
+
 /// A rigid-disk run in a closed box.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DiskCase {

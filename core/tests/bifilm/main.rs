@@ -7,6 +7,7 @@ mod efg;
 mod iefgm;
 mod iefgm_disk;
 mod iefgm_extremes;
+mod iefgm_rigid;
 mod iefgm_soft;
 mod scene_mutations;
 mod solid;
