@@ -1,7 +1,7 @@
 //! The rigid mode's constraint (PHYSICS.md part B, (3.3)/(3.7) and (3.24)
 //! generalised; `docs/NUMERICS.md`, "IEFGM coupling"): the added mass of the
 //! start from rest against the method of images, the fluid outside the body
-//! in creeping flow, and the momentum balances of the constrained step.
+//! (creeping, and beside the body at Re ≈ 16), and the momentum balances of the constrained step.
 
 use castfmu_core::bifilm::iefgm::{IefgmSetup, IefgmSimulation};
 use castfmu_core::flow::{WallBc, WallConditions};
@@ -100,16 +100,24 @@ fn max_distance_change(x0: &[[f64; 2]], x: &[[f64; 2]]) -> f64 {
 }
 
 /// Nodal fluid speed over the body's speed, mean and max by distance from the
-/// body boundary in fluid spacings, bins (−∞, −½], (−½, 0], (0, ½], …, (2, 3].
-fn speed_profile(sim: &IefgmSimulation, radius: f64, h: f64) -> Vec<(f64, f64, f64)> {
+/// body boundary in fluid spacings, bins (−∞, −½], (−½, 0], (0, ½], …, (2, 3],
+/// leaving out the nodes within `rear` degrees of the axis behind the body.
+fn speed_profile(sim: &IefgmSimulation, radius: f64, h: f64, rear: f64) -> Vec<(f64, f64, f64)> {
     let d = sim.diagnostics();
     let u = d.velocity[0].hypot(d.velocity[1]);
+    let behind = [-d.velocity[0] / u, -d.velocity[1] / u];
     let edges = [f64::NEG_INFINITY, -0.5, 0.0, 0.5, 1.0, 1.5, 2.0, 3.0];
     let mesh = sim.fluid().mesh();
     let mut bins = vec![(0.0, 0.0f64, 0usize); edges.len() - 1];
     for k in 0..mesh.n_nodes() {
         let p = mesh.node_xy(k);
-        let s = ((p[0] - d.centroid[0]).hypot(p[1] - d.centroid[1]) - radius) / h;
+        let r = [p[0] - d.centroid[0], p[1] - d.centroid[1]];
+        let dist = r[0].hypot(r[1]);
+        let cos = (r[0] * behind[0] + r[1] * behind[1]) / dist.max(1e-300);
+        if cos > rear.to_radians().cos() {
+            continue;
+        }
+        let s = (dist - radius) / h;
         let v = sim.fluid().node_velocity(k);
         let ratio = v[0].hypot(v[1]) / u;
         if let Some(b) = (0..bins.len()).find(|&b| s > edges[b] && s <= edges[b + 1]) {
@@ -123,16 +131,46 @@ fn speed_profile(sim: &IefgmSimulation, radius: f64, h: f64) -> Vec<(f64, f64, f
         .collect()
 }
 
-/// Creeping flow (the disk of `creeping_settling_converges_to_faxen`, steady
-/// after ~1e-3 s: t = 0.02 s): no fluid node farther than h_f/2 outside the
-/// body moves faster than the body. In Stokes flow around a translating
-/// cylinder the lab-frame speed falls off from the body (no wake; at
-/// Re ≳ 6 a cylinder's recirculating wake does move faster than the body,
-/// so the claim is made where it is physics). Measured max 0.972 and 0.987
-/// beyond R + h_f/2 on 41×81 and 81×161 (the penalty at every particle: the
-/// issue's 1.02–1.075 at R to R + h/2). Bound 1: the claim itself.
+/// Runs `case` to `t_end` (s) and checks that no node beyond R + h_f/2 (and
+/// outside `rear` degrees about the rear axis) is faster than the body.
+fn check_outside_speeds(case: &DiskCase, t_end: f64, rear: f64, label: &str) {
+    let mut sim = IefgmSimulation::new(case.setup().unwrap()).unwrap();
+    sim.advance(t_end).unwrap();
+    let h = case.domain[0] / case.elements[0] as f64;
+    let profile = speed_profile(&sim, 0.5 * case.settling.diameter, h, rear);
+    eprintln!(
+        "{label} {}x{}, Re {:.1}: (r − R)/h_f ≤ edge: mean, max |v|/U",
+        case.elements[0],
+        case.elements[1],
+        sim.diagnostics().reynolds
+    );
+    for (edge, mean, max) in &profile {
+        eprintln!("  {edge:>5.1}: {mean:.3} {max:.3}");
+    }
+    for (edge, _, max) in &profile[3..] {
+        assert!(
+            *max <= 1.0,
+            "{label} {:?}, bin to {edge}: {max}",
+            case.elements
+        );
+    }
+}
+
+/// No fluid node farther than h_f/2 outside the body moves faster than the
+/// body (bound 1: the claim itself), where that is the physics:
+/// * creeping flow (the disk of `creeping_settling_converges_to_faxen`,
+///   steady after ~1e-3 s, t = 0.02 s), in every direction: in Stokes flow
+///   around a translating cylinder the lab-frame speed falls off from the
+///   body. Measured max 0.972 and 0.987 on 41×81 and 81×161;
+/// * the Table 3.1 disk at μ = 0.06 Pa s (Re ≈ 16, the regime), at
+///   t = 0.15 s (98 % of its plateau speed), outside the 45° about the rear
+///   axis: there the recirculating near wake of a cylinder at Re ≳ 6 does move
+///   faster than the body in the lab frame (measured up to 1.06, all within
+///   36° of the rear axis). Outside that sector measured max 0.909; the penalty at every particle gave 1.059 and 1.027
+///   at (R, R + h/2] and (R + h/2, R + h] beside the body (the issue's
+///   1.02–1.075: a ring of fluid dragged along).
 #[test]
-fn fluid_outside_never_outruns_the_body_in_creeping_flow() {
+fn fluid_outside_never_outruns_the_body() {
     for elements in [[41, 81], [81, 161]] {
         let mut case = DiskCase::table_3_1();
         case.settling.mu = 2.0;
@@ -140,21 +178,13 @@ fn fluid_outside_never_outruns_the_body_in_creeping_flow() {
         case.elements = elements;
         case.max_step = 5e-3;
         case.safety = 1.0;
-        let mut sim = IefgmSimulation::new(case.setup().unwrap()).unwrap();
-        sim.advance(0.02).unwrap();
-        let h = case.domain[0] / elements[0] as f64;
-        let profile = speed_profile(&sim, 0.5 * case.settling.diameter, h);
-        eprintln!(
-            "{}x{} creeping: (r − R)/h_f ≤ edge: mean, max |v|/U",
-            elements[0], elements[1]
-        );
-        for (edge, mean, max) in &profile {
-            eprintln!("  {edge:>5.1}: {mean:.3} {max:.3}");
-        }
-        for (edge, _, max) in &profile[3..] {
-            assert!(*max <= 1.0, "{elements:?}, bin to {edge}: {max}");
-        }
+        check_outside_speeds(&case, 0.02, 0.0, "creeping");
     }
+    let mut case = DiskCase::table_3_1();
+    case.settling.mu = 0.06;
+    case.max_step = 2e-3;
+    case.safety = 1.0;
+    check_outside_speeds(&case, 0.15, 45.0, "Re 16, outside the rear 90 deg");
 }
 
 /// The constrained step balances momentum: in a box whose walls are all
