@@ -2,8 +2,10 @@
 //! studies (PHYSICS.md part B "Verification references"), built on
 //! `castfmu_core::verification::disk` (the setup is built directly, not from a preset).
 
+use castfmu_core::bifilm::iefgm::IefgmSimulation;
 use castfmu_core::verification::disk::{
-    drag_ode, faxen_settling_velocity, fit_tanh, run_disk, DiskCase, DiskRun, DragLaw, Settling,
+    added_mass_in_box, drag_ode, faxen_settling_velocity, fit_tanh, initial_acceleration, run_disk,
+    DiskCase, DiskRun, DragLaw, Settling,
 };
 
 use super::table::{BenchRow, BenchTable};
@@ -37,13 +39,15 @@ pub fn disk() -> anyhow::Result<BenchTable> {
     let mut notes = Vec::new();
     let (base, walls) = timed_balanced()?;
     history_notes(&s, &base, &mut notes);
+    start_from_rest(&mut rows, &mut notes)?;
     let extrapolated = mesh_study(&s, &base, &mut rows, &mut notes)?;
     time_step_study(&base, &mut rows, &mut notes)?;
     cost_of_balanced(&base, walls, extrapolated, &mut rows, &mut notes);
     Ok(BenchTable {
         name: "disk".into(),
         error_meaning: format!(
-            "|v(t = {T_END} s) - extrapolated| / extrapolated (mesh rows: Richardson over meshes; time rows: over steps)"
+            "|v(t = {T_END} s) - extrapolated| / extrapolated (mesh rows: Richardson over meshes; time rows: over steps; \
+             start rows: |a(first step) / a0 - 1|, a0 the wall-corrected potential-flow start)"
         ),
         rows,
         notes,
@@ -79,6 +83,48 @@ fn history_notes(s: &Settling, base: &DiskRun, notes: &mut Vec<String>) {
             base.times[i], base.velocity[i], c1[i], white[i], white_am[i]
         ));
     }
+}
+
+/// The start from rest on the three meshes: one step of 1e-4 s (the viscous
+/// layer √(νΔt) is 0.5 % of R), the acceleration against the potential-flow
+/// a₀ = (ρs − ρf) g/(ρs + C_a ρf) with the box's C_a (method of images).
+fn start_from_rest(rows: &mut Vec<BenchRow>, notes: &mut Vec<String>) -> anyhow::Result<()> {
+    let dt = 1e-4;
+    let mut ratios = Vec::new();
+    for el in [[21, 41], [41, 81], [81, 161]] {
+        let case = DiskCase {
+            elements: el,
+            ..balanced()
+        };
+        let s = case.settling;
+        let c_a = added_mass_in_box(0.5 * s.diameter, case.centre, case.domain);
+        let a0 = initial_acceleration(&s, c_a);
+        let start = std::time::Instant::now();
+        let mut sim = IefgmSimulation::new(case.setup()?)?;
+        sim.step(dt)?;
+        let a = -sim.diagnostics().velocity[1] / dt;
+        rows.push(BenchRow {
+            preset: "start".into(),
+            mesh: mesh(&case),
+            dt,
+            error: (a / a0 - 1.0).abs(),
+            wall_time: start.elapsed().as_secs_f64(),
+            order: None,
+        });
+        ratios.push(format!("{a:.4} ({:.3} a0)", a / a0));
+        if el == [41, 81] {
+            notes.push(format!(
+                "start from rest: a0 = (rho_s - rho_f) g / (rho_s + C_a rho_f) = {a0:.4} m/s2 with the box's C_a = {c_a:.4} \
+                 (images; unbounded C_a = 1: {:.4} m/s2)",
+                initial_acceleration(&s, 1.0)
+            ));
+        }
+    }
+    notes.push(format!(
+        "  first-step acceleration (dt = {dt:.0e} s) on 21x41 / 41x81 / 81x161: {} m/s2",
+        ratios.join(" / ")
+    ));
+    Ok(())
 }
 
 /// Mesh study at the balanced step rule: three meshes (ratio 2), the observed order,
