@@ -5,7 +5,8 @@
 //! One step is the thesis's stages (b)–(f), each a function in [`coupling`]: interaction
 //! force (3.3)/(3.7), distribution to the fluid (3.19)–(3.21), fluid solve, velocity
 //! interpolation (3.18), particle move (3.22). Modes ([`CouplingMode`]): tracer, rigid
-//! (a constraint penalty, [`RIGID_PENALTY`]), elastic; schemes ([`CouplingScheme`]):
+//! (a constraint on an inset ring and the enclosed fluid, [`rigid`], with the excess
+//! inertia and weight on its rigid modes), elastic; schemes ([`CouplingScheme`]):
 //! the thesis's explicit one, and an implicit one with the solid's inertia and stiffness
 //! pulled back to the fluid. A step is refused on divergence ([`IefgmError`]), energy
 //! growth beyond [`ENERGY_MARGIN`] of the work budget included.
@@ -1060,7 +1061,8 @@ impl IefgmSimulation {
     }
 
     /// Nodes of the augmentation block: the current set while it still covers
-    /// the footprint of Φ, else the footprint padded by [`FOOTPRINT_PAD`]
+    /// the `needed` nodes (the footprint of Φ or of the rigid constraint),
+    /// else those padded by [`FOOTPRINT_PAD`]
     /// node rings, so that the pattern and its symbolic LU change only every
     /// few steps.
     fn block_footprint(&self, needed: Vec<usize>) -> Footprint {

@@ -1,7 +1,8 @@
 //! The rigid mode's constraint (PHYSICS.md part B, (3.3)/(3.7) and (3.24)
 //! generalised; `docs/NUMERICS.md`, "IEFGM coupling"): the added mass of the
 //! start from rest against the method of images, the fluid outside the body
-//! (creeping, and beside the body at Re ≈ 16), and the momentum balances of the constrained step.
+//! (creeping, and beside the body at Re ≈ 16), and the momentum balances of
+//! the constrained step.
 
 use castfmu_core::bifilm::iefgm::{IefgmSetup, IefgmSimulation};
 use castfmu_core::flow::{WallBc, WallConditions};
