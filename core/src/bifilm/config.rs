@@ -181,7 +181,8 @@ impl Default for SolidConfig {
 pub enum ModeKind {
     /// Passive tracer: particles follow the fluid, no feedback.
     Tracer,
-    /// Rigid body: translation and rotation projected from the particle velocities.
+    /// Rigid body: one translation and rotation, held by a constraint on the fluid
+    /// inside it (`bifilm::iefgm::rigid`).
     #[default]
     Rigid,
     /// Elastic solid (Hooke or neo-Hooke).
