@@ -150,18 +150,29 @@ fn a_wrong_signature_does_not_compile() {
     );
 }
 
+/// The host's target triple (`rustc -vV`).
+fn host_triple() -> String {
+    let rustc = std::env::var_os("RUSTC").unwrap_or_else(|| "rustc".into());
+    let mut cmd = std::process::Command::new(rustc);
+    cmd.arg("-vV");
+    let out = run(cmd, "rustc -vV");
+    String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .find_map(|l| l.strip_prefix("host: "))
+        .expect("rustc -vV names the host")
+        .to_string()
+}
+
 /// The directory of the fmi-sys package the workspace builds (its bindgen input).
+/// Offline and for the host only: a fresh machine has downloaded just the packages
+/// its own build needs, not those of other platforms in Cargo.lock.
 fn fmi_sys_dir(root: &Path) -> std::path::PathBuf {
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
     let mut cmd = std::process::Command::new(cargo);
-    cmd.args([
-        "metadata",
-        "--format-version",
-        "1",
-        "--offline",
-        "--manifest-path",
-    ])
-    .arg(root.join("Cargo.toml"));
+    cmd.args(["metadata", "--format-version", "1", "--offline"])
+        .args(["--filter-platform", &host_triple()])
+        .arg("--manifest-path")
+        .arg(root.join("Cargo.toml"));
     let out = run(cmd, "cargo metadata");
     assert!(
         out.status.success(),
