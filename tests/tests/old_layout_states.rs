@@ -8,7 +8,11 @@
 //! carries the GUID it was written for, so the states themselves are rewritten when
 //! the model description changes on purpose — last when the chain made Casting.fmu's
 //! window tunable and Bifilm.fmu got `numerics.max_substeps` — and the rewritten states
-//! still continue to the old build's outputs.
+//! still continue to the old build's outputs. Casting's still does; Bifilm's
+//! continuation was rewritten (`make_old_layout_states.py DIR --continue Bifilm`) when
+//! the rigid constraint changed on purpose (issue 20: the default bifilm is rigid, so
+//! its motion is not the old build's): the state of the old layout still loads and
+//! continues, now as today's rigid body does.
 
 use castfmu::fmu::Fmu;
 use castfmu_tests::{load_fmu, vr, workspace_root};
