@@ -12,6 +12,8 @@ use serde::{Deserialize, Serialize};
 
 use crate::config::Preset;
 
+pub use super::channel::{ChannelConfig, OutflowKind, ReferenceConfig};
+
 /// The `model` key a bifilm scene carries at its top level.
 pub use crate::config::BIFILM_MODEL_NAME as MODEL_NAME;
 
@@ -187,15 +189,19 @@ pub enum ModeKind {
     Rigid,
     /// Elastic solid (Hooke or neo-Hooke).
     Elastic,
+    /// Held body: the rigid constraint with the body's motion prescribed at rest
+    /// (the fluid flows past it; `bifilm::iefgm::force` measures the force).
+    Fixed,
 }
 
 impl ModeKind {
-    /// FMU integer code: 0 tracer, 1 rigid, 2 elastic.
+    /// FMU integer code: 0 tracer, 1 rigid, 2 elastic, 3 fixed.
     pub fn code(self) -> i32 {
         match self {
             ModeKind::Tracer => 0,
             ModeKind::Rigid => 1,
             ModeKind::Elastic => 2,
+            ModeKind::Fixed => 3,
         }
     }
     /// Inverse of [`Self::code`].
@@ -204,6 +210,7 @@ impl ModeKind {
             0 => Some(ModeKind::Tracer),
             1 => Some(ModeKind::Rigid),
             2 => Some(ModeKind::Elastic),
+            3 => Some(ModeKind::Fixed),
             _ => None,
         }
     }
@@ -401,6 +408,10 @@ pub struct BifilmConfig {
     pub farfield: FarFieldConfig,
     /// `[output]`.
     pub output: BifilmOutputConfig,
+    /// `[channel]`: inflow/outflow walls.
+    pub channel: ChannelConfig,
+    /// `[reference]`: the speed and length of the force coefficients.
+    pub reference: ReferenceConfig,
 }
 
 impl Default for BifilmConfig {
@@ -417,6 +428,8 @@ impl Default for BifilmConfig {
             run: RunConfig::default(),
             farfield: FarFieldConfig::default(),
             output: BifilmOutputConfig::default(),
+            channel: ChannelConfig::default(),
+            reference: ReferenceConfig::default(),
         }
     }
 }

@@ -15,6 +15,7 @@
 //! matrix both ways, the implicit scheme): `docs/NUMERICS.md`, "IEFGM coupling".
 
 pub mod coupling;
+pub mod force;
 pub mod rigid;
 
 use crate::bifilm::solid::{ElasticSolid, SolidError, SolidState};
@@ -25,6 +26,7 @@ use crate::numerics::mls::{MlsError, MlsScratch};
 use crate::numerics::neighbours::CellList;
 use crate::numerics::node_mesh::NodeMesh;
 use coupling::{CouplingMap, Footprint, MovedParticles, RigidMotion};
+use force::{BodyForce, InnerRate};
 use rigid::{BodyPose, FluidNodes, RigidBody, RigidConstraint};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
@@ -34,6 +36,13 @@ use thiserror::Error;
 /// ([`rigid::RigidConstraint`]) removes the non-rigid part of their velocity
 /// to O(1/κ) each step (measured in tests/iefgm.rs).
 pub const RIGID_PENALTY: f64 = 1e3;
+
+/// Hold factor of the fixed mode (dimensionless): the held body's rigid modes
+/// q = (U, ω) carry the penalty (κ_h/Δt′) M (q − q_p)², M the fluid mass and polar
+/// moment of the body's region, so that q leaks at F Δt′/(κ_h M) (measured on
+/// Schäfer–Turek 2D-1: |q|/Ū ≈ 1e-6); Δt′ = min(Δt, ρf h_f²/μ) keeps the ring's and
+/// the hold's penalties above the viscous stiffness in steps to a steady state.
+pub const HOLD_PENALTY: f64 = 1e6;
 
 /// Node rings added around the footprint of the augmentation block (the
 /// block's pattern then survives a displacement of about one fluid spacing).
@@ -54,6 +63,9 @@ pub enum CouplingMode {
     Rigid,
     /// Elastic body ([`ElasticSolid`]).
     Elastic,
+    /// Held body: the rigid constraint with the body's motion prescribed at rest
+    /// ([`rigid`], [`HOLD_PENALTY`]); the fluid flows past it.
+    Fixed,
 }
 
 /// Time coupling of the interaction force.
@@ -207,6 +219,9 @@ pub struct IefgmStepReport {
     /// Non-rigid fraction of the interpolated velocity (rigid mode):
     /// ‖(I − P)Φv‖ / ‖Φv‖ (mass-weighted RMS), 0 otherwise.
     pub non_rigid: f64,
+    /// The hydrodynamic force and torque on the solid ([`force`]; the control-volume
+    /// estimate is filled by [`IefgmSimulation::step`]).
+    pub body_force: BodyForce,
 }
 
 impl IefgmStepReport {
@@ -220,6 +235,7 @@ impl IefgmStepReport {
             energy: 0.0,
             energy_budget: 0.0,
             non_rigid: 0.0,
+            body_force: BodyForce::default(),
         }
     }
 }
@@ -263,6 +279,8 @@ pub struct Diagnostics {
     pub substeps: u64,
     /// Action–reaction residual of the last step (relative).
     pub action_reaction_residual: f64,
+    /// The hydrodynamic force and torque on the solid in the last step ([`force`]).
+    pub body_force: BodyForce,
 }
 
 /// Serialisable dynamic state (FMU get/set state), versioned. The solid's own
@@ -299,6 +317,9 @@ pub struct IefgmState {
     /// Whether a wall has driven the flow so far (energy check off).
     #[serde(default)]
     pub walls_driven: bool,
+    /// The force on the solid in the last step (an output, restored with the state).
+    #[serde(default)]
+    pub body_force: BodyForce,
 }
 
 /// The coupled fluid + solid model. Clone is a deep copy.
@@ -342,8 +363,13 @@ pub struct IefgmSimulation {
     driven_walls: bool,
     neighbours: Vec<usize>,
     mls: MlsScratch,
-    /// Rigid mode: the body (reference geometry, excess mass and moment).
+    /// Rigid and fixed modes: the body (reference geometry, excess mass and moment).
     body: Option<RigidBody>,
+    /// The force on the solid in the last step.
+    body_force: BodyForce,
+    /// The step's rate of change of the momentum inside the body and the centroid
+    /// (between the stage that measures it and [`Self::step`]'s control volume).
+    pending_force: (InnerRate, [f64; 2]),
 }
 
 fn invalid(
@@ -525,7 +551,7 @@ impl IefgmSimulation {
         let mass: Vec<f64> = areas.iter().map(|a| solid_density * a).collect();
         let n = x.len();
         let (lo, hi) = bounding_box(&x);
-        let body = (mode == CouplingMode::Rigid)
+        let body = matches!(mode, CouplingMode::Rigid | CouplingMode::Fixed)
             .then(|| RigidBody::new(&solid, solid_density, &mass, &excess_mass));
         let sim = Self {
             fluid: fluid_solver,
@@ -560,6 +586,8 @@ impl IefgmSimulation {
             neighbours: Vec::new(),
             mls: MlsScratch::default(),
             body,
+            body_force: BodyForce::default(),
+            pending_force: Default::default(),
         };
         sim.start()
     }
@@ -697,7 +725,8 @@ impl IefgmSimulation {
     /// * elastic ([`Self::elastic_limit`]): only for the explicit elastic
     ///   scheme; the implicit scheme takes f_int into the fluid matrix;
     /// * viscous ρf h_f²/μ: does not apply, viscosity is backward Euler in the
-    ///   fluid (unconditionally stable) and never lagged by the coupling.
+    ///   fluid (unconditionally stable) and never lagged by the coupling;
+    /// * a fixed body does not move: max_step alone.
     pub fn stable_step(&self) -> f64 {
         let mesh = self.fluid.mesh();
         let h = self
@@ -709,7 +738,8 @@ impl IefgmSimulation {
             .fluid_max_speed()
             .max(self.v.iter().map(|u| u[0].hypot(u[1])).fold(0.0, f64::max));
         let mut dt = self.max_step;
-        if vmax > 0.0 {
+        // A held body does not move: only the step bound applies (backward Euler).
+        if vmax > 0.0 && self.mode != CouplingMode::Fixed {
             dt = dt.min(self.safety * h / vmax);
         }
         if self.mode == CouplingMode::Elastic && self.scheme == CouplingScheme::Explicit {
@@ -736,7 +766,10 @@ impl IefgmSimulation {
         let t_new = self.time + dt;
         let backup_velocity = self.fluid.velocity().to_vec();
         let backup_time = self.fluid.time();
-        let result = self.try_step(dt, t_new);
+        let mut result = self.try_step(dt, t_new);
+        if let Ok(report) = result.as_mut() {
+            self.record_force(report, &backup_velocity, dt);
+        }
         if result.is_err() {
             // The fluid keeps its velocity on its own errors; restore it after
             // failures of the later stages too.
@@ -753,7 +786,8 @@ impl IefgmSimulation {
     fn try_step(&mut self, dt: f64, t_new: f64) -> Result<IefgmStepReport, IefgmError> {
         let x = self.x.clone();
         // The rigid body couples through its constraint, not through Φ.
-        let map = if self.mode == CouplingMode::Rigid {
+        let held = matches!(self.mode, CouplingMode::Rigid | CouplingMode::Fixed);
+        let map = if held {
             CouplingMap::default()
         } else {
             self.map(&x, self.time)?
@@ -762,7 +796,7 @@ impl IefgmSimulation {
         if self.mode == CouplingMode::Tracer {
             return self.tracer_step(&map, x, dt, t_new, report);
         }
-        if self.mode == CouplingMode::Rigid {
+        if held {
             return self.rigid_body_step(x, dt, t_new, report);
         }
         // (b) interaction force at the particles, from the state at tⁿ.
@@ -784,6 +818,7 @@ impl IefgmSimulation {
         let (total_force, residual) = coupling::action_reaction(&forces, &xu, &loads, block, &vf);
         report.action_reaction_residual = residual;
         report.total_force = total_force;
+        report.body_force = self.elastic_force(&x, &forces, &xu, &u, total_force, dt);
         // (e) move the particles.
         let moved = self.move_particles(&x, &u, dt);
         self.check_domain(&moved.positions, t_new)?;
@@ -807,8 +842,15 @@ impl IefgmSimulation {
         let (con, pose) = self.rigid_constraint(&x)?;
         let fp = self.block_footprint(con.footprint());
         let rows = con.rows(&fp, pose.centroid);
+        let fixed = self.mode == CouplingMode::Fixed;
+        // The penalties' step: Δt′ = min(Δt, ρf h²/μ) when held ([`HOLD_PENALTY`]).
+        let dt_penalty = if fixed { self.hold_step(pose.centroid, dt) } else { dt };
         // (b) generalised load on q from the state at tⁿ.
-        let (load, inertia) = self.rigid_load(&x, dt);
+        let (load, inertia) = if fixed {
+            self.hold_load(&x, pose.centroid, dt, dt_penalty)
+        } else {
+            self.rigid_load(&x, dt)
+        };
         // (c) F_k = Σ_a ℓ_a,k load_a: the partition of unity of ℓ (Σ_k ℓ_x = 1
         // on the x dofs, 0 for ℓ_y and ℓ_ω) makes Σ_k F_k the body's force.
         let mut loads = vec![[0.0; 2]; self.node_xy.len()];
@@ -817,7 +859,13 @@ impl IefgmSimulation {
         }
         self.fluid.nodal_load.copy_from_slice(&loads);
         let mut block = vec![0.0; fp.len() * fp.len()];
-        con.pull_back_penalty(&fp, &rows, pose.centroid, RIGID_PENALTY / dt, &mut block);
+        con.pull_back_penalty(
+            &fp,
+            &rows,
+            pose.centroid,
+            RIGID_PENALTY / dt_penalty,
+            &mut block,
+        );
         for (row, m) in rows.iter().zip(inertia) {
             if m != 0.0 {
                 coupling::rank_one(&mut block, row, m / dt);
@@ -849,6 +897,10 @@ impl IefgmSimulation {
         );
         report.action_reaction_residual = residual;
         report.total_force = total;
+        // The held body stays at rest: q is the penalty's leak, not its motion.
+        let q = if fixed { [0.0; 3] } else { q };
+        let torque = load[2] - inertia[2] * rigid::apply_rows(&rows, &fp, &vf)[2] / dt;
+        report.body_force = self.rigid_force(&x, pose.centroid, q, total, torque, dt);
         // (e) move by the exact rigid motion.
         let motion = RigidMotion {
             centroid: pose.centroid,
@@ -1331,7 +1383,7 @@ impl IefgmSimulation {
         }
         let fit = RigidMotion::project(areas, &self.x, &self.v);
         let rotation = match self.mode {
-            CouplingMode::Rigid => self.angle,
+            CouplingMode::Rigid | CouplingMode::Fixed => self.angle,
             _ => coupling::rotation_angle(areas, self.solid.reference_positions(), &self.x),
         };
         let (area, max_strain) = match self.mode {
@@ -1358,6 +1410,7 @@ impl IefgmSimulation {
             reynolds: props.density * v[0].hypot(v[1]) * self.width0 / props.viscosity,
             substeps: self.substeps,
             action_reaction_residual: self.residual,
+            body_force: self.body_force,
         }
     }
 
@@ -1377,6 +1430,7 @@ impl IefgmSimulation {
             residual: self.residual,
             solid: (self.mode == CouplingMode::Elastic).then(|| self.solid.state()),
             walls_driven: self.driven_walls,
+            body_force: self.body_force,
         }
     }
 
@@ -1430,6 +1484,7 @@ impl IefgmSimulation {
         self.gravity_work = state.gravity_work;
         self.residual = state.residual;
         self.driven_walls = state.walls_driven || walls_driven(self.fluid.walls());
+        self.body_force = state.body_force;
         Ok(())
     }
 }

@@ -6,6 +6,7 @@
 //! (parse, validate, resolve the preset), [`farfield`] the exchange-grid input;
 //! `BifilmConfig::setup` builds the IEFGM problem.
 
+pub mod channel;
 pub mod config;
 pub mod efg;
 pub mod farfield;
@@ -18,8 +19,8 @@ pub mod solid;
 
 pub use config::{
     terminal_speed_estimate, BifilmConfig, BifilmDomainConfig, BifilmMeshConfig, BifilmNumerics,
-    BifilmOutputConfig, CouplingConfig, FarFieldConfig, FluidConfig, GravityConfig, MaterialKind,
-    ModeKind, NonlinearKind, NumericsConfig, RunConfig, SchemeKind, ShapeKind, SolidConfig,
+    BifilmOutputConfig, ChannelConfig, CouplingConfig, FarFieldConfig, FluidConfig, GravityConfig, MaterialKind,
+    ModeKind, NonlinearKind, NumericsConfig, OutflowKind, ReferenceConfig, RunConfig, SchemeKind, ShapeKind, SolidConfig,
     MODEL_NAME,
 };
 pub use farfield::FarField;

@@ -8,12 +8,14 @@
 //! 0 = "from preset".
 
 use crate::config::registry::{
-    integer, optional_real_param, positive, real, real_or_preset, real_param, ParamKind, ParamSpec,
-    ParamValue, PRESETS,
+    bool_param, integer, optional_real_param, positive, real, real_or_preset, real_param,
+    ParamKind, ParamSpec, ParamValue, PRESETS,
 };
 use crate::config::{ConfigError, Preset};
 
-use super::config::{BifilmConfig, MaterialKind, ModeKind, NonlinearKind, SchemeKind, ShapeKind};
+use super::config::{
+    BifilmConfig, MaterialKind, ModeKind, NonlinearKind, OutflowKind, SchemeKind, ShapeKind,
+};
 
 /// One scalar of [`BifilmConfig`]: the shared [`ParamSpec`] (key, unit, meaning,
 /// kind, getter/setter; `range_text`, `check`, `apply`).
@@ -36,7 +38,8 @@ pub fn find_bifilm_param(key: &str) -> Result<&'static BifilmParam, ConfigError>
 
 const SHAPES: &[(i32, &str)] = &[(0, "disk"), (1, "square")];
 const MATERIALS: &[(i32, &str)] = &[(0, "hooke"), (1, "neo_hooke")];
-const MODES: &[(i32, &str)] = &[(0, "tracer"), (1, "rigid"), (2, "elastic")];
+const MODES: &[(i32, &str)] = &[(0, "tracer"), (1, "rigid"), (2, "elastic"), (3, "fixed")];
+const OUTFLOWS: &[(i32, &str)] = &[(0, "do_nothing"), (1, "parallel")];
 const SCHEMES: &[(i32, &str)] = &[(0, "explicit"), (1, "implicit")];
 const NONLINEAR: &[(i32, &str)] = &[(0, "from preset"), (1, "picard"), (2, "linearised")];
 const FROM_PRESET: &[(i32, &str)] = &[(0, "from preset")];
@@ -100,6 +103,7 @@ fn build_params() -> Vec<BifilmParam> {
         numerics_params(),
         run_params(),
         farfield_params(),
+        channel_params(),
     ]
     .into_iter()
     .flatten()
@@ -265,7 +269,7 @@ fn coupling_params() -> Vec<BifilmParam> {
     vec![
         enum_param!(
             "coupling.mode",
-            "What the solid is: passive tracer, rigid body or elastic",
+            "What the solid is: passive tracer, rigid body, elastic, or fixed (held at rest)",
             MODES,
             ModeKind,
             coupling.mode
@@ -408,5 +412,45 @@ fn farfield_params() -> Vec<BifilmParam> {
                 }
             },
         },
+    ]
+}
+
+/// `[channel]` and `[reference]`: the channel walls past the solid and the scales of
+/// its force coefficients (`bifilm::channel`).
+fn channel_params() -> Vec<BifilmParam> {
+    vec![
+        bool_param!(
+            "channel.enabled",
+            "Parabolic inflow on the left wall, outflow on the right, no slip top and bottom (off: closed box)",
+            channel.enabled
+        ),
+        real_param!(
+            "channel.mean_speed",
+            "m/s",
+            "Mean inflow speed of the parabolic profile (centre line 3/2 of it)",
+            real(-1e3, 1e3, false, false),
+            channel.mean_speed
+        ),
+        enum_param!(
+            "channel.outflow",
+            "Outflow condition of the right wall",
+            OUTFLOWS,
+            OutflowKind,
+            channel.outflow
+        ),
+        optional_real_param!(
+            "reference.speed",
+            "m/s",
+            "Reference speed U of C = 2F/(rho_f U^2 L) (0 = channel.mean_speed when the channel is on, else no coefficients)",
+            real_or_preset(1e-9, 1e3),
+            reference.speed
+        ),
+        optional_real_param!(
+            "reference.length",
+            "m",
+            "Reference length L of the force coefficients (0 = solid.size)",
+            real_or_preset(1e-9, 1e3),
+            reference.length
+        ),
     ]
 }

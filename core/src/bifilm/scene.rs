@@ -7,7 +7,6 @@
 use super::config::{BifilmConfig, BifilmNumerics, ModeKind, ShapeKind, MODEL_NAME};
 use super::params::bifilm_params;
 use super::preset::rule;
-use super::terminal_speed_estimate;
 use crate::config::error::parse_toml;
 use crate::config::{format_number, ConfigError};
 
@@ -67,6 +66,15 @@ impl BifilmConfig {
                     ),
                 ));
             }
+        }
+        if self.channel.enabled && self.farfield.enabled {
+            return Err(inconsistent(
+                "channel.enabled",
+                "true".into(),
+                "the channel's walls and the far field's are exclusive: set farfield.enabled \
+                 = false or channel.enabled = false"
+                    .into(),
+            ));
         }
         if s.poisson >= 0.5 && self.coupling.mode == ModeKind::Elastic {
             return Err(inconsistent(
@@ -160,7 +168,7 @@ impl BifilmConfig {
         let (pnx, pny) = r.cells(self.domain.width, self.domain.height);
         let nx = self.mesh.nx.map_or(pnx, |v| v as usize);
         let ny = self.mesh.ny.map_or(pny, |v| v as usize);
-        let speed = terminal_speed_estimate(self);
+        let speed = self.flow_speed_scale();
         let f = &self.fluid;
         BifilmNumerics {
             nx,
@@ -175,7 +183,8 @@ impl BifilmConfig {
             max_step: self.coupling.max_step.unwrap_or(r.max_step),
             safety: self.coupling.safety.unwrap_or(r.safety),
             // λ = 1e6 × max(μ, ρ U L) (crate::flow::FluidNumerics::for_flow): U the
-            // constant-C_D terminal speed, L the solid's size.
+            // constant-C_D terminal speed or the channel's centre-line speed, L the
+            // solid's size.
             penalty: f
                 .penalty
                 .unwrap_or(1e6 * f.viscosity.max(f.density * speed * self.solid.size)),

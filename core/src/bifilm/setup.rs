@@ -97,6 +97,8 @@ impl BifilmConfig {
         let fluid_mesh = self.fluid_mesh()?;
         let walls = if self.farfield.enabled {
             farfield.wall_conditions(&fluid_mesh)
+        } else if self.channel.enabled {
+            self.channel.walls()
         } else {
             WallConditions::closed()
         };
@@ -140,6 +142,7 @@ impl BifilmConfig {
                 ModeKind::Tracer => CouplingMode::Tracer,
                 ModeKind::Rigid => CouplingMode::Rigid,
                 ModeKind::Elastic => CouplingMode::Elastic,
+                ModeKind::Fixed => CouplingMode::Fixed,
             },
             scheme: match self.coupling.scheme {
                 SchemeKind::Explicit => CouplingScheme::Explicit,

@@ -362,7 +362,8 @@ impl Fmi2Model for BifilmModel {
         self.simulation = Some(sim);
         self.apply_farfield()?;
         if let Some(sim) = &self.simulation {
-            self.outputs = outputs::output_values(sim, start_time);
+            self.outputs =
+                outputs::output_values(sim, self.config.coefficient_scales(), start_time);
         }
         Ok(())
     }
@@ -378,6 +379,7 @@ impl Fmi2Model for BifilmModel {
             return StepOutcome::Failed { reason };
         }
         let start_time = self.start_time;
+        let scales = self.config.coefficient_scales();
         let Some(sim) = self.simulation.as_mut() else {
             unreachable!("checked above");
         };
@@ -400,7 +402,7 @@ impl Fmi2Model for BifilmModel {
         let before = sim.diagnostics().substeps;
         match sim.advance(h) {
             Ok(_) => {
-                self.outputs = outputs::output_values(sim, start_time);
+                self.outputs = outputs::output_values(sim, scales, start_time);
                 let taken = sim.diagnostics().substeps - before;
                 if taken > 1 {
                     log.log(
@@ -416,7 +418,7 @@ impl Fmi2Model for BifilmModel {
             }
             Err(error) => {
                 // The outputs show the consistent state the step stopped at.
-                self.outputs = outputs::output_values(sim, start_time);
+                self.outputs = outputs::output_values(sim, scales, start_time);
                 let reached = (start_time + error.reached_time).clamp(current, current + h);
                 StepOutcome::Discarded {
                     reached_time: reached,

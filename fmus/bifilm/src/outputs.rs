@@ -28,10 +28,18 @@ pub enum Output {
     Time,
     /// Integer: internal coupled steps since the start.
     Substeps,
+    ForceX,
+    ForceY,
+    Torque,
+    DragCoefficient,
+    LiftCoefficient,
+    ForceCvX,
+    ForceCvY,
+    PressureDifference,
 }
 
 /// (output, value reference, name, unit, description).
-pub const OUTPUTS: [(Output, ValueReference, &str, &str, &str); 16] = [
+pub const OUTPUTS: [(Output, ValueReference, &str, &str, &str); 24] = [
     (
         Output::CentroidX,
         1,
@@ -143,6 +151,62 @@ pub const OUTPUTS: [(Output, ValueReference, &str, &str, &str); 16] = [
         "solver.substeps",
         "",
         "Internal coupled steps taken since the start",
+    ),
+    (
+        Output::ForceX,
+        17,
+        "solid.force_x",
+        "N/m",
+        "Hydrodynamic force on the solid beyond hydrostatics, x (per metre of depth), from the interaction force",
+    ),
+    (
+        Output::ForceY,
+        18,
+        "solid.force_y",
+        "N/m",
+        "Hydrodynamic force on the solid beyond hydrostatics, y (per metre of depth), from the interaction force",
+    ),
+    (
+        Output::Torque,
+        19,
+        "solid.torque",
+        "N",
+        "Hydrodynamic torque on the solid about its centroid (N m per metre of depth), counter-clockwise",
+    ),
+    (
+        Output::DragCoefficient,
+        20,
+        "solid.drag_coefficient",
+        "1",
+        "2 force_x / (rho_f U^2 L) with reference.speed U and reference.length L (0 without a reference speed)",
+    ),
+    (
+        Output::LiftCoefficient,
+        21,
+        "solid.lift_coefficient",
+        "1",
+        "2 force_y / (rho_f U^2 L) (0 without a reference speed)",
+    ),
+    (
+        Output::ForceCvX,
+        22,
+        "solid.force_cv_x",
+        "N/m",
+        "The same force from a control-volume momentum balance around the solid, x (cross-check)",
+    ),
+    (
+        Output::ForceCvY,
+        23,
+        "solid.force_cv_y",
+        "N/m",
+        "The same force from a control-volume momentum balance around the solid, y (cross-check)",
+    ),
+    (
+        Output::PressureDifference,
+        24,
+        "solid.pressure_difference",
+        "Pa",
+        "p(front) - p(back): the pressure at the solid's left edge minus its right edge on its centre line",
     ),
 ];
 
@@ -263,9 +327,15 @@ impl Output {
 }
 
 /// Every output's value from a running simulation, in [`Output::all`] order (the
-/// Integer sub-step count as a float). Computed once per communication step.
-pub fn output_values(sim: &IefgmSimulation, start_time: f64) -> Vec<f64> {
+/// Integer sub-step count as a float), `scales` the reference speed and length of the
+/// force coefficients ([`BifilmConfig::coefficient_scales`]). Computed once per
+/// communication step.
+pub fn output_values(sim: &IefgmSimulation, scales: Option<[f64; 2]>, start_time: f64) -> Vec<f64> {
     let d = sim.diagnostics();
+    let f = d.body_force;
+    let rho = sim.fluid().properties().density;
+    // C = 2 F / (ρf U² L) (Schäfer–Turek 1996); 0 without a reference speed.
+    let coefficient = |force: f64| scales.map_or(0.0, |[u, l]| 2.0 * force / (rho * u * u * l));
     Output::all()
         .map(|o| match o {
             Output::CentroidX => d.centroid[0],
@@ -284,6 +354,14 @@ pub fn output_values(sim: &IefgmSimulation, start_time: f64) -> Vec<f64> {
             Output::StableStep => sim.stable_step(),
             Output::Time => start_time + sim.time(),
             Output::Substeps => d.substeps as f64,
+            Output::ForceX => f.force[0],
+            Output::ForceY => f.force[1],
+            Output::Torque => f.torque,
+            Output::DragCoefficient => coefficient(f.force[0]),
+            Output::LiftCoefficient => coefficient(f.force[1]),
+            Output::ForceCvX => f.cv_force[0],
+            Output::ForceCvY => f.cv_force[1],
+            Output::PressureDifference => f.pressure_difference,
         })
         .collect()
 }

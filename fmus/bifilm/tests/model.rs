@@ -71,7 +71,7 @@ fn all_outputs(m: &BifilmModel) -> Vec<u64> {
 }
 
 fn native_outputs(sim: &IefgmSimulation) -> Vec<u64> {
-    bifilm::outputs::output_values(sim, 0.0)
+    bifilm::outputs::output_values(sim, None, 0.0)
         .into_iter()
         .zip(Output::all())
         .map(|(v, o)| if o.is_real() { v.to_bits() } else { v as u64 })

@@ -168,6 +168,7 @@ fn mode_name(m: ModeKind) -> &'static str {
         ModeKind::Tracer => "tracer",
         ModeKind::Rigid => "rigid",
         ModeKind::Elastic => "elastic",
+        ModeKind::Fixed => "fixed",
     }
 }
 

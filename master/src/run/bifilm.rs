@@ -109,6 +109,8 @@ struct BifilmWriter {
     files: Vec<PathBuf>,
     /// (time, every output) after each communication step.
     history: Vec<(f64, Vec<f64>)>,
+    /// Reference speed and length of the force coefficients.
+    scales: Option<[f64; 2]>,
 }
 
 impl BifilmWriter {
@@ -133,6 +135,7 @@ impl BifilmWriter {
             next_picture: 0,
             files: Vec::new(),
             history: Vec::new(),
+            scales: config.coefficient_scales(),
         };
         writer.write_row(sim, 0.0)?;
         writer.write_fields(sim)?;
@@ -143,7 +146,7 @@ impl BifilmWriter {
 
     /// A CSV row at communication time `t` (s).
     fn write_row(&mut self, sim: &IefgmSimulation, t: f64) -> anyhow::Result<()> {
-        let values = output_values(sim, 0.0);
+        let values = output_values(sim, self.scales, 0.0);
         self.csv.write_row(t, &values)?;
         self.history.push((t, values));
         Ok(())
@@ -384,7 +387,60 @@ impl BifilmWriter {
             "1",
             "largest relative force-balance residual seen at a communication point",
         );
+        self.force_metrics(&mut summary, &d);
         summary
+    }
+
+    /// The force on the solid at the end (both estimates) and, with a reference speed,
+    /// its coefficients: the last value and the extremes over the communication points
+    /// (C_D max, C_L max of an unsteady wake).
+    fn force_metrics(&self, summary: &mut Summary, d: &castfmu_core::bifilm::iefgm::Diagnostics) {
+        let f = d.body_force;
+        let rows = [
+            ("force_x", f.force[0], "N/m", "solid.force_x at the end (interaction force)"),
+            ("force_y", f.force[1], "N/m", "solid.force_y at the end (interaction force)"),
+            ("torque", f.torque, "N", "solid.torque at the end (N m per metre)"),
+            ("force_cv_x", f.cv_force[0], "N/m", "force x at the end, control-volume balance"),
+            ("force_cv_y", f.cv_force[1], "N/m", "force y at the end, control-volume balance"),
+            (
+                "pressure_difference",
+                f.pressure_difference,
+                "Pa",
+                "p(front) - p(back) across the solid at the end",
+            ),
+        ];
+        for (key, value, unit, what) in rows {
+            summary.metric(key, value, unit, what);
+        }
+        if self.scales.is_none() {
+            return;
+        }
+        let last = |o: Output| self.column(o).last().copied().unwrap_or(0.0);
+        let max = |o: Output| self.column(o).iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        summary.metric(
+            "drag_coefficient",
+            last(Output::DragCoefficient),
+            "1",
+            "C_D = 2 F_x/(rho_f U^2 L) at the end",
+        );
+        summary.metric(
+            "lift_coefficient",
+            last(Output::LiftCoefficient),
+            "1",
+            "C_L = 2 F_y/(rho_f U^2 L) at the end",
+        );
+        summary.metric(
+            "max_drag_coefficient",
+            max(Output::DragCoefficient),
+            "1",
+            "largest C_D at a communication point",
+        );
+        summary.metric(
+            "max_lift_coefficient",
+            max(Output::LiftCoefficient),
+            "1",
+            "largest C_L at a communication point",
+        );
     }
 }
 
