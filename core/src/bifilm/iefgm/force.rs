@@ -462,14 +462,33 @@ impl IefgmSimulation {
         let margin = (self.fluid_support + CV_MARGIN) * h;
         let cv = ControlVolume::around(mesh, lo, hi, margin);
         let (cv_force, cv_torque) = cv.force(&self.fluid, v_old, dt, about, &inner);
-        let pressure = self.fluid.element_pressure();
-        let half = 0.5 * self.width0;
-        let c = [0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])];
-        let front = pressure_at(mesh, &pressure, [c[0] - half, c[1]]);
-        let back = pressure_at(mesh, &pressure, [c[0] + half, c[1]]);
+        let centroid = [0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])];
+        let pressure_difference = self.pressure_difference(centroid, h);
         report.body_force.cv_force = cv_force;
         report.body_force.cv_torque = cv_torque;
-        report.body_force.pressure_difference = front - back;
+        report.body_force.pressure_difference = pressure_difference;
         self.body_force = report.body_force;
+    }
+
+    /// p(c − R e_x) − p(c + R e_x) (Pa) across the body at `centre` (m), R half the
+    /// boundary's x extent: each surface pressure extrapolated linearly from two
+    /// points outside the coupling's reach (the constraint's forces spread the
+    /// pressure jump over the MLS support, (3.21)), at R + a and R + a + h with
+    /// a = d_max h (h the fluid spacing `h`), so p(R) ≈ p₁ + (a/h)(p₁ − p₂).
+    fn pressure_difference(&self, centre: [f64; 2], h: f64) -> f64 {
+        let boundary = &self.solid.efg().boundary;
+        let (lo, hi) = boundary.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
+            (a.min(p.x[0]), b.max(p.x[0]))
+        });
+        let half = 0.5 * (hi - lo);
+        let mesh = self.fluid.mesh();
+        let pressure = self.fluid.element_pressure();
+        let a = self.fluid_support * h;
+        let surface = |side: f64| {
+            let at = |r: f64| pressure_at(mesh, &pressure, [centre[0] + side * r, centre[1]]);
+            let (p1, p2) = (at(half + a), at(half + a + h));
+            p1 + (a / h) * (p1 - p2)
+        };
+        surface(-1.0) - surface(1.0)
     }
 }
