@@ -8,6 +8,7 @@
 
 pub mod bubble;
 pub mod cavity;
+pub mod cylinder;
 pub mod disk;
 
 use std::f64::consts::PI;

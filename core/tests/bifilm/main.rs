@@ -3,6 +3,7 @@
 //! binary, a module per topic.
 
 mod bifilm_config;
+mod cylinder;
 mod efg;
 mod iefgm;
 mod iefgm_disk;
