@@ -844,7 +844,11 @@ impl IefgmSimulation {
         let rows = con.rows(&fp, pose.centroid);
         let fixed = self.mode == CouplingMode::Fixed;
         // The penalties' step: Δt′ = min(Δt, ρf h²/μ) when held ([`HOLD_PENALTY`]).
-        let dt_penalty = if fixed { self.hold_step(pose.centroid, dt) } else { dt };
+        let dt_penalty = if fixed {
+            self.hold_step(pose.centroid, dt)
+        } else {
+            dt
+        };
         // (b) generalised load on q from the state at tⁿ.
         let (load, inertia) = if fixed {
             self.hold_load(&x, pose.centroid, dt, dt_penalty)

@@ -19,9 +19,9 @@ pub mod solid;
 
 pub use config::{
     terminal_speed_estimate, BifilmConfig, BifilmDomainConfig, BifilmMeshConfig, BifilmNumerics,
-    BifilmOutputConfig, ChannelConfig, CouplingConfig, FarFieldConfig, FluidConfig, GravityConfig, MaterialKind,
-    ModeKind, NonlinearKind, NumericsConfig, OutflowKind, ReferenceConfig, RunConfig, SchemeKind, ShapeKind, SolidConfig,
-    MODEL_NAME,
+    BifilmOutputConfig, ChannelConfig, CouplingConfig, FarFieldConfig, FluidConfig, GravityConfig,
+    MaterialKind, ModeKind, NonlinearKind, NumericsConfig, OutflowKind, ReferenceConfig, RunConfig,
+    SchemeKind, ShapeKind, SolidConfig, MODEL_NAME,
 };
 pub use farfield::FarField;
 pub use params::{bifilm_params, find_bifilm_param, BifilmParam};

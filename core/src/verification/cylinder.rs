@@ -8,9 +8,7 @@
 //! Schäfer, Turek et al., "Benchmark computations of laminar flow around a cylinder",
 //! Notes on Numerical Fluid Mechanics 52 (1996), Tables 4 and 5.
 
-use crate::bifilm::config::{
-    BifilmConfig, ModeKind, OutflowKind, SchemeKind, ShapeKind,
-};
+use crate::bifilm::config::{BifilmConfig, ModeKind, OutflowKind, SchemeKind, ShapeKind};
 use crate::bifilm::iefgm::{IefgmError, IefgmSimulation};
 use crate::config::ConfigError;
 

@@ -3,8 +3,8 @@
 //! settling at its plateau against its buoyant weight. The three-mesh study with the
 //! observed order and 2D-2 are `castfmu bench cylinder`.
 
-use castfmu_core::bifilm::{BifilmConfig, ModeKind};
 use castfmu_core::bifilm::iefgm::IefgmSimulation;
+use castfmu_core::bifilm::{BifilmConfig, ModeKind};
 use castfmu_core::verification::cylinder::{
     run_cylinder, schafer_turek, Benchmark, ST_2D1_DRAG, ST_2D1_LIFT, ST_2D1_PRESSURE,
 };
@@ -148,7 +148,10 @@ fn channel_and_farfield_are_exclusive() {
     let mut cfg = schafer_turek(Benchmark::Steady, 1);
     cfg.farfield.enabled = true;
     let err = cfg.validate().unwrap_err().to_string();
-    assert!(err.contains("channel.enabled") && err.contains("farfield"), "{err}");
+    assert!(
+        err.contains("channel.enabled") && err.contains("farfield"),
+        "{err}"
+    );
     assert_eq!(ModeKind::from_code(3), Some(ModeKind::Fixed));
     assert_eq!(ModeKind::Fixed.code(), 3);
     let text = "model = \"bifilm\"\n[channel]\nenabled = true\nmean_speed = 1e4\n";

@@ -9,6 +9,7 @@
 pub mod bifilm;
 pub mod cavity;
 pub mod couple;
+pub mod cylinder;
 pub mod disk;
 pub mod fmu_overhead;
 pub mod plate;
@@ -37,6 +38,8 @@ pub const BENCHMARKS: &[&str] = &[
     "plate-flow",
     "porosity",
     "couple",
+    "cylinder",
+    "shedding",
 ];
 
 /// Options of `castfmu bench`.
@@ -68,6 +71,8 @@ pub fn bench_with(name: &str, options: BenchOptions) -> anyhow::Result<BenchTabl
         "plate-flow" => plate_flow::plate_flow(options.accurate),
         "porosity" => porosity::porosity(options.accurate),
         "couple" => couple::couple_bench(),
+        "cylinder" => cylinder::cylinder(),
+        "shedding" => cylinder::shedding(),
         _ => bail!(
             "unknown benchmark `{name}`; known: {}",
             BENCHMARKS.join(", ")

@@ -397,11 +397,36 @@ impl BifilmWriter {
     fn force_metrics(&self, summary: &mut Summary, d: &castfmu_core::bifilm::iefgm::Diagnostics) {
         let f = d.body_force;
         let rows = [
-            ("force_x", f.force[0], "N/m", "solid.force_x at the end (interaction force)"),
-            ("force_y", f.force[1], "N/m", "solid.force_y at the end (interaction force)"),
-            ("torque", f.torque, "N", "solid.torque at the end (N m per metre)"),
-            ("force_cv_x", f.cv_force[0], "N/m", "force x at the end, control-volume balance"),
-            ("force_cv_y", f.cv_force[1], "N/m", "force y at the end, control-volume balance"),
+            (
+                "force_x",
+                f.force[0],
+                "N/m",
+                "solid.force_x at the end (interaction force)",
+            ),
+            (
+                "force_y",
+                f.force[1],
+                "N/m",
+                "solid.force_y at the end (interaction force)",
+            ),
+            (
+                "torque",
+                f.torque,
+                "N",
+                "solid.torque at the end (N m per metre)",
+            ),
+            (
+                "force_cv_x",
+                f.cv_force[0],
+                "N/m",
+                "force x at the end, control-volume balance",
+            ),
+            (
+                "force_cv_y",
+                f.cv_force[1],
+                "N/m",
+                "force y at the end, control-volume balance",
+            ),
             (
                 "pressure_difference",
                 f.pressure_difference,
@@ -416,7 +441,12 @@ impl BifilmWriter {
             return;
         }
         let last = |o: Output| self.column(o).last().copied().unwrap_or(0.0);
-        let max = |o: Output| self.column(o).iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        let max = |o: Output| {
+            self.column(o)
+                .iter()
+                .copied()
+                .fold(f64::NEG_INFINITY, f64::max)
+        };
         summary.metric(
             "drag_coefficient",
             last(Output::DragCoefficient),

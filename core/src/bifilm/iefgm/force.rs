@@ -258,12 +258,13 @@ impl ControlVolume {
                 let mut traction = element_traction(mesh, fluid, pressure, e_in, s, tt, n);
                 if let Some((a, b)) = outside {
                     // The same point seen from the neighbour: s or t flips 0 ↔ 1.
-                    let (so, to) = if n[0] != 0.0 { (1.0 - s, tt) } else { (s, 1.0 - tt) };
+                    let (so, to) = if n[0] != 0.0 {
+                        (1.0 - s, tt)
+                    } else {
+                        (s, 1.0 - tt)
+                    };
                     let out = element_traction(mesh, fluid, pressure, b * nx + a, so, to, n);
-                    traction = [
-                        0.5 * (traction[0] + out[0]),
-                        0.5 * (traction[1] + out[1]),
-                    ];
+                    traction = [0.5 * (traction[0] + out[0]), 0.5 * (traction[1] + out[1])];
                 }
                 let w = 0.5 * length;
                 let r = [point[0] - about[0], point[1] - about[1]];
@@ -477,9 +478,11 @@ impl IefgmSimulation {
     /// a = d_max h (h the fluid spacing `h`), so p(R) ≈ p₁ + (a/h)(p₁ − p₂).
     fn pressure_difference(&self, centre: [f64; 2], h: f64) -> f64 {
         let boundary = &self.solid.efg().boundary;
-        let (lo, hi) = boundary.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
-            (a.min(p.x[0]), b.max(p.x[0]))
-        });
+        let (lo, hi) = boundary
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
+                (a.min(p.x[0]), b.max(p.x[0]))
+            });
         let half = 0.5 * (hi - lo);
         let mesh = self.fluid.mesh();
         let pressure = self.fluid.element_pressure();
