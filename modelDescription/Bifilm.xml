@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Bifilm"
-  guid="{c298bebf-aa24-5474-a35a-e2341de124bb}"
+  guid="{81cfd228-f0d0-5baa-8d3a-5dce90cfc4b2}"
   description="Bifilm-scale fluid-structure interaction by the Immersed Element-Free Galerkin method: a Q4 penalty/SUPG Navier-Stokes fluid on a fixed mesh, a meshfree EFG solid (tracer, rigid, Hooke or neo-Hooke) moving on top of it, coupled by moving least squares; far-field velocities on an 11 x 21 grid as wall data (PHYSICS.md part B)"
   version="0.1.0"
   generationTool="castfmu-fmi2 0.1.0"
@@ -147,8 +147,8 @@
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- 21 -->
-    <ScalarVariable name="coupling.mode" valueReference="1020" description="What the solid is: passive tracer, rigid body or elastic (0 = tracer, 1 = rigid, 2 = elastic)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="2" start="1"/>
+    <ScalarVariable name="coupling.mode" valueReference="1020" description="What the solid is: passive tracer, rigid body, elastic, or fixed (held at rest) (0 = tracer, 1 = rigid, 2 = elastic, 3 = fixed)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="3" start="1"/>
     </ScalarVariable>
     <!-- 22 -->
     <ScalarVariable name="coupling.scheme" valueReference="1021" description="Coupling time integration (0 = explicit, 1 = implicit)" causality="parameter" variability="fixed" initial="exact">
@@ -203,1925 +203,1972 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 35 -->
+    <ScalarVariable name="channel.enabled" valueReference="1034" description="Parabolic inflow on the left wall, outflow on the right, no slip top and bottom (off: closed box)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- 36 -->
+    <ScalarVariable name="channel.mean_speed" valueReference="1035" description="Mean inflow speed of the parabolic profile (centre line 3/2 of it)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="-1000.0" max="1000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 37 -->
+    <ScalarVariable name="channel.outflow" valueReference="1036" description="Outflow condition of the right wall (0 = do_nothing, 1 = parallel)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <!-- 38 -->
+    <ScalarVariable name="reference.speed" valueReference="1037" description="Reference speed U of C = 2F/(rho_f U^2 L) (0 = channel.mean_speed when the channel is on, else no coefficients)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" max="1000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 39 -->
+    <ScalarVariable name="reference.length" valueReference="1038" description="Reference length L of the force coefficients (0 = solid.size)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" max="1000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 40 -->
     <ScalarVariable name="solid.centroid_x" valueReference="1" description="Centroid of the solid (area-weighted particle mean), x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 36 -->
+    <!-- 41 -->
     <ScalarVariable name="solid.centroid_y" valueReference="2" description="Centroid of the solid, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 37 -->
+    <!-- 42 -->
     <ScalarVariable name="solid.velocity_x" valueReference="3" description="Mean velocity of the solid, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 38 -->
+    <!-- 43 -->
     <ScalarVariable name="solid.velocity_y" valueReference="4" description="Mean velocity of the solid, y (negative when falling)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 39 -->
+    <!-- 44 -->
     <ScalarVariable name="solid.rotation" valueReference="5" description="Rotation angle of the solid since the start (counter-clockwise)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- 40 -->
+    <!-- 45 -->
     <ScalarVariable name="solid.angular_velocity" valueReference="6" description="Angular velocity of the solid" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- 41 -->
+    <!-- 46 -->
     <ScalarVariable name="solid.area" valueReference="7" description="Current area of the solid (per metre of depth: m2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m2"/>
     </ScalarVariable>
-    <!-- 42 -->
+    <!-- 47 -->
     <ScalarVariable name="solid.area_change" valueReference="8" description="(A - A0)/A0: incompressibility error of the solid" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 43 -->
+    <!-- 48 -->
     <ScalarVariable name="solid.frontal_width" valueReference="9" description="Width of the solid across the fall (x extent of the particles)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 44 -->
+    <!-- 49 -->
     <ScalarVariable name="solid.max_strain" valueReference="10" description="Largest principal strain magnitude over the Gauss points" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 45 -->
+    <!-- 50 -->
     <ScalarVariable name="fluid.max_speed" valueReference="11" description="Largest nodal speed of the fluid" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 46 -->
+    <!-- 51 -->
     <ScalarVariable name="flow.reynolds" valueReference="12" description="Reynolds number rho_f |v| d0 / mu of the solid" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 47 -->
+    <!-- 52 -->
     <ScalarVariable name="coupling.action_reaction_residual" valueReference="13" description="Relative residual of the total force on fluid + solid in the last step (action-reaction)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 48 -->
+    <!-- 53 -->
     <ScalarVariable name="solver.stable_step" valueReference="14" description="The internal step the coupling scheme would take now" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- 49 -->
+    <!-- 54 -->
     <ScalarVariable name="solver.time" valueReference="15" description="Simulated time reached by the model" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- 50 -->
+    <!-- 55 -->
     <ScalarVariable name="solver.substeps" valueReference="16" description="Internal coupled steps taken since the start" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- 51 -->
+    <!-- 56 -->
+    <ScalarVariable name="solid.force_x" valueReference="17" description="Hydrodynamic force on the solid beyond hydrostatics, x (per metre of depth), from the interaction force" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <!-- 57 -->
+    <ScalarVariable name="solid.force_y" valueReference="18" description="Hydrodynamic force on the solid beyond hydrostatics, y (per metre of depth), from the interaction force" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <!-- 58 -->
+    <ScalarVariable name="solid.torque" valueReference="19" description="Hydrodynamic torque on the solid about its centroid (N m per metre of depth), counter-clockwise" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 59 -->
+    <ScalarVariable name="solid.drag_coefficient" valueReference="20" description="2 force_x / (rho_f U^2 L) with reference.speed U and reference.length L (0 without a reference speed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 60 -->
+    <ScalarVariable name="solid.lift_coefficient" valueReference="21" description="2 force_y / (rho_f U^2 L) (0 without a reference speed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 61 -->
+    <ScalarVariable name="solid.force_cv_x" valueReference="22" description="The same force from a control-volume momentum balance around the solid, x (cross-check)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <!-- 62 -->
+    <ScalarVariable name="solid.force_cv_y" valueReference="23" description="The same force from a control-volume momentum balance around the solid, y (cross-check)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <!-- 63 -->
+    <ScalarVariable name="solid.pressure_difference" valueReference="24" description="p(front) - p(back): the pressure at the solid&apos;s left edge minus its right edge on its centre line" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <!-- 64 -->
     <ScalarVariable name="farfield.u[1,1]" valueReference="20000" description="Far-field fluid velocity, x component, at grid point (1, 1) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 52 -->
+    <!-- 65 -->
     <ScalarVariable name="farfield.u[2,1]" valueReference="20001" description="Far-field fluid velocity, x component, at grid point (2, 1) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 53 -->
+    <!-- 66 -->
     <ScalarVariable name="farfield.u[3,1]" valueReference="20002" description="Far-field fluid velocity, x component, at grid point (3, 1) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 54 -->
+    <!-- 67 -->
     <ScalarVariable name="farfield.u[4,1]" valueReference="20003" description="Far-field fluid velocity, x component, at grid point (4, 1) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 55 -->
+    <!-- 68 -->
     <ScalarVariable name="farfield.u[5,1]" valueReference="20004" description="Far-field fluid velocity, x component, at grid point (5, 1) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 56 -->
+    <!-- 69 -->
     <ScalarVariable name="farfield.u[6,1]" valueReference="20005" description="Far-field fluid velocity, x component, at grid point (6, 1) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 57 -->
+    <!-- 70 -->
     <ScalarVariable name="farfield.u[7,1]" valueReference="20006" description="Far-field fluid velocity, x component, at grid point (7, 1) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 58 -->
+    <!-- 71 -->
     <ScalarVariable name="farfield.u[8,1]" valueReference="20007" description="Far-field fluid velocity, x component, at grid point (8, 1) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 59 -->
+    <!-- 72 -->
     <ScalarVariable name="farfield.u[9,1]" valueReference="20008" description="Far-field fluid velocity, x component, at grid point (9, 1) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 60 -->
+    <!-- 73 -->
     <ScalarVariable name="farfield.u[10,1]" valueReference="20009" description="Far-field fluid velocity, x component, at grid point (10, 1) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 61 -->
+    <!-- 74 -->
     <ScalarVariable name="farfield.u[11,1]" valueReference="20010" description="Far-field fluid velocity, x component, at grid point (11, 1) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 62 -->
+    <!-- 75 -->
     <ScalarVariable name="farfield.u[1,2]" valueReference="20011" description="Far-field fluid velocity, x component, at grid point (1, 2) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 63 -->
+    <!-- 76 -->
     <ScalarVariable name="farfield.u[2,2]" valueReference="20012" description="Far-field fluid velocity, x component, at grid point (2, 2) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 64 -->
+    <!-- 77 -->
     <ScalarVariable name="farfield.u[3,2]" valueReference="20013" description="Far-field fluid velocity, x component, at grid point (3, 2) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 65 -->
+    <!-- 78 -->
     <ScalarVariable name="farfield.u[4,2]" valueReference="20014" description="Far-field fluid velocity, x component, at grid point (4, 2) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 66 -->
+    <!-- 79 -->
     <ScalarVariable name="farfield.u[5,2]" valueReference="20015" description="Far-field fluid velocity, x component, at grid point (5, 2) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 67 -->
+    <!-- 80 -->
     <ScalarVariable name="farfield.u[6,2]" valueReference="20016" description="Far-field fluid velocity, x component, at grid point (6, 2) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 68 -->
+    <!-- 81 -->
     <ScalarVariable name="farfield.u[7,2]" valueReference="20017" description="Far-field fluid velocity, x component, at grid point (7, 2) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 69 -->
+    <!-- 82 -->
     <ScalarVariable name="farfield.u[8,2]" valueReference="20018" description="Far-field fluid velocity, x component, at grid point (8, 2) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 70 -->
+    <!-- 83 -->
     <ScalarVariable name="farfield.u[9,2]" valueReference="20019" description="Far-field fluid velocity, x component, at grid point (9, 2) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 71 -->
+    <!-- 84 -->
     <ScalarVariable name="farfield.u[10,2]" valueReference="20020" description="Far-field fluid velocity, x component, at grid point (10, 2) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 72 -->
+    <!-- 85 -->
     <ScalarVariable name="farfield.u[11,2]" valueReference="20021" description="Far-field fluid velocity, x component, at grid point (11, 2) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 73 -->
+    <!-- 86 -->
     <ScalarVariable name="farfield.u[1,3]" valueReference="20022" description="Far-field fluid velocity, x component, at grid point (1, 3) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 74 -->
+    <!-- 87 -->
     <ScalarVariable name="farfield.u[2,3]" valueReference="20023" description="Far-field fluid velocity, x component, at grid point (2, 3) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 75 -->
+    <!-- 88 -->
     <ScalarVariable name="farfield.u[3,3]" valueReference="20024" description="Far-field fluid velocity, x component, at grid point (3, 3) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 76 -->
+    <!-- 89 -->
     <ScalarVariable name="farfield.u[4,3]" valueReference="20025" description="Far-field fluid velocity, x component, at grid point (4, 3) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 77 -->
+    <!-- 90 -->
     <ScalarVariable name="farfield.u[5,3]" valueReference="20026" description="Far-field fluid velocity, x component, at grid point (5, 3) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 78 -->
+    <!-- 91 -->
     <ScalarVariable name="farfield.u[6,3]" valueReference="20027" description="Far-field fluid velocity, x component, at grid point (6, 3) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 79 -->
+    <!-- 92 -->
     <ScalarVariable name="farfield.u[7,3]" valueReference="20028" description="Far-field fluid velocity, x component, at grid point (7, 3) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 80 -->
+    <!-- 93 -->
     <ScalarVariable name="farfield.u[8,3]" valueReference="20029" description="Far-field fluid velocity, x component, at grid point (8, 3) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 81 -->
+    <!-- 94 -->
     <ScalarVariable name="farfield.u[9,3]" valueReference="20030" description="Far-field fluid velocity, x component, at grid point (9, 3) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 82 -->
+    <!-- 95 -->
     <ScalarVariable name="farfield.u[10,3]" valueReference="20031" description="Far-field fluid velocity, x component, at grid point (10, 3) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 83 -->
+    <!-- 96 -->
     <ScalarVariable name="farfield.u[11,3]" valueReference="20032" description="Far-field fluid velocity, x component, at grid point (11, 3) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 84 -->
+    <!-- 97 -->
     <ScalarVariable name="farfield.u[1,4]" valueReference="20033" description="Far-field fluid velocity, x component, at grid point (1, 4) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 85 -->
+    <!-- 98 -->
     <ScalarVariable name="farfield.u[2,4]" valueReference="20034" description="Far-field fluid velocity, x component, at grid point (2, 4) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 86 -->
+    <!-- 99 -->
     <ScalarVariable name="farfield.u[3,4]" valueReference="20035" description="Far-field fluid velocity, x component, at grid point (3, 4) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 87 -->
+    <!-- 100 -->
     <ScalarVariable name="farfield.u[4,4]" valueReference="20036" description="Far-field fluid velocity, x component, at grid point (4, 4) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 88 -->
+    <!-- 101 -->
     <ScalarVariable name="farfield.u[5,4]" valueReference="20037" description="Far-field fluid velocity, x component, at grid point (5, 4) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 89 -->
+    <!-- 102 -->
     <ScalarVariable name="farfield.u[6,4]" valueReference="20038" description="Far-field fluid velocity, x component, at grid point (6, 4) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 90 -->
+    <!-- 103 -->
     <ScalarVariable name="farfield.u[7,4]" valueReference="20039" description="Far-field fluid velocity, x component, at grid point (7, 4) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 91 -->
+    <!-- 104 -->
     <ScalarVariable name="farfield.u[8,4]" valueReference="20040" description="Far-field fluid velocity, x component, at grid point (8, 4) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 92 -->
+    <!-- 105 -->
     <ScalarVariable name="farfield.u[9,4]" valueReference="20041" description="Far-field fluid velocity, x component, at grid point (9, 4) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 93 -->
+    <!-- 106 -->
     <ScalarVariable name="farfield.u[10,4]" valueReference="20042" description="Far-field fluid velocity, x component, at grid point (10, 4) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 94 -->
+    <!-- 107 -->
     <ScalarVariable name="farfield.u[11,4]" valueReference="20043" description="Far-field fluid velocity, x component, at grid point (11, 4) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 95 -->
+    <!-- 108 -->
     <ScalarVariable name="farfield.u[1,5]" valueReference="20044" description="Far-field fluid velocity, x component, at grid point (1, 5) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 96 -->
+    <!-- 109 -->
     <ScalarVariable name="farfield.u[2,5]" valueReference="20045" description="Far-field fluid velocity, x component, at grid point (2, 5) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 97 -->
+    <!-- 110 -->
     <ScalarVariable name="farfield.u[3,5]" valueReference="20046" description="Far-field fluid velocity, x component, at grid point (3, 5) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 98 -->
+    <!-- 111 -->
     <ScalarVariable name="farfield.u[4,5]" valueReference="20047" description="Far-field fluid velocity, x component, at grid point (4, 5) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 99 -->
+    <!-- 112 -->
     <ScalarVariable name="farfield.u[5,5]" valueReference="20048" description="Far-field fluid velocity, x component, at grid point (5, 5) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 100 -->
+    <!-- 113 -->
     <ScalarVariable name="farfield.u[6,5]" valueReference="20049" description="Far-field fluid velocity, x component, at grid point (6, 5) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 101 -->
+    <!-- 114 -->
     <ScalarVariable name="farfield.u[7,5]" valueReference="20050" description="Far-field fluid velocity, x component, at grid point (7, 5) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 102 -->
+    <!-- 115 -->
     <ScalarVariable name="farfield.u[8,5]" valueReference="20051" description="Far-field fluid velocity, x component, at grid point (8, 5) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 103 -->
+    <!-- 116 -->
     <ScalarVariable name="farfield.u[9,5]" valueReference="20052" description="Far-field fluid velocity, x component, at grid point (9, 5) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 104 -->
+    <!-- 117 -->
     <ScalarVariable name="farfield.u[10,5]" valueReference="20053" description="Far-field fluid velocity, x component, at grid point (10, 5) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 105 -->
+    <!-- 118 -->
     <ScalarVariable name="farfield.u[11,5]" valueReference="20054" description="Far-field fluid velocity, x component, at grid point (11, 5) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 106 -->
+    <!-- 119 -->
     <ScalarVariable name="farfield.u[1,6]" valueReference="20055" description="Far-field fluid velocity, x component, at grid point (1, 6) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 107 -->
+    <!-- 120 -->
     <ScalarVariable name="farfield.u[2,6]" valueReference="20056" description="Far-field fluid velocity, x component, at grid point (2, 6) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 108 -->
+    <!-- 121 -->
     <ScalarVariable name="farfield.u[3,6]" valueReference="20057" description="Far-field fluid velocity, x component, at grid point (3, 6) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 109 -->
+    <!-- 122 -->
     <ScalarVariable name="farfield.u[4,6]" valueReference="20058" description="Far-field fluid velocity, x component, at grid point (4, 6) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 110 -->
+    <!-- 123 -->
     <ScalarVariable name="farfield.u[5,6]" valueReference="20059" description="Far-field fluid velocity, x component, at grid point (5, 6) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 111 -->
+    <!-- 124 -->
     <ScalarVariable name="farfield.u[6,6]" valueReference="20060" description="Far-field fluid velocity, x component, at grid point (6, 6) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 112 -->
+    <!-- 125 -->
     <ScalarVariable name="farfield.u[7,6]" valueReference="20061" description="Far-field fluid velocity, x component, at grid point (7, 6) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 113 -->
+    <!-- 126 -->
     <ScalarVariable name="farfield.u[8,6]" valueReference="20062" description="Far-field fluid velocity, x component, at grid point (8, 6) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 114 -->
+    <!-- 127 -->
     <ScalarVariable name="farfield.u[9,6]" valueReference="20063" description="Far-field fluid velocity, x component, at grid point (9, 6) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 115 -->
+    <!-- 128 -->
     <ScalarVariable name="farfield.u[10,6]" valueReference="20064" description="Far-field fluid velocity, x component, at grid point (10, 6) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 116 -->
+    <!-- 129 -->
     <ScalarVariable name="farfield.u[11,6]" valueReference="20065" description="Far-field fluid velocity, x component, at grid point (11, 6) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 117 -->
+    <!-- 130 -->
     <ScalarVariable name="farfield.u[1,7]" valueReference="20066" description="Far-field fluid velocity, x component, at grid point (1, 7) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 118 -->
+    <!-- 131 -->
     <ScalarVariable name="farfield.u[2,7]" valueReference="20067" description="Far-field fluid velocity, x component, at grid point (2, 7) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 119 -->
+    <!-- 132 -->
     <ScalarVariable name="farfield.u[3,7]" valueReference="20068" description="Far-field fluid velocity, x component, at grid point (3, 7) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 120 -->
+    <!-- 133 -->
     <ScalarVariable name="farfield.u[4,7]" valueReference="20069" description="Far-field fluid velocity, x component, at grid point (4, 7) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 121 -->
+    <!-- 134 -->
     <ScalarVariable name="farfield.u[5,7]" valueReference="20070" description="Far-field fluid velocity, x component, at grid point (5, 7) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 122 -->
+    <!-- 135 -->
     <ScalarVariable name="farfield.u[6,7]" valueReference="20071" description="Far-field fluid velocity, x component, at grid point (6, 7) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 123 -->
+    <!-- 136 -->
     <ScalarVariable name="farfield.u[7,7]" valueReference="20072" description="Far-field fluid velocity, x component, at grid point (7, 7) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 124 -->
+    <!-- 137 -->
     <ScalarVariable name="farfield.u[8,7]" valueReference="20073" description="Far-field fluid velocity, x component, at grid point (8, 7) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 125 -->
+    <!-- 138 -->
     <ScalarVariable name="farfield.u[9,7]" valueReference="20074" description="Far-field fluid velocity, x component, at grid point (9, 7) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 126 -->
+    <!-- 139 -->
     <ScalarVariable name="farfield.u[10,7]" valueReference="20075" description="Far-field fluid velocity, x component, at grid point (10, 7) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 127 -->
+    <!-- 140 -->
     <ScalarVariable name="farfield.u[11,7]" valueReference="20076" description="Far-field fluid velocity, x component, at grid point (11, 7) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 128 -->
+    <!-- 141 -->
     <ScalarVariable name="farfield.u[1,8]" valueReference="20077" description="Far-field fluid velocity, x component, at grid point (1, 8) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 129 -->
+    <!-- 142 -->
     <ScalarVariable name="farfield.u[2,8]" valueReference="20078" description="Far-field fluid velocity, x component, at grid point (2, 8) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 130 -->
+    <!-- 143 -->
     <ScalarVariable name="farfield.u[3,8]" valueReference="20079" description="Far-field fluid velocity, x component, at grid point (3, 8) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 131 -->
+    <!-- 144 -->
     <ScalarVariable name="farfield.u[4,8]" valueReference="20080" description="Far-field fluid velocity, x component, at grid point (4, 8) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 132 -->
+    <!-- 145 -->
     <ScalarVariable name="farfield.u[5,8]" valueReference="20081" description="Far-field fluid velocity, x component, at grid point (5, 8) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 133 -->
+    <!-- 146 -->
     <ScalarVariable name="farfield.u[6,8]" valueReference="20082" description="Far-field fluid velocity, x component, at grid point (6, 8) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 134 -->
+    <!-- 147 -->
     <ScalarVariable name="farfield.u[7,8]" valueReference="20083" description="Far-field fluid velocity, x component, at grid point (7, 8) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 135 -->
+    <!-- 148 -->
     <ScalarVariable name="farfield.u[8,8]" valueReference="20084" description="Far-field fluid velocity, x component, at grid point (8, 8) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 136 -->
+    <!-- 149 -->
     <ScalarVariable name="farfield.u[9,8]" valueReference="20085" description="Far-field fluid velocity, x component, at grid point (9, 8) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 137 -->
+    <!-- 150 -->
     <ScalarVariable name="farfield.u[10,8]" valueReference="20086" description="Far-field fluid velocity, x component, at grid point (10, 8) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 138 -->
+    <!-- 151 -->
     <ScalarVariable name="farfield.u[11,8]" valueReference="20087" description="Far-field fluid velocity, x component, at grid point (11, 8) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 139 -->
+    <!-- 152 -->
     <ScalarVariable name="farfield.u[1,9]" valueReference="20088" description="Far-field fluid velocity, x component, at grid point (1, 9) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 140 -->
+    <!-- 153 -->
     <ScalarVariable name="farfield.u[2,9]" valueReference="20089" description="Far-field fluid velocity, x component, at grid point (2, 9) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 141 -->
+    <!-- 154 -->
     <ScalarVariable name="farfield.u[3,9]" valueReference="20090" description="Far-field fluid velocity, x component, at grid point (3, 9) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 142 -->
+    <!-- 155 -->
     <ScalarVariable name="farfield.u[4,9]" valueReference="20091" description="Far-field fluid velocity, x component, at grid point (4, 9) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 143 -->
+    <!-- 156 -->
     <ScalarVariable name="farfield.u[5,9]" valueReference="20092" description="Far-field fluid velocity, x component, at grid point (5, 9) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 144 -->
+    <!-- 157 -->
     <ScalarVariable name="farfield.u[6,9]" valueReference="20093" description="Far-field fluid velocity, x component, at grid point (6, 9) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 145 -->
+    <!-- 158 -->
     <ScalarVariable name="farfield.u[7,9]" valueReference="20094" description="Far-field fluid velocity, x component, at grid point (7, 9) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 146 -->
+    <!-- 159 -->
     <ScalarVariable name="farfield.u[8,9]" valueReference="20095" description="Far-field fluid velocity, x component, at grid point (8, 9) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 147 -->
+    <!-- 160 -->
     <ScalarVariable name="farfield.u[9,9]" valueReference="20096" description="Far-field fluid velocity, x component, at grid point (9, 9) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 148 -->
+    <!-- 161 -->
     <ScalarVariable name="farfield.u[10,9]" valueReference="20097" description="Far-field fluid velocity, x component, at grid point (10, 9) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 149 -->
+    <!-- 162 -->
     <ScalarVariable name="farfield.u[11,9]" valueReference="20098" description="Far-field fluid velocity, x component, at grid point (11, 9) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 150 -->
+    <!-- 163 -->
     <ScalarVariable name="farfield.u[1,10]" valueReference="20099" description="Far-field fluid velocity, x component, at grid point (1, 10) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 151 -->
+    <!-- 164 -->
     <ScalarVariable name="farfield.u[2,10]" valueReference="20100" description="Far-field fluid velocity, x component, at grid point (2, 10) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 152 -->
+    <!-- 165 -->
     <ScalarVariable name="farfield.u[3,10]" valueReference="20101" description="Far-field fluid velocity, x component, at grid point (3, 10) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 153 -->
+    <!-- 166 -->
     <ScalarVariable name="farfield.u[4,10]" valueReference="20102" description="Far-field fluid velocity, x component, at grid point (4, 10) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 154 -->
+    <!-- 167 -->
     <ScalarVariable name="farfield.u[5,10]" valueReference="20103" description="Far-field fluid velocity, x component, at grid point (5, 10) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 155 -->
+    <!-- 168 -->
     <ScalarVariable name="farfield.u[6,10]" valueReference="20104" description="Far-field fluid velocity, x component, at grid point (6, 10) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 156 -->
+    <!-- 169 -->
     <ScalarVariable name="farfield.u[7,10]" valueReference="20105" description="Far-field fluid velocity, x component, at grid point (7, 10) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 157 -->
+    <!-- 170 -->
     <ScalarVariable name="farfield.u[8,10]" valueReference="20106" description="Far-field fluid velocity, x component, at grid point (8, 10) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 158 -->
+    <!-- 171 -->
     <ScalarVariable name="farfield.u[9,10]" valueReference="20107" description="Far-field fluid velocity, x component, at grid point (9, 10) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 159 -->
+    <!-- 172 -->
     <ScalarVariable name="farfield.u[10,10]" valueReference="20108" description="Far-field fluid velocity, x component, at grid point (10, 10) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 160 -->
+    <!-- 173 -->
     <ScalarVariable name="farfield.u[11,10]" valueReference="20109" description="Far-field fluid velocity, x component, at grid point (11, 10) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 161 -->
+    <!-- 174 -->
     <ScalarVariable name="farfield.u[1,11]" valueReference="20110" description="Far-field fluid velocity, x component, at grid point (1, 11) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 162 -->
+    <!-- 175 -->
     <ScalarVariable name="farfield.u[2,11]" valueReference="20111" description="Far-field fluid velocity, x component, at grid point (2, 11) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 163 -->
+    <!-- 176 -->
     <ScalarVariable name="farfield.u[3,11]" valueReference="20112" description="Far-field fluid velocity, x component, at grid point (3, 11) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 164 -->
+    <!-- 177 -->
     <ScalarVariable name="farfield.u[4,11]" valueReference="20113" description="Far-field fluid velocity, x component, at grid point (4, 11) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 165 -->
+    <!-- 178 -->
     <ScalarVariable name="farfield.u[5,11]" valueReference="20114" description="Far-field fluid velocity, x component, at grid point (5, 11) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 166 -->
+    <!-- 179 -->
     <ScalarVariable name="farfield.u[6,11]" valueReference="20115" description="Far-field fluid velocity, x component, at grid point (6, 11) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 167 -->
+    <!-- 180 -->
     <ScalarVariable name="farfield.u[7,11]" valueReference="20116" description="Far-field fluid velocity, x component, at grid point (7, 11) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 168 -->
+    <!-- 181 -->
     <ScalarVariable name="farfield.u[8,11]" valueReference="20117" description="Far-field fluid velocity, x component, at grid point (8, 11) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 169 -->
+    <!-- 182 -->
     <ScalarVariable name="farfield.u[9,11]" valueReference="20118" description="Far-field fluid velocity, x component, at grid point (9, 11) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 170 -->
+    <!-- 183 -->
     <ScalarVariable name="farfield.u[10,11]" valueReference="20119" description="Far-field fluid velocity, x component, at grid point (10, 11) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 171 -->
+    <!-- 184 -->
     <ScalarVariable name="farfield.u[11,11]" valueReference="20120" description="Far-field fluid velocity, x component, at grid point (11, 11) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 172 -->
+    <!-- 185 -->
     <ScalarVariable name="farfield.u[1,12]" valueReference="20121" description="Far-field fluid velocity, x component, at grid point (1, 12) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 173 -->
+    <!-- 186 -->
     <ScalarVariable name="farfield.u[2,12]" valueReference="20122" description="Far-field fluid velocity, x component, at grid point (2, 12) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 174 -->
+    <!-- 187 -->
     <ScalarVariable name="farfield.u[3,12]" valueReference="20123" description="Far-field fluid velocity, x component, at grid point (3, 12) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 175 -->
+    <!-- 188 -->
     <ScalarVariable name="farfield.u[4,12]" valueReference="20124" description="Far-field fluid velocity, x component, at grid point (4, 12) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 176 -->
+    <!-- 189 -->
     <ScalarVariable name="farfield.u[5,12]" valueReference="20125" description="Far-field fluid velocity, x component, at grid point (5, 12) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 177 -->
+    <!-- 190 -->
     <ScalarVariable name="farfield.u[6,12]" valueReference="20126" description="Far-field fluid velocity, x component, at grid point (6, 12) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 178 -->
+    <!-- 191 -->
     <ScalarVariable name="farfield.u[7,12]" valueReference="20127" description="Far-field fluid velocity, x component, at grid point (7, 12) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 179 -->
+    <!-- 192 -->
     <ScalarVariable name="farfield.u[8,12]" valueReference="20128" description="Far-field fluid velocity, x component, at grid point (8, 12) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 180 -->
+    <!-- 193 -->
     <ScalarVariable name="farfield.u[9,12]" valueReference="20129" description="Far-field fluid velocity, x component, at grid point (9, 12) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 181 -->
+    <!-- 194 -->
     <ScalarVariable name="farfield.u[10,12]" valueReference="20130" description="Far-field fluid velocity, x component, at grid point (10, 12) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 182 -->
+    <!-- 195 -->
     <ScalarVariable name="farfield.u[11,12]" valueReference="20131" description="Far-field fluid velocity, x component, at grid point (11, 12) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 183 -->
+    <!-- 196 -->
     <ScalarVariable name="farfield.u[1,13]" valueReference="20132" description="Far-field fluid velocity, x component, at grid point (1, 13) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 184 -->
+    <!-- 197 -->
     <ScalarVariable name="farfield.u[2,13]" valueReference="20133" description="Far-field fluid velocity, x component, at grid point (2, 13) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 185 -->
+    <!-- 198 -->
     <ScalarVariable name="farfield.u[3,13]" valueReference="20134" description="Far-field fluid velocity, x component, at grid point (3, 13) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 186 -->
+    <!-- 199 -->
     <ScalarVariable name="farfield.u[4,13]" valueReference="20135" description="Far-field fluid velocity, x component, at grid point (4, 13) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 187 -->
+    <!-- 200 -->
     <ScalarVariable name="farfield.u[5,13]" valueReference="20136" description="Far-field fluid velocity, x component, at grid point (5, 13) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 188 -->
+    <!-- 201 -->
     <ScalarVariable name="farfield.u[6,13]" valueReference="20137" description="Far-field fluid velocity, x component, at grid point (6, 13) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 189 -->
+    <!-- 202 -->
     <ScalarVariable name="farfield.u[7,13]" valueReference="20138" description="Far-field fluid velocity, x component, at grid point (7, 13) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 190 -->
+    <!-- 203 -->
     <ScalarVariable name="farfield.u[8,13]" valueReference="20139" description="Far-field fluid velocity, x component, at grid point (8, 13) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 191 -->
+    <!-- 204 -->
     <ScalarVariable name="farfield.u[9,13]" valueReference="20140" description="Far-field fluid velocity, x component, at grid point (9, 13) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 192 -->
+    <!-- 205 -->
     <ScalarVariable name="farfield.u[10,13]" valueReference="20141" description="Far-field fluid velocity, x component, at grid point (10, 13) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 193 -->
+    <!-- 206 -->
     <ScalarVariable name="farfield.u[11,13]" valueReference="20142" description="Far-field fluid velocity, x component, at grid point (11, 13) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 194 -->
+    <!-- 207 -->
     <ScalarVariable name="farfield.u[1,14]" valueReference="20143" description="Far-field fluid velocity, x component, at grid point (1, 14) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 195 -->
+    <!-- 208 -->
     <ScalarVariable name="farfield.u[2,14]" valueReference="20144" description="Far-field fluid velocity, x component, at grid point (2, 14) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 196 -->
+    <!-- 209 -->
     <ScalarVariable name="farfield.u[3,14]" valueReference="20145" description="Far-field fluid velocity, x component, at grid point (3, 14) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 197 -->
+    <!-- 210 -->
     <ScalarVariable name="farfield.u[4,14]" valueReference="20146" description="Far-field fluid velocity, x component, at grid point (4, 14) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 198 -->
+    <!-- 211 -->
     <ScalarVariable name="farfield.u[5,14]" valueReference="20147" description="Far-field fluid velocity, x component, at grid point (5, 14) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 199 -->
+    <!-- 212 -->
     <ScalarVariable name="farfield.u[6,14]" valueReference="20148" description="Far-field fluid velocity, x component, at grid point (6, 14) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 200 -->
+    <!-- 213 -->
     <ScalarVariable name="farfield.u[7,14]" valueReference="20149" description="Far-field fluid velocity, x component, at grid point (7, 14) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 201 -->
+    <!-- 214 -->
     <ScalarVariable name="farfield.u[8,14]" valueReference="20150" description="Far-field fluid velocity, x component, at grid point (8, 14) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 202 -->
+    <!-- 215 -->
     <ScalarVariable name="farfield.u[9,14]" valueReference="20151" description="Far-field fluid velocity, x component, at grid point (9, 14) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 203 -->
+    <!-- 216 -->
     <ScalarVariable name="farfield.u[10,14]" valueReference="20152" description="Far-field fluid velocity, x component, at grid point (10, 14) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 204 -->
+    <!-- 217 -->
     <ScalarVariable name="farfield.u[11,14]" valueReference="20153" description="Far-field fluid velocity, x component, at grid point (11, 14) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 205 -->
+    <!-- 218 -->
     <ScalarVariable name="farfield.u[1,15]" valueReference="20154" description="Far-field fluid velocity, x component, at grid point (1, 15) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 206 -->
+    <!-- 219 -->
     <ScalarVariable name="farfield.u[2,15]" valueReference="20155" description="Far-field fluid velocity, x component, at grid point (2, 15) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 207 -->
+    <!-- 220 -->
     <ScalarVariable name="farfield.u[3,15]" valueReference="20156" description="Far-field fluid velocity, x component, at grid point (3, 15) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 208 -->
+    <!-- 221 -->
     <ScalarVariable name="farfield.u[4,15]" valueReference="20157" description="Far-field fluid velocity, x component, at grid point (4, 15) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 209 -->
+    <!-- 222 -->
     <ScalarVariable name="farfield.u[5,15]" valueReference="20158" description="Far-field fluid velocity, x component, at grid point (5, 15) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 210 -->
+    <!-- 223 -->
     <ScalarVariable name="farfield.u[6,15]" valueReference="20159" description="Far-field fluid velocity, x component, at grid point (6, 15) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 211 -->
+    <!-- 224 -->
     <ScalarVariable name="farfield.u[7,15]" valueReference="20160" description="Far-field fluid velocity, x component, at grid point (7, 15) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 212 -->
+    <!-- 225 -->
     <ScalarVariable name="farfield.u[8,15]" valueReference="20161" description="Far-field fluid velocity, x component, at grid point (8, 15) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 213 -->
+    <!-- 226 -->
     <ScalarVariable name="farfield.u[9,15]" valueReference="20162" description="Far-field fluid velocity, x component, at grid point (9, 15) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 214 -->
+    <!-- 227 -->
     <ScalarVariable name="farfield.u[10,15]" valueReference="20163" description="Far-field fluid velocity, x component, at grid point (10, 15) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 215 -->
+    <!-- 228 -->
     <ScalarVariable name="farfield.u[11,15]" valueReference="20164" description="Far-field fluid velocity, x component, at grid point (11, 15) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 216 -->
+    <!-- 229 -->
     <ScalarVariable name="farfield.u[1,16]" valueReference="20165" description="Far-field fluid velocity, x component, at grid point (1, 16) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 217 -->
+    <!-- 230 -->
     <ScalarVariable name="farfield.u[2,16]" valueReference="20166" description="Far-field fluid velocity, x component, at grid point (2, 16) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 218 -->
+    <!-- 231 -->
     <ScalarVariable name="farfield.u[3,16]" valueReference="20167" description="Far-field fluid velocity, x component, at grid point (3, 16) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 219 -->
+    <!-- 232 -->
     <ScalarVariable name="farfield.u[4,16]" valueReference="20168" description="Far-field fluid velocity, x component, at grid point (4, 16) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 220 -->
+    <!-- 233 -->
     <ScalarVariable name="farfield.u[5,16]" valueReference="20169" description="Far-field fluid velocity, x component, at grid point (5, 16) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 221 -->
+    <!-- 234 -->
     <ScalarVariable name="farfield.u[6,16]" valueReference="20170" description="Far-field fluid velocity, x component, at grid point (6, 16) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 222 -->
+    <!-- 235 -->
     <ScalarVariable name="farfield.u[7,16]" valueReference="20171" description="Far-field fluid velocity, x component, at grid point (7, 16) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 223 -->
+    <!-- 236 -->
     <ScalarVariable name="farfield.u[8,16]" valueReference="20172" description="Far-field fluid velocity, x component, at grid point (8, 16) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 224 -->
+    <!-- 237 -->
     <ScalarVariable name="farfield.u[9,16]" valueReference="20173" description="Far-field fluid velocity, x component, at grid point (9, 16) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 225 -->
+    <!-- 238 -->
     <ScalarVariable name="farfield.u[10,16]" valueReference="20174" description="Far-field fluid velocity, x component, at grid point (10, 16) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 226 -->
+    <!-- 239 -->
     <ScalarVariable name="farfield.u[11,16]" valueReference="20175" description="Far-field fluid velocity, x component, at grid point (11, 16) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 227 -->
+    <!-- 240 -->
     <ScalarVariable name="farfield.u[1,17]" valueReference="20176" description="Far-field fluid velocity, x component, at grid point (1, 17) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 228 -->
+    <!-- 241 -->
     <ScalarVariable name="farfield.u[2,17]" valueReference="20177" description="Far-field fluid velocity, x component, at grid point (2, 17) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 229 -->
+    <!-- 242 -->
     <ScalarVariable name="farfield.u[3,17]" valueReference="20178" description="Far-field fluid velocity, x component, at grid point (3, 17) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 230 -->
+    <!-- 243 -->
     <ScalarVariable name="farfield.u[4,17]" valueReference="20179" description="Far-field fluid velocity, x component, at grid point (4, 17) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 231 -->
+    <!-- 244 -->
     <ScalarVariable name="farfield.u[5,17]" valueReference="20180" description="Far-field fluid velocity, x component, at grid point (5, 17) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 232 -->
+    <!-- 245 -->
     <ScalarVariable name="farfield.u[6,17]" valueReference="20181" description="Far-field fluid velocity, x component, at grid point (6, 17) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 233 -->
+    <!-- 246 -->
     <ScalarVariable name="farfield.u[7,17]" valueReference="20182" description="Far-field fluid velocity, x component, at grid point (7, 17) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 234 -->
+    <!-- 247 -->
     <ScalarVariable name="farfield.u[8,17]" valueReference="20183" description="Far-field fluid velocity, x component, at grid point (8, 17) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 235 -->
+    <!-- 248 -->
     <ScalarVariable name="farfield.u[9,17]" valueReference="20184" description="Far-field fluid velocity, x component, at grid point (9, 17) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 236 -->
+    <!-- 249 -->
     <ScalarVariable name="farfield.u[10,17]" valueReference="20185" description="Far-field fluid velocity, x component, at grid point (10, 17) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 237 -->
+    <!-- 250 -->
     <ScalarVariable name="farfield.u[11,17]" valueReference="20186" description="Far-field fluid velocity, x component, at grid point (11, 17) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 238 -->
+    <!-- 251 -->
     <ScalarVariable name="farfield.u[1,18]" valueReference="20187" description="Far-field fluid velocity, x component, at grid point (1, 18) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 239 -->
+    <!-- 252 -->
     <ScalarVariable name="farfield.u[2,18]" valueReference="20188" description="Far-field fluid velocity, x component, at grid point (2, 18) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 240 -->
+    <!-- 253 -->
     <ScalarVariable name="farfield.u[3,18]" valueReference="20189" description="Far-field fluid velocity, x component, at grid point (3, 18) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 241 -->
+    <!-- 254 -->
     <ScalarVariable name="farfield.u[4,18]" valueReference="20190" description="Far-field fluid velocity, x component, at grid point (4, 18) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 242 -->
+    <!-- 255 -->
     <ScalarVariable name="farfield.u[5,18]" valueReference="20191" description="Far-field fluid velocity, x component, at grid point (5, 18) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 243 -->
+    <!-- 256 -->
     <ScalarVariable name="farfield.u[6,18]" valueReference="20192" description="Far-field fluid velocity, x component, at grid point (6, 18) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 244 -->
+    <!-- 257 -->
     <ScalarVariable name="farfield.u[7,18]" valueReference="20193" description="Far-field fluid velocity, x component, at grid point (7, 18) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 245 -->
+    <!-- 258 -->
     <ScalarVariable name="farfield.u[8,18]" valueReference="20194" description="Far-field fluid velocity, x component, at grid point (8, 18) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 246 -->
+    <!-- 259 -->
     <ScalarVariable name="farfield.u[9,18]" valueReference="20195" description="Far-field fluid velocity, x component, at grid point (9, 18) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 247 -->
+    <!-- 260 -->
     <ScalarVariable name="farfield.u[10,18]" valueReference="20196" description="Far-field fluid velocity, x component, at grid point (10, 18) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 248 -->
+    <!-- 261 -->
     <ScalarVariable name="farfield.u[11,18]" valueReference="20197" description="Far-field fluid velocity, x component, at grid point (11, 18) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 249 -->
+    <!-- 262 -->
     <ScalarVariable name="farfield.u[1,19]" valueReference="20198" description="Far-field fluid velocity, x component, at grid point (1, 19) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 250 -->
+    <!-- 263 -->
     <ScalarVariable name="farfield.u[2,19]" valueReference="20199" description="Far-field fluid velocity, x component, at grid point (2, 19) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 251 -->
+    <!-- 264 -->
     <ScalarVariable name="farfield.u[3,19]" valueReference="20200" description="Far-field fluid velocity, x component, at grid point (3, 19) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 252 -->
+    <!-- 265 -->
     <ScalarVariable name="farfield.u[4,19]" valueReference="20201" description="Far-field fluid velocity, x component, at grid point (4, 19) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 253 -->
+    <!-- 266 -->
     <ScalarVariable name="farfield.u[5,19]" valueReference="20202" description="Far-field fluid velocity, x component, at grid point (5, 19) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 254 -->
+    <!-- 267 -->
     <ScalarVariable name="farfield.u[6,19]" valueReference="20203" description="Far-field fluid velocity, x component, at grid point (6, 19) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 255 -->
+    <!-- 268 -->
     <ScalarVariable name="farfield.u[7,19]" valueReference="20204" description="Far-field fluid velocity, x component, at grid point (7, 19) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 256 -->
+    <!-- 269 -->
     <ScalarVariable name="farfield.u[8,19]" valueReference="20205" description="Far-field fluid velocity, x component, at grid point (8, 19) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 257 -->
+    <!-- 270 -->
     <ScalarVariable name="farfield.u[9,19]" valueReference="20206" description="Far-field fluid velocity, x component, at grid point (9, 19) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 258 -->
+    <!-- 271 -->
     <ScalarVariable name="farfield.u[10,19]" valueReference="20207" description="Far-field fluid velocity, x component, at grid point (10, 19) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 259 -->
+    <!-- 272 -->
     <ScalarVariable name="farfield.u[11,19]" valueReference="20208" description="Far-field fluid velocity, x component, at grid point (11, 19) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 260 -->
+    <!-- 273 -->
     <ScalarVariable name="farfield.u[1,20]" valueReference="20209" description="Far-field fluid velocity, x component, at grid point (1, 20) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 261 -->
+    <!-- 274 -->
     <ScalarVariable name="farfield.u[2,20]" valueReference="20210" description="Far-field fluid velocity, x component, at grid point (2, 20) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 262 -->
+    <!-- 275 -->
     <ScalarVariable name="farfield.u[3,20]" valueReference="20211" description="Far-field fluid velocity, x component, at grid point (3, 20) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 263 -->
+    <!-- 276 -->
     <ScalarVariable name="farfield.u[4,20]" valueReference="20212" description="Far-field fluid velocity, x component, at grid point (4, 20) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 264 -->
+    <!-- 277 -->
     <ScalarVariable name="farfield.u[5,20]" valueReference="20213" description="Far-field fluid velocity, x component, at grid point (5, 20) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 265 -->
+    <!-- 278 -->
     <ScalarVariable name="farfield.u[6,20]" valueReference="20214" description="Far-field fluid velocity, x component, at grid point (6, 20) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 266 -->
+    <!-- 279 -->
     <ScalarVariable name="farfield.u[7,20]" valueReference="20215" description="Far-field fluid velocity, x component, at grid point (7, 20) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 267 -->
+    <!-- 280 -->
     <ScalarVariable name="farfield.u[8,20]" valueReference="20216" description="Far-field fluid velocity, x component, at grid point (8, 20) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 268 -->
+    <!-- 281 -->
     <ScalarVariable name="farfield.u[9,20]" valueReference="20217" description="Far-field fluid velocity, x component, at grid point (9, 20) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 269 -->
+    <!-- 282 -->
     <ScalarVariable name="farfield.u[10,20]" valueReference="20218" description="Far-field fluid velocity, x component, at grid point (10, 20) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 270 -->
+    <!-- 283 -->
     <ScalarVariable name="farfield.u[11,20]" valueReference="20219" description="Far-field fluid velocity, x component, at grid point (11, 20) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 271 -->
+    <!-- 284 -->
     <ScalarVariable name="farfield.u[1,21]" valueReference="20220" description="Far-field fluid velocity, x component, at grid point (1, 21) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 272 -->
+    <!-- 285 -->
     <ScalarVariable name="farfield.u[2,21]" valueReference="20221" description="Far-field fluid velocity, x component, at grid point (2, 21) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 273 -->
+    <!-- 286 -->
     <ScalarVariable name="farfield.u[3,21]" valueReference="20222" description="Far-field fluid velocity, x component, at grid point (3, 21) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 274 -->
+    <!-- 287 -->
     <ScalarVariable name="farfield.u[4,21]" valueReference="20223" description="Far-field fluid velocity, x component, at grid point (4, 21) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 275 -->
+    <!-- 288 -->
     <ScalarVariable name="farfield.u[5,21]" valueReference="20224" description="Far-field fluid velocity, x component, at grid point (5, 21) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 276 -->
+    <!-- 289 -->
     <ScalarVariable name="farfield.u[6,21]" valueReference="20225" description="Far-field fluid velocity, x component, at grid point (6, 21) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 277 -->
+    <!-- 290 -->
     <ScalarVariable name="farfield.u[7,21]" valueReference="20226" description="Far-field fluid velocity, x component, at grid point (7, 21) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 278 -->
+    <!-- 291 -->
     <ScalarVariable name="farfield.u[8,21]" valueReference="20227" description="Far-field fluid velocity, x component, at grid point (8, 21) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 279 -->
+    <!-- 292 -->
     <ScalarVariable name="farfield.u[9,21]" valueReference="20228" description="Far-field fluid velocity, x component, at grid point (9, 21) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 280 -->
+    <!-- 293 -->
     <ScalarVariable name="farfield.u[10,21]" valueReference="20229" description="Far-field fluid velocity, x component, at grid point (10, 21) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 281 -->
+    <!-- 294 -->
     <ScalarVariable name="farfield.u[11,21]" valueReference="20230" description="Far-field fluid velocity, x component, at grid point (11, 21) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 282 -->
+    <!-- 295 -->
     <ScalarVariable name="farfield.v[1,1]" valueReference="30000" description="Far-field fluid velocity, y component, at grid point (1, 1) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 283 -->
+    <!-- 296 -->
     <ScalarVariable name="farfield.v[2,1]" valueReference="30001" description="Far-field fluid velocity, y component, at grid point (2, 1) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 284 -->
+    <!-- 297 -->
     <ScalarVariable name="farfield.v[3,1]" valueReference="30002" description="Far-field fluid velocity, y component, at grid point (3, 1) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 285 -->
+    <!-- 298 -->
     <ScalarVariable name="farfield.v[4,1]" valueReference="30003" description="Far-field fluid velocity, y component, at grid point (4, 1) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 286 -->
+    <!-- 299 -->
     <ScalarVariable name="farfield.v[5,1]" valueReference="30004" description="Far-field fluid velocity, y component, at grid point (5, 1) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 287 -->
+    <!-- 300 -->
     <ScalarVariable name="farfield.v[6,1]" valueReference="30005" description="Far-field fluid velocity, y component, at grid point (6, 1) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 288 -->
+    <!-- 301 -->
     <ScalarVariable name="farfield.v[7,1]" valueReference="30006" description="Far-field fluid velocity, y component, at grid point (7, 1) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 289 -->
+    <!-- 302 -->
     <ScalarVariable name="farfield.v[8,1]" valueReference="30007" description="Far-field fluid velocity, y component, at grid point (8, 1) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 290 -->
+    <!-- 303 -->
     <ScalarVariable name="farfield.v[9,1]" valueReference="30008" description="Far-field fluid velocity, y component, at grid point (9, 1) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 291 -->
+    <!-- 304 -->
     <ScalarVariable name="farfield.v[10,1]" valueReference="30009" description="Far-field fluid velocity, y component, at grid point (10, 1) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 292 -->
+    <!-- 305 -->
     <ScalarVariable name="farfield.v[11,1]" valueReference="30010" description="Far-field fluid velocity, y component, at grid point (11, 1) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 293 -->
+    <!-- 306 -->
     <ScalarVariable name="farfield.v[1,2]" valueReference="30011" description="Far-field fluid velocity, y component, at grid point (1, 2) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 294 -->
+    <!-- 307 -->
     <ScalarVariable name="farfield.v[2,2]" valueReference="30012" description="Far-field fluid velocity, y component, at grid point (2, 2) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 295 -->
+    <!-- 308 -->
     <ScalarVariable name="farfield.v[3,2]" valueReference="30013" description="Far-field fluid velocity, y component, at grid point (3, 2) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 296 -->
+    <!-- 309 -->
     <ScalarVariable name="farfield.v[4,2]" valueReference="30014" description="Far-field fluid velocity, y component, at grid point (4, 2) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 297 -->
+    <!-- 310 -->
     <ScalarVariable name="farfield.v[5,2]" valueReference="30015" description="Far-field fluid velocity, y component, at grid point (5, 2) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 298 -->
+    <!-- 311 -->
     <ScalarVariable name="farfield.v[6,2]" valueReference="30016" description="Far-field fluid velocity, y component, at grid point (6, 2) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 299 -->
+    <!-- 312 -->
     <ScalarVariable name="farfield.v[7,2]" valueReference="30017" description="Far-field fluid velocity, y component, at grid point (7, 2) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 300 -->
+    <!-- 313 -->
     <ScalarVariable name="farfield.v[8,2]" valueReference="30018" description="Far-field fluid velocity, y component, at grid point (8, 2) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 301 -->
+    <!-- 314 -->
     <ScalarVariable name="farfield.v[9,2]" valueReference="30019" description="Far-field fluid velocity, y component, at grid point (9, 2) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 302 -->
+    <!-- 315 -->
     <ScalarVariable name="farfield.v[10,2]" valueReference="30020" description="Far-field fluid velocity, y component, at grid point (10, 2) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 303 -->
+    <!-- 316 -->
     <ScalarVariable name="farfield.v[11,2]" valueReference="30021" description="Far-field fluid velocity, y component, at grid point (11, 2) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 304 -->
+    <!-- 317 -->
     <ScalarVariable name="farfield.v[1,3]" valueReference="30022" description="Far-field fluid velocity, y component, at grid point (1, 3) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 305 -->
+    <!-- 318 -->
     <ScalarVariable name="farfield.v[2,3]" valueReference="30023" description="Far-field fluid velocity, y component, at grid point (2, 3) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 306 -->
+    <!-- 319 -->
     <ScalarVariable name="farfield.v[3,3]" valueReference="30024" description="Far-field fluid velocity, y component, at grid point (3, 3) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 307 -->
+    <!-- 320 -->
     <ScalarVariable name="farfield.v[4,3]" valueReference="30025" description="Far-field fluid velocity, y component, at grid point (4, 3) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 308 -->
+    <!-- 321 -->
     <ScalarVariable name="farfield.v[5,3]" valueReference="30026" description="Far-field fluid velocity, y component, at grid point (5, 3) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 309 -->
+    <!-- 322 -->
     <ScalarVariable name="farfield.v[6,3]" valueReference="30027" description="Far-field fluid velocity, y component, at grid point (6, 3) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 310 -->
+    <!-- 323 -->
     <ScalarVariable name="farfield.v[7,3]" valueReference="30028" description="Far-field fluid velocity, y component, at grid point (7, 3) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 311 -->
+    <!-- 324 -->
     <ScalarVariable name="farfield.v[8,3]" valueReference="30029" description="Far-field fluid velocity, y component, at grid point (8, 3) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 312 -->
+    <!-- 325 -->
     <ScalarVariable name="farfield.v[9,3]" valueReference="30030" description="Far-field fluid velocity, y component, at grid point (9, 3) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 313 -->
+    <!-- 326 -->
     <ScalarVariable name="farfield.v[10,3]" valueReference="30031" description="Far-field fluid velocity, y component, at grid point (10, 3) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 314 -->
+    <!-- 327 -->
     <ScalarVariable name="farfield.v[11,3]" valueReference="30032" description="Far-field fluid velocity, y component, at grid point (11, 3) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 315 -->
+    <!-- 328 -->
     <ScalarVariable name="farfield.v[1,4]" valueReference="30033" description="Far-field fluid velocity, y component, at grid point (1, 4) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 316 -->
+    <!-- 329 -->
     <ScalarVariable name="farfield.v[2,4]" valueReference="30034" description="Far-field fluid velocity, y component, at grid point (2, 4) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 317 -->
+    <!-- 330 -->
     <ScalarVariable name="farfield.v[3,4]" valueReference="30035" description="Far-field fluid velocity, y component, at grid point (3, 4) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 318 -->
+    <!-- 331 -->
     <ScalarVariable name="farfield.v[4,4]" valueReference="30036" description="Far-field fluid velocity, y component, at grid point (4, 4) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 319 -->
+    <!-- 332 -->
     <ScalarVariable name="farfield.v[5,4]" valueReference="30037" description="Far-field fluid velocity, y component, at grid point (5, 4) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 320 -->
+    <!-- 333 -->
     <ScalarVariable name="farfield.v[6,4]" valueReference="30038" description="Far-field fluid velocity, y component, at grid point (6, 4) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 321 -->
+    <!-- 334 -->
     <ScalarVariable name="farfield.v[7,4]" valueReference="30039" description="Far-field fluid velocity, y component, at grid point (7, 4) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 322 -->
+    <!-- 335 -->
     <ScalarVariable name="farfield.v[8,4]" valueReference="30040" description="Far-field fluid velocity, y component, at grid point (8, 4) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 323 -->
+    <!-- 336 -->
     <ScalarVariable name="farfield.v[9,4]" valueReference="30041" description="Far-field fluid velocity, y component, at grid point (9, 4) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 324 -->
+    <!-- 337 -->
     <ScalarVariable name="farfield.v[10,4]" valueReference="30042" description="Far-field fluid velocity, y component, at grid point (10, 4) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 325 -->
+    <!-- 338 -->
     <ScalarVariable name="farfield.v[11,4]" valueReference="30043" description="Far-field fluid velocity, y component, at grid point (11, 4) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 326 -->
+    <!-- 339 -->
     <ScalarVariable name="farfield.v[1,5]" valueReference="30044" description="Far-field fluid velocity, y component, at grid point (1, 5) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 327 -->
+    <!-- 340 -->
     <ScalarVariable name="farfield.v[2,5]" valueReference="30045" description="Far-field fluid velocity, y component, at grid point (2, 5) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 328 -->
+    <!-- 341 -->
     <ScalarVariable name="farfield.v[3,5]" valueReference="30046" description="Far-field fluid velocity, y component, at grid point (3, 5) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 329 -->
+    <!-- 342 -->
     <ScalarVariable name="farfield.v[4,5]" valueReference="30047" description="Far-field fluid velocity, y component, at grid point (4, 5) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 330 -->
+    <!-- 343 -->
     <ScalarVariable name="farfield.v[5,5]" valueReference="30048" description="Far-field fluid velocity, y component, at grid point (5, 5) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 331 -->
+    <!-- 344 -->
     <ScalarVariable name="farfield.v[6,5]" valueReference="30049" description="Far-field fluid velocity, y component, at grid point (6, 5) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 332 -->
+    <!-- 345 -->
     <ScalarVariable name="farfield.v[7,5]" valueReference="30050" description="Far-field fluid velocity, y component, at grid point (7, 5) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 333 -->
+    <!-- 346 -->
     <ScalarVariable name="farfield.v[8,5]" valueReference="30051" description="Far-field fluid velocity, y component, at grid point (8, 5) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 334 -->
+    <!-- 347 -->
     <ScalarVariable name="farfield.v[9,5]" valueReference="30052" description="Far-field fluid velocity, y component, at grid point (9, 5) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 335 -->
+    <!-- 348 -->
     <ScalarVariable name="farfield.v[10,5]" valueReference="30053" description="Far-field fluid velocity, y component, at grid point (10, 5) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 336 -->
+    <!-- 349 -->
     <ScalarVariable name="farfield.v[11,5]" valueReference="30054" description="Far-field fluid velocity, y component, at grid point (11, 5) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 337 -->
+    <!-- 350 -->
     <ScalarVariable name="farfield.v[1,6]" valueReference="30055" description="Far-field fluid velocity, y component, at grid point (1, 6) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 338 -->
+    <!-- 351 -->
     <ScalarVariable name="farfield.v[2,6]" valueReference="30056" description="Far-field fluid velocity, y component, at grid point (2, 6) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 339 -->
+    <!-- 352 -->
     <ScalarVariable name="farfield.v[3,6]" valueReference="30057" description="Far-field fluid velocity, y component, at grid point (3, 6) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 340 -->
+    <!-- 353 -->
     <ScalarVariable name="farfield.v[4,6]" valueReference="30058" description="Far-field fluid velocity, y component, at grid point (4, 6) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 341 -->
+    <!-- 354 -->
     <ScalarVariable name="farfield.v[5,6]" valueReference="30059" description="Far-field fluid velocity, y component, at grid point (5, 6) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 342 -->
+    <!-- 355 -->
     <ScalarVariable name="farfield.v[6,6]" valueReference="30060" description="Far-field fluid velocity, y component, at grid point (6, 6) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 343 -->
+    <!-- 356 -->
     <ScalarVariable name="farfield.v[7,6]" valueReference="30061" description="Far-field fluid velocity, y component, at grid point (7, 6) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 344 -->
+    <!-- 357 -->
     <ScalarVariable name="farfield.v[8,6]" valueReference="30062" description="Far-field fluid velocity, y component, at grid point (8, 6) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 345 -->
+    <!-- 358 -->
     <ScalarVariable name="farfield.v[9,6]" valueReference="30063" description="Far-field fluid velocity, y component, at grid point (9, 6) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 346 -->
+    <!-- 359 -->
     <ScalarVariable name="farfield.v[10,6]" valueReference="30064" description="Far-field fluid velocity, y component, at grid point (10, 6) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 347 -->
+    <!-- 360 -->
     <ScalarVariable name="farfield.v[11,6]" valueReference="30065" description="Far-field fluid velocity, y component, at grid point (11, 6) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 348 -->
+    <!-- 361 -->
     <ScalarVariable name="farfield.v[1,7]" valueReference="30066" description="Far-field fluid velocity, y component, at grid point (1, 7) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 349 -->
+    <!-- 362 -->
     <ScalarVariable name="farfield.v[2,7]" valueReference="30067" description="Far-field fluid velocity, y component, at grid point (2, 7) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 350 -->
+    <!-- 363 -->
     <ScalarVariable name="farfield.v[3,7]" valueReference="30068" description="Far-field fluid velocity, y component, at grid point (3, 7) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 351 -->
+    <!-- 364 -->
     <ScalarVariable name="farfield.v[4,7]" valueReference="30069" description="Far-field fluid velocity, y component, at grid point (4, 7) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 352 -->
+    <!-- 365 -->
     <ScalarVariable name="farfield.v[5,7]" valueReference="30070" description="Far-field fluid velocity, y component, at grid point (5, 7) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 353 -->
+    <!-- 366 -->
     <ScalarVariable name="farfield.v[6,7]" valueReference="30071" description="Far-field fluid velocity, y component, at grid point (6, 7) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 354 -->
+    <!-- 367 -->
     <ScalarVariable name="farfield.v[7,7]" valueReference="30072" description="Far-field fluid velocity, y component, at grid point (7, 7) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 355 -->
+    <!-- 368 -->
     <ScalarVariable name="farfield.v[8,7]" valueReference="30073" description="Far-field fluid velocity, y component, at grid point (8, 7) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 356 -->
+    <!-- 369 -->
     <ScalarVariable name="farfield.v[9,7]" valueReference="30074" description="Far-field fluid velocity, y component, at grid point (9, 7) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 357 -->
+    <!-- 370 -->
     <ScalarVariable name="farfield.v[10,7]" valueReference="30075" description="Far-field fluid velocity, y component, at grid point (10, 7) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 358 -->
+    <!-- 371 -->
     <ScalarVariable name="farfield.v[11,7]" valueReference="30076" description="Far-field fluid velocity, y component, at grid point (11, 7) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 359 -->
+    <!-- 372 -->
     <ScalarVariable name="farfield.v[1,8]" valueReference="30077" description="Far-field fluid velocity, y component, at grid point (1, 8) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 360 -->
+    <!-- 373 -->
     <ScalarVariable name="farfield.v[2,8]" valueReference="30078" description="Far-field fluid velocity, y component, at grid point (2, 8) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 361 -->
+    <!-- 374 -->
     <ScalarVariable name="farfield.v[3,8]" valueReference="30079" description="Far-field fluid velocity, y component, at grid point (3, 8) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 362 -->
+    <!-- 375 -->
     <ScalarVariable name="farfield.v[4,8]" valueReference="30080" description="Far-field fluid velocity, y component, at grid point (4, 8) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 363 -->
+    <!-- 376 -->
     <ScalarVariable name="farfield.v[5,8]" valueReference="30081" description="Far-field fluid velocity, y component, at grid point (5, 8) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 364 -->
+    <!-- 377 -->
     <ScalarVariable name="farfield.v[6,8]" valueReference="30082" description="Far-field fluid velocity, y component, at grid point (6, 8) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 365 -->
+    <!-- 378 -->
     <ScalarVariable name="farfield.v[7,8]" valueReference="30083" description="Far-field fluid velocity, y component, at grid point (7, 8) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 366 -->
+    <!-- 379 -->
     <ScalarVariable name="farfield.v[8,8]" valueReference="30084" description="Far-field fluid velocity, y component, at grid point (8, 8) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 367 -->
+    <!-- 380 -->
     <ScalarVariable name="farfield.v[9,8]" valueReference="30085" description="Far-field fluid velocity, y component, at grid point (9, 8) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 368 -->
+    <!-- 381 -->
     <ScalarVariable name="farfield.v[10,8]" valueReference="30086" description="Far-field fluid velocity, y component, at grid point (10, 8) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 369 -->
+    <!-- 382 -->
     <ScalarVariable name="farfield.v[11,8]" valueReference="30087" description="Far-field fluid velocity, y component, at grid point (11, 8) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 370 -->
+    <!-- 383 -->
     <ScalarVariable name="farfield.v[1,9]" valueReference="30088" description="Far-field fluid velocity, y component, at grid point (1, 9) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 371 -->
+    <!-- 384 -->
     <ScalarVariable name="farfield.v[2,9]" valueReference="30089" description="Far-field fluid velocity, y component, at grid point (2, 9) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 372 -->
+    <!-- 385 -->
     <ScalarVariable name="farfield.v[3,9]" valueReference="30090" description="Far-field fluid velocity, y component, at grid point (3, 9) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 373 -->
+    <!-- 386 -->
     <ScalarVariable name="farfield.v[4,9]" valueReference="30091" description="Far-field fluid velocity, y component, at grid point (4, 9) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 374 -->
+    <!-- 387 -->
     <ScalarVariable name="farfield.v[5,9]" valueReference="30092" description="Far-field fluid velocity, y component, at grid point (5, 9) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 375 -->
+    <!-- 388 -->
     <ScalarVariable name="farfield.v[6,9]" valueReference="30093" description="Far-field fluid velocity, y component, at grid point (6, 9) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 376 -->
+    <!-- 389 -->
     <ScalarVariable name="farfield.v[7,9]" valueReference="30094" description="Far-field fluid velocity, y component, at grid point (7, 9) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 377 -->
+    <!-- 390 -->
     <ScalarVariable name="farfield.v[8,9]" valueReference="30095" description="Far-field fluid velocity, y component, at grid point (8, 9) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 378 -->
+    <!-- 391 -->
     <ScalarVariable name="farfield.v[9,9]" valueReference="30096" description="Far-field fluid velocity, y component, at grid point (9, 9) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 379 -->
+    <!-- 392 -->
     <ScalarVariable name="farfield.v[10,9]" valueReference="30097" description="Far-field fluid velocity, y component, at grid point (10, 9) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 380 -->
+    <!-- 393 -->
     <ScalarVariable name="farfield.v[11,9]" valueReference="30098" description="Far-field fluid velocity, y component, at grid point (11, 9) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 381 -->
+    <!-- 394 -->
     <ScalarVariable name="farfield.v[1,10]" valueReference="30099" description="Far-field fluid velocity, y component, at grid point (1, 10) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 382 -->
+    <!-- 395 -->
     <ScalarVariable name="farfield.v[2,10]" valueReference="30100" description="Far-field fluid velocity, y component, at grid point (2, 10) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 383 -->
+    <!-- 396 -->
     <ScalarVariable name="farfield.v[3,10]" valueReference="30101" description="Far-field fluid velocity, y component, at grid point (3, 10) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 384 -->
+    <!-- 397 -->
     <ScalarVariable name="farfield.v[4,10]" valueReference="30102" description="Far-field fluid velocity, y component, at grid point (4, 10) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 385 -->
+    <!-- 398 -->
     <ScalarVariable name="farfield.v[5,10]" valueReference="30103" description="Far-field fluid velocity, y component, at grid point (5, 10) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 386 -->
+    <!-- 399 -->
     <ScalarVariable name="farfield.v[6,10]" valueReference="30104" description="Far-field fluid velocity, y component, at grid point (6, 10) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 387 -->
+    <!-- 400 -->
     <ScalarVariable name="farfield.v[7,10]" valueReference="30105" description="Far-field fluid velocity, y component, at grid point (7, 10) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 388 -->
+    <!-- 401 -->
     <ScalarVariable name="farfield.v[8,10]" valueReference="30106" description="Far-field fluid velocity, y component, at grid point (8, 10) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 389 -->
+    <!-- 402 -->
     <ScalarVariable name="farfield.v[9,10]" valueReference="30107" description="Far-field fluid velocity, y component, at grid point (9, 10) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 390 -->
+    <!-- 403 -->
     <ScalarVariable name="farfield.v[10,10]" valueReference="30108" description="Far-field fluid velocity, y component, at grid point (10, 10) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 391 -->
+    <!-- 404 -->
     <ScalarVariable name="farfield.v[11,10]" valueReference="30109" description="Far-field fluid velocity, y component, at grid point (11, 10) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 392 -->
+    <!-- 405 -->
     <ScalarVariable name="farfield.v[1,11]" valueReference="30110" description="Far-field fluid velocity, y component, at grid point (1, 11) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 393 -->
+    <!-- 406 -->
     <ScalarVariable name="farfield.v[2,11]" valueReference="30111" description="Far-field fluid velocity, y component, at grid point (2, 11) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 394 -->
+    <!-- 407 -->
     <ScalarVariable name="farfield.v[3,11]" valueReference="30112" description="Far-field fluid velocity, y component, at grid point (3, 11) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 395 -->
+    <!-- 408 -->
     <ScalarVariable name="farfield.v[4,11]" valueReference="30113" description="Far-field fluid velocity, y component, at grid point (4, 11) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 396 -->
+    <!-- 409 -->
     <ScalarVariable name="farfield.v[5,11]" valueReference="30114" description="Far-field fluid velocity, y component, at grid point (5, 11) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 397 -->
+    <!-- 410 -->
     <ScalarVariable name="farfield.v[6,11]" valueReference="30115" description="Far-field fluid velocity, y component, at grid point (6, 11) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 398 -->
+    <!-- 411 -->
     <ScalarVariable name="farfield.v[7,11]" valueReference="30116" description="Far-field fluid velocity, y component, at grid point (7, 11) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 399 -->
+    <!-- 412 -->
     <ScalarVariable name="farfield.v[8,11]" valueReference="30117" description="Far-field fluid velocity, y component, at grid point (8, 11) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 400 -->
+    <!-- 413 -->
     <ScalarVariable name="farfield.v[9,11]" valueReference="30118" description="Far-field fluid velocity, y component, at grid point (9, 11) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 401 -->
+    <!-- 414 -->
     <ScalarVariable name="farfield.v[10,11]" valueReference="30119" description="Far-field fluid velocity, y component, at grid point (10, 11) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 402 -->
+    <!-- 415 -->
     <ScalarVariable name="farfield.v[11,11]" valueReference="30120" description="Far-field fluid velocity, y component, at grid point (11, 11) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 403 -->
+    <!-- 416 -->
     <ScalarVariable name="farfield.v[1,12]" valueReference="30121" description="Far-field fluid velocity, y component, at grid point (1, 12) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 404 -->
+    <!-- 417 -->
     <ScalarVariable name="farfield.v[2,12]" valueReference="30122" description="Far-field fluid velocity, y component, at grid point (2, 12) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 405 -->
+    <!-- 418 -->
     <ScalarVariable name="farfield.v[3,12]" valueReference="30123" description="Far-field fluid velocity, y component, at grid point (3, 12) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 406 -->
+    <!-- 419 -->
     <ScalarVariable name="farfield.v[4,12]" valueReference="30124" description="Far-field fluid velocity, y component, at grid point (4, 12) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 407 -->
+    <!-- 420 -->
     <ScalarVariable name="farfield.v[5,12]" valueReference="30125" description="Far-field fluid velocity, y component, at grid point (5, 12) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 408 -->
+    <!-- 421 -->
     <ScalarVariable name="farfield.v[6,12]" valueReference="30126" description="Far-field fluid velocity, y component, at grid point (6, 12) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 409 -->
+    <!-- 422 -->
     <ScalarVariable name="farfield.v[7,12]" valueReference="30127" description="Far-field fluid velocity, y component, at grid point (7, 12) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 410 -->
+    <!-- 423 -->
     <ScalarVariable name="farfield.v[8,12]" valueReference="30128" description="Far-field fluid velocity, y component, at grid point (8, 12) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 411 -->
+    <!-- 424 -->
     <ScalarVariable name="farfield.v[9,12]" valueReference="30129" description="Far-field fluid velocity, y component, at grid point (9, 12) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 412 -->
+    <!-- 425 -->
     <ScalarVariable name="farfield.v[10,12]" valueReference="30130" description="Far-field fluid velocity, y component, at grid point (10, 12) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 413 -->
+    <!-- 426 -->
     <ScalarVariable name="farfield.v[11,12]" valueReference="30131" description="Far-field fluid velocity, y component, at grid point (11, 12) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 414 -->
+    <!-- 427 -->
     <ScalarVariable name="farfield.v[1,13]" valueReference="30132" description="Far-field fluid velocity, y component, at grid point (1, 13) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 415 -->
+    <!-- 428 -->
     <ScalarVariable name="farfield.v[2,13]" valueReference="30133" description="Far-field fluid velocity, y component, at grid point (2, 13) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 416 -->
+    <!-- 429 -->
     <ScalarVariable name="farfield.v[3,13]" valueReference="30134" description="Far-field fluid velocity, y component, at grid point (3, 13) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 417 -->
+    <!-- 430 -->
     <ScalarVariable name="farfield.v[4,13]" valueReference="30135" description="Far-field fluid velocity, y component, at grid point (4, 13) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 418 -->
+    <!-- 431 -->
     <ScalarVariable name="farfield.v[5,13]" valueReference="30136" description="Far-field fluid velocity, y component, at grid point (5, 13) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 419 -->
+    <!-- 432 -->
     <ScalarVariable name="farfield.v[6,13]" valueReference="30137" description="Far-field fluid velocity, y component, at grid point (6, 13) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 420 -->
+    <!-- 433 -->
     <ScalarVariable name="farfield.v[7,13]" valueReference="30138" description="Far-field fluid velocity, y component, at grid point (7, 13) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 421 -->
+    <!-- 434 -->
     <ScalarVariable name="farfield.v[8,13]" valueReference="30139" description="Far-field fluid velocity, y component, at grid point (8, 13) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 422 -->
+    <!-- 435 -->
     <ScalarVariable name="farfield.v[9,13]" valueReference="30140" description="Far-field fluid velocity, y component, at grid point (9, 13) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 423 -->
+    <!-- 436 -->
     <ScalarVariable name="farfield.v[10,13]" valueReference="30141" description="Far-field fluid velocity, y component, at grid point (10, 13) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 424 -->
+    <!-- 437 -->
     <ScalarVariable name="farfield.v[11,13]" valueReference="30142" description="Far-field fluid velocity, y component, at grid point (11, 13) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 425 -->
+    <!-- 438 -->
     <ScalarVariable name="farfield.v[1,14]" valueReference="30143" description="Far-field fluid velocity, y component, at grid point (1, 14) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 426 -->
+    <!-- 439 -->
     <ScalarVariable name="farfield.v[2,14]" valueReference="30144" description="Far-field fluid velocity, y component, at grid point (2, 14) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 427 -->
+    <!-- 440 -->
     <ScalarVariable name="farfield.v[3,14]" valueReference="30145" description="Far-field fluid velocity, y component, at grid point (3, 14) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 428 -->
+    <!-- 441 -->
     <ScalarVariable name="farfield.v[4,14]" valueReference="30146" description="Far-field fluid velocity, y component, at grid point (4, 14) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 429 -->
+    <!-- 442 -->
     <ScalarVariable name="farfield.v[5,14]" valueReference="30147" description="Far-field fluid velocity, y component, at grid point (5, 14) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 430 -->
+    <!-- 443 -->
     <ScalarVariable name="farfield.v[6,14]" valueReference="30148" description="Far-field fluid velocity, y component, at grid point (6, 14) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 431 -->
+    <!-- 444 -->
     <ScalarVariable name="farfield.v[7,14]" valueReference="30149" description="Far-field fluid velocity, y component, at grid point (7, 14) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 432 -->
+    <!-- 445 -->
     <ScalarVariable name="farfield.v[8,14]" valueReference="30150" description="Far-field fluid velocity, y component, at grid point (8, 14) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 433 -->
+    <!-- 446 -->
     <ScalarVariable name="farfield.v[9,14]" valueReference="30151" description="Far-field fluid velocity, y component, at grid point (9, 14) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 434 -->
+    <!-- 447 -->
     <ScalarVariable name="farfield.v[10,14]" valueReference="30152" description="Far-field fluid velocity, y component, at grid point (10, 14) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 435 -->
+    <!-- 448 -->
     <ScalarVariable name="farfield.v[11,14]" valueReference="30153" description="Far-field fluid velocity, y component, at grid point (11, 14) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 436 -->
+    <!-- 449 -->
     <ScalarVariable name="farfield.v[1,15]" valueReference="30154" description="Far-field fluid velocity, y component, at grid point (1, 15) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 437 -->
+    <!-- 450 -->
     <ScalarVariable name="farfield.v[2,15]" valueReference="30155" description="Far-field fluid velocity, y component, at grid point (2, 15) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 438 -->
+    <!-- 451 -->
     <ScalarVariable name="farfield.v[3,15]" valueReference="30156" description="Far-field fluid velocity, y component, at grid point (3, 15) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 439 -->
+    <!-- 452 -->
     <ScalarVariable name="farfield.v[4,15]" valueReference="30157" description="Far-field fluid velocity, y component, at grid point (4, 15) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 440 -->
+    <!-- 453 -->
     <ScalarVariable name="farfield.v[5,15]" valueReference="30158" description="Far-field fluid velocity, y component, at grid point (5, 15) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 441 -->
+    <!-- 454 -->
     <ScalarVariable name="farfield.v[6,15]" valueReference="30159" description="Far-field fluid velocity, y component, at grid point (6, 15) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 442 -->
+    <!-- 455 -->
     <ScalarVariable name="farfield.v[7,15]" valueReference="30160" description="Far-field fluid velocity, y component, at grid point (7, 15) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 443 -->
+    <!-- 456 -->
     <ScalarVariable name="farfield.v[8,15]" valueReference="30161" description="Far-field fluid velocity, y component, at grid point (8, 15) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 444 -->
+    <!-- 457 -->
     <ScalarVariable name="farfield.v[9,15]" valueReference="30162" description="Far-field fluid velocity, y component, at grid point (9, 15) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 445 -->
+    <!-- 458 -->
     <ScalarVariable name="farfield.v[10,15]" valueReference="30163" description="Far-field fluid velocity, y component, at grid point (10, 15) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 446 -->
+    <!-- 459 -->
     <ScalarVariable name="farfield.v[11,15]" valueReference="30164" description="Far-field fluid velocity, y component, at grid point (11, 15) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 447 -->
+    <!-- 460 -->
     <ScalarVariable name="farfield.v[1,16]" valueReference="30165" description="Far-field fluid velocity, y component, at grid point (1, 16) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 448 -->
+    <!-- 461 -->
     <ScalarVariable name="farfield.v[2,16]" valueReference="30166" description="Far-field fluid velocity, y component, at grid point (2, 16) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 449 -->
+    <!-- 462 -->
     <ScalarVariable name="farfield.v[3,16]" valueReference="30167" description="Far-field fluid velocity, y component, at grid point (3, 16) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 450 -->
+    <!-- 463 -->
     <ScalarVariable name="farfield.v[4,16]" valueReference="30168" description="Far-field fluid velocity, y component, at grid point (4, 16) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 451 -->
+    <!-- 464 -->
     <ScalarVariable name="farfield.v[5,16]" valueReference="30169" description="Far-field fluid velocity, y component, at grid point (5, 16) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 452 -->
+    <!-- 465 -->
     <ScalarVariable name="farfield.v[6,16]" valueReference="30170" description="Far-field fluid velocity, y component, at grid point (6, 16) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 453 -->
+    <!-- 466 -->
     <ScalarVariable name="farfield.v[7,16]" valueReference="30171" description="Far-field fluid velocity, y component, at grid point (7, 16) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 454 -->
+    <!-- 467 -->
     <ScalarVariable name="farfield.v[8,16]" valueReference="30172" description="Far-field fluid velocity, y component, at grid point (8, 16) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 455 -->
+    <!-- 468 -->
     <ScalarVariable name="farfield.v[9,16]" valueReference="30173" description="Far-field fluid velocity, y component, at grid point (9, 16) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 456 -->
+    <!-- 469 -->
     <ScalarVariable name="farfield.v[10,16]" valueReference="30174" description="Far-field fluid velocity, y component, at grid point (10, 16) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 457 -->
+    <!-- 470 -->
     <ScalarVariable name="farfield.v[11,16]" valueReference="30175" description="Far-field fluid velocity, y component, at grid point (11, 16) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 458 -->
+    <!-- 471 -->
     <ScalarVariable name="farfield.v[1,17]" valueReference="30176" description="Far-field fluid velocity, y component, at grid point (1, 17) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 459 -->
+    <!-- 472 -->
     <ScalarVariable name="farfield.v[2,17]" valueReference="30177" description="Far-field fluid velocity, y component, at grid point (2, 17) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 460 -->
+    <!-- 473 -->
     <ScalarVariable name="farfield.v[3,17]" valueReference="30178" description="Far-field fluid velocity, y component, at grid point (3, 17) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 461 -->
+    <!-- 474 -->
     <ScalarVariable name="farfield.v[4,17]" valueReference="30179" description="Far-field fluid velocity, y component, at grid point (4, 17) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 462 -->
+    <!-- 475 -->
     <ScalarVariable name="farfield.v[5,17]" valueReference="30180" description="Far-field fluid velocity, y component, at grid point (5, 17) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 463 -->
+    <!-- 476 -->
     <ScalarVariable name="farfield.v[6,17]" valueReference="30181" description="Far-field fluid velocity, y component, at grid point (6, 17) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 464 -->
+    <!-- 477 -->
     <ScalarVariable name="farfield.v[7,17]" valueReference="30182" description="Far-field fluid velocity, y component, at grid point (7, 17) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 465 -->
+    <!-- 478 -->
     <ScalarVariable name="farfield.v[8,17]" valueReference="30183" description="Far-field fluid velocity, y component, at grid point (8, 17) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 466 -->
+    <!-- 479 -->
     <ScalarVariable name="farfield.v[9,17]" valueReference="30184" description="Far-field fluid velocity, y component, at grid point (9, 17) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 467 -->
+    <!-- 480 -->
     <ScalarVariable name="farfield.v[10,17]" valueReference="30185" description="Far-field fluid velocity, y component, at grid point (10, 17) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 468 -->
+    <!-- 481 -->
     <ScalarVariable name="farfield.v[11,17]" valueReference="30186" description="Far-field fluid velocity, y component, at grid point (11, 17) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 469 -->
+    <!-- 482 -->
     <ScalarVariable name="farfield.v[1,18]" valueReference="30187" description="Far-field fluid velocity, y component, at grid point (1, 18) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 470 -->
+    <!-- 483 -->
     <ScalarVariable name="farfield.v[2,18]" valueReference="30188" description="Far-field fluid velocity, y component, at grid point (2, 18) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 471 -->
+    <!-- 484 -->
     <ScalarVariable name="farfield.v[3,18]" valueReference="30189" description="Far-field fluid velocity, y component, at grid point (3, 18) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 472 -->
+    <!-- 485 -->
     <ScalarVariable name="farfield.v[4,18]" valueReference="30190" description="Far-field fluid velocity, y component, at grid point (4, 18) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 473 -->
+    <!-- 486 -->
     <ScalarVariable name="farfield.v[5,18]" valueReference="30191" description="Far-field fluid velocity, y component, at grid point (5, 18) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 474 -->
+    <!-- 487 -->
     <ScalarVariable name="farfield.v[6,18]" valueReference="30192" description="Far-field fluid velocity, y component, at grid point (6, 18) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 475 -->
+    <!-- 488 -->
     <ScalarVariable name="farfield.v[7,18]" valueReference="30193" description="Far-field fluid velocity, y component, at grid point (7, 18) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 476 -->
+    <!-- 489 -->
     <ScalarVariable name="farfield.v[8,18]" valueReference="30194" description="Far-field fluid velocity, y component, at grid point (8, 18) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 477 -->
+    <!-- 490 -->
     <ScalarVariable name="farfield.v[9,18]" valueReference="30195" description="Far-field fluid velocity, y component, at grid point (9, 18) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 478 -->
+    <!-- 491 -->
     <ScalarVariable name="farfield.v[10,18]" valueReference="30196" description="Far-field fluid velocity, y component, at grid point (10, 18) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 479 -->
+    <!-- 492 -->
     <ScalarVariable name="farfield.v[11,18]" valueReference="30197" description="Far-field fluid velocity, y component, at grid point (11, 18) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 480 -->
+    <!-- 493 -->
     <ScalarVariable name="farfield.v[1,19]" valueReference="30198" description="Far-field fluid velocity, y component, at grid point (1, 19) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 481 -->
+    <!-- 494 -->
     <ScalarVariable name="farfield.v[2,19]" valueReference="30199" description="Far-field fluid velocity, y component, at grid point (2, 19) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 482 -->
+    <!-- 495 -->
     <ScalarVariable name="farfield.v[3,19]" valueReference="30200" description="Far-field fluid velocity, y component, at grid point (3, 19) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 483 -->
+    <!-- 496 -->
     <ScalarVariable name="farfield.v[4,19]" valueReference="30201" description="Far-field fluid velocity, y component, at grid point (4, 19) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 484 -->
+    <!-- 497 -->
     <ScalarVariable name="farfield.v[5,19]" valueReference="30202" description="Far-field fluid velocity, y component, at grid point (5, 19) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 485 -->
+    <!-- 498 -->
     <ScalarVariable name="farfield.v[6,19]" valueReference="30203" description="Far-field fluid velocity, y component, at grid point (6, 19) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 486 -->
+    <!-- 499 -->
     <ScalarVariable name="farfield.v[7,19]" valueReference="30204" description="Far-field fluid velocity, y component, at grid point (7, 19) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 487 -->
+    <!-- 500 -->
     <ScalarVariable name="farfield.v[8,19]" valueReference="30205" description="Far-field fluid velocity, y component, at grid point (8, 19) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 488 -->
+    <!-- 501 -->
     <ScalarVariable name="farfield.v[9,19]" valueReference="30206" description="Far-field fluid velocity, y component, at grid point (9, 19) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 489 -->
+    <!-- 502 -->
     <ScalarVariable name="farfield.v[10,19]" valueReference="30207" description="Far-field fluid velocity, y component, at grid point (10, 19) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 490 -->
+    <!-- 503 -->
     <ScalarVariable name="farfield.v[11,19]" valueReference="30208" description="Far-field fluid velocity, y component, at grid point (11, 19) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 491 -->
+    <!-- 504 -->
     <ScalarVariable name="farfield.v[1,20]" valueReference="30209" description="Far-field fluid velocity, y component, at grid point (1, 20) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 492 -->
+    <!-- 505 -->
     <ScalarVariable name="farfield.v[2,20]" valueReference="30210" description="Far-field fluid velocity, y component, at grid point (2, 20) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 493 -->
+    <!-- 506 -->
     <ScalarVariable name="farfield.v[3,20]" valueReference="30211" description="Far-field fluid velocity, y component, at grid point (3, 20) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 494 -->
+    <!-- 507 -->
     <ScalarVariable name="farfield.v[4,20]" valueReference="30212" description="Far-field fluid velocity, y component, at grid point (4, 20) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 495 -->
+    <!-- 508 -->
     <ScalarVariable name="farfield.v[5,20]" valueReference="30213" description="Far-field fluid velocity, y component, at grid point (5, 20) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 496 -->
+    <!-- 509 -->
     <ScalarVariable name="farfield.v[6,20]" valueReference="30214" description="Far-field fluid velocity, y component, at grid point (6, 20) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 497 -->
+    <!-- 510 -->
     <ScalarVariable name="farfield.v[7,20]" valueReference="30215" description="Far-field fluid velocity, y component, at grid point (7, 20) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 498 -->
+    <!-- 511 -->
     <ScalarVariable name="farfield.v[8,20]" valueReference="30216" description="Far-field fluid velocity, y component, at grid point (8, 20) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 499 -->
+    <!-- 512 -->
     <ScalarVariable name="farfield.v[9,20]" valueReference="30217" description="Far-field fluid velocity, y component, at grid point (9, 20) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 500 -->
+    <!-- 513 -->
     <ScalarVariable name="farfield.v[10,20]" valueReference="30218" description="Far-field fluid velocity, y component, at grid point (10, 20) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 501 -->
+    <!-- 514 -->
     <ScalarVariable name="farfield.v[11,20]" valueReference="30219" description="Far-field fluid velocity, y component, at grid point (11, 20) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 502 -->
+    <!-- 515 -->
     <ScalarVariable name="farfield.v[1,21]" valueReference="30220" description="Far-field fluid velocity, y component, at grid point (1, 21) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 503 -->
+    <!-- 516 -->
     <ScalarVariable name="farfield.v[2,21]" valueReference="30221" description="Far-field fluid velocity, y component, at grid point (2, 21) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 504 -->
+    <!-- 517 -->
     <ScalarVariable name="farfield.v[3,21]" valueReference="30222" description="Far-field fluid velocity, y component, at grid point (3, 21) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 505 -->
+    <!-- 518 -->
     <ScalarVariable name="farfield.v[4,21]" valueReference="30223" description="Far-field fluid velocity, y component, at grid point (4, 21) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 506 -->
+    <!-- 519 -->
     <ScalarVariable name="farfield.v[5,21]" valueReference="30224" description="Far-field fluid velocity, y component, at grid point (5, 21) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 507 -->
+    <!-- 520 -->
     <ScalarVariable name="farfield.v[6,21]" valueReference="30225" description="Far-field fluid velocity, y component, at grid point (6, 21) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 508 -->
+    <!-- 521 -->
     <ScalarVariable name="farfield.v[7,21]" valueReference="30226" description="Far-field fluid velocity, y component, at grid point (7, 21) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 509 -->
+    <!-- 522 -->
     <ScalarVariable name="farfield.v[8,21]" valueReference="30227" description="Far-field fluid velocity, y component, at grid point (8, 21) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 510 -->
+    <!-- 523 -->
     <ScalarVariable name="farfield.v[9,21]" valueReference="30228" description="Far-field fluid velocity, y component, at grid point (9, 21) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 511 -->
+    <!-- 524 -->
     <ScalarVariable name="farfield.v[10,21]" valueReference="30229" description="Far-field fluid velocity, y component, at grid point (10, 21) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- 512 -->
+    <!-- 525 -->
     <ScalarVariable name="farfield.v[11,21]" valueReference="30230" description="Far-field fluid velocity, y component, at grid point (11, 21) of 11 × 21 spanning [0, domain.width] × [0, domain.height]; the wall velocities when farfield.enabled" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="35"/>
-      <Unknown index="36"/>
-      <Unknown index="37"/>
-      <Unknown index="38"/>
-      <Unknown index="39"/>
       <Unknown index="40"/>
       <Unknown index="41"/>
       <Unknown index="42"/>
@@ -2133,13 +2180,21 @@
       <Unknown index="48"/>
       <Unknown index="49"/>
       <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="35"/>
-      <Unknown index="36"/>
-      <Unknown index="37"/>
-      <Unknown index="38"/>
-      <Unknown index="39"/>
       <Unknown index="40"/>
       <Unknown index="41"/>
       <Unknown index="42"/>
@@ -2151,6 +2206,19 @@
       <Unknown index="48"/>
       <Unknown index="49"/>
       <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
