@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Bifilm"
-  guid="{81cfd228-f0d0-5baa-8d3a-5dce90cfc4b2}"
+  guid="{fe8d2bd7-9ee7-5d25-8640-d23aae749ba2}"
   description="Bifilm-scale fluid-structure interaction by the Immersed Element-Free Galerkin method: a Q4 penalty/SUPG Navier-Stokes fluid on a fixed mesh, a meshfree EFG solid (tracer, rigid, Hooke or neo-Hooke) moving on top of it, coupled by moving least squares; far-field velocities on an 11 x 21 grid as wall data (PHYSICS.md part B)"
   version="0.1.0"
   generationTool="castfmu-fmi2 0.1.0"
@@ -53,6 +53,12 @@
     </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>

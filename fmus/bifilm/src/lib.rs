@@ -176,8 +176,8 @@ fn param_description(spec: &BifilmParam) -> String {
 }
 
 /// The units of the variables, in the order of the UnitDefinitions.
-const UNITS: [&str; 11] = [
-    "1", "m", "m2", "s", "m/s", "m/s2", "kg/m3", "Pa", "Pa.s", "rad", "rad/s",
+const UNITS: [&str; 13] = [
+    "1", "m", "m2", "s", "m/s", "m/s2", "kg/m3", "Pa", "Pa.s", "rad", "rad/s", "N/m", "N",
 ];
 
 fn build_model_info() -> ModelInfo {
