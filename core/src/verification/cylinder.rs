@@ -75,9 +75,12 @@ pub fn schafer_turek(benchmark: Benchmark, refine: u32) -> BifilmConfig {
             c.output.interval = Some(1e-3);
         }
         Benchmark::Shedding => {
-            c.coupling.max_step = Some(1e-5);
+            // Δt ≈ T/130 of the shedding period T = d/(St Ū) = 3.3e-4 s: backward
+            // Euler at T/33 damps C_L max to 0.86 and St to 0.245 on d/8
+            // (`castfmu bench shedding`).
+            c.coupling.max_step = Some(2.5e-6);
             c.run.end = 0.008;
-            c.output.interval = Some(1e-5);
+            c.output.interval = Some(2.5e-6);
         }
     }
     c

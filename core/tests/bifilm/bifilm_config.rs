@@ -265,14 +265,14 @@ fn enum_codes_are_the_scene_words() {
             checked += 1;
         }
     }
-    // preset 3 + shape 2 + material 2 + mode 3 + scheme 2 + nonlinear 2
-    assert_eq!(checked, 14);
+    // preset 3 + shape 2 + material 2 + mode 4 + scheme 2 + nonlinear 2 + outflow 2
+    assert_eq!(checked, 17);
     // an unknown code is refused, not ignored
     let spec = find_bifilm_param("coupling.mode").unwrap();
     let err = spec
-        .apply(&mut BifilmConfig::default(), ParamValue::Integer(3))
+        .apply(&mut BifilmConfig::default(), ParamValue::Integer(4))
         .unwrap_err();
-    assert!(err.to_string().contains("2 = elastic"), "{err}");
+    assert!(err.to_string().contains("3 = fixed"), "{err}");
     // a Real for an Integer parameter is refused
     assert!(spec
         .apply(&mut BifilmConfig::default(), ParamValue::Real(1.0))

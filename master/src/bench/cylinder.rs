@@ -114,18 +114,21 @@ pub fn cylinder() -> anyhow::Result<BenchTable> {
     })
 }
 
-/// 2D-2 on h = d/8 and d/16 with Δt = 1e-5 s (≈ T/33), 24 shedding periods; the
-/// maxima and the Strouhal number over the last 2.5 ms (≈ 7 periods).
+/// 2D-2 (24 shedding periods; the maxima and the Strouhal number over the last 2.5 ms,
+/// ≈ 7 periods): h = d/8 at Δt = 1e-5 s (≈ T/33) and 2.5e-6 s (≈ T/130, the scene's),
+/// h = d/16 at 1e-5 s — the time step and the mesh each measured.
 pub fn shedding() -> anyhow::Result<BenchTable> {
     let mut rows = Vec::new();
     let mut notes = Vec::new();
-    for refine in [2u32, 4] {
-        let cfg = schafer_turek(Benchmark::Shedding, refine);
+    for (refine, dt) in [(2u32, 1e-5), (2, 2.5e-6), (4, 1e-5)] {
+        let mut cfg = schafer_turek(Benchmark::Shedding, refine);
+        cfg.coupling.max_step = Some(dt);
+        cfg.output.interval = Some(dt);
         let run = run_cylinder(&cfg)?;
         let [u, l] = cfg.coefficient_scales().unwrap_or([1.0, 1.0]);
         let [cd, cl, st] = run.shedding(cfg.run.end - 2.5e-3, l, u);
         notes.push(format!(
-            "h = d/{}: C_D max {cd:.4} ([{}, {}], {}), C_L max {cl:.4} ([{}, {}], {}), \
+            "h = d/{}, dt = {dt:.1e} s: C_D max {cd:.4} ([{}, {}], {}), C_L max {cl:.4} ([{}, {}], {}), \
              St {st:.4} ([{}, {}], {})",
             4 * refine,
             ST_2D2_DRAG_MAX[0],
@@ -141,7 +144,7 @@ pub fn shedding() -> anyhow::Result<BenchTable> {
         rows.push(BenchRow {
             preset: "2D-2".into(),
             mesh: format!("{}x{}", 88 * refine, 16 * refine),
-            dt: cfg.coupling.max_step.unwrap_or(0.0),
+            dt,
             error: (st / mid(ST_2D2_STROUHAL) - 1.0).abs(),
             wall_time: run.wall,
             order: None,
