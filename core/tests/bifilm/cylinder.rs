@@ -158,3 +158,47 @@ fn channel_and_farfield_are_exclusive() {
     let err = BifilmConfig::from_toml_str(text).unwrap_err().to_string();
     assert!(err.contains("channel.mean_speed"), "{err}");
 }
+
+/// The control-volume balance alone, on a flow with no body: steady Poiseuille flow in
+/// a channel of 2.2 × 0.41 mm (the 2D-1 channel without the cylinder, 88 × 16), a box
+/// of mesh lines in the fully developed middle. There the pressure on its ends, the
+/// shear on its sides and the momentum fluxes cancel, so the box's "force" is the
+/// balance's own discretisation error. Measured 2.6e-6 of the pressure force on one
+/// end (the penalty's O(p/λ) compressibility and the element gradients' averaging);
+/// asserted below 1e-4 of it, so the 0.1–0.5 % between the two estimates on the
+/// cylinder is the interface's (the strong form near a smeared body), not the box's.
+#[test]
+fn control_volume_of_a_body_free_channel_balances() {
+    use castfmu_core::bifilm::iefgm::force::{ControlVolume, InnerRate};
+    use castfmu_core::flow::{FluidNumerics, FluidProperties, FluidSolver};
+    use castfmu_core::numerics::node_mesh::NodeMesh;
+    let cfg = schafer_turek(Benchmark::Steady, 1);
+    let mesh = NodeMesh::uniform(cfg.domain.width, cfg.domain.height, 88, 16).unwrap();
+    let props = FluidProperties {
+        density: 1.0,
+        viscosity: 1e-6,
+    };
+    let numerics = FluidNumerics::for_flow(props, 0.3, cfg.domain.height);
+    let mut fluid = FluidSolver::new(mesh, props, numerics, cfg.channel.walls()).unwrap();
+    fluid.solve_steady().unwrap();
+    let v = fluid.velocity().to_vec();
+    let cv = ControlVolume {
+        i: (30, 50),
+        j: (3, 13),
+    };
+    let (f, t) = cv.force(&fluid, &v, 1.0, [1.0e-3, 0.2e-3], &InnerRate::default());
+    // The pressure force on one end: |p_left − p_right| × the box's height.
+    let p = fluid.element_pressure();
+    let nx = fluid.mesh().nx();
+    let height = 10.0 * cfg.domain.height / 16.0;
+    let end_force = (p[8 * nx + 30] - p[8 * nx + 49]).abs() * height;
+    eprintln!(
+        "body-free box: F = ({:.3e}, {:.3e}) N/m, T = {t:.3e}, pressure force {end_force:.3e} N/m",
+        f[0], f[1]
+    );
+    assert!(end_force > 0.0);
+    assert!(
+        f[0].abs() < 1e-4 * end_force && f[1].abs() < 1e-4 * end_force,
+        "{f:?}"
+    );
+}
