@@ -6,7 +6,9 @@
 //! force (3.3)/(3.7), distribution to the fluid (3.19)–(3.21), fluid solve, velocity
 //! interpolation (3.18), particle move (3.22). Modes ([`CouplingMode`]): tracer, rigid
 //! (a constraint on an inset ring and the enclosed fluid, [`rigid`], with the excess
-//! inertia and weight on its rigid modes), elastic; schemes ([`CouplingScheme`]):
+//! inertia and weight on its rigid modes), elastic, fixed (the same constraint with the
+//! motion held at rest); the hydrodynamic force and torque on the solid every step, two
+//! ways ([`force`]); schemes ([`CouplingScheme`]):
 //! the thesis's explicit one, and an implicit one with the solid's inertia and stiffness
 //! pulled back to the fluid. A step is refused on divergence ([`IefgmError`]), energy
 //! growth beyond [`ENERGY_MARGIN`] of the work budget included.
