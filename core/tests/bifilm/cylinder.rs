@@ -41,7 +41,7 @@ fn cylinder_scenes_are_the_benchmark() {
 
 /// Schäfer–Turek 2D-1 (Re = 20) at h = d/4 and d/8 (88 × 16, 176 × 32; 0.5 s and
 /// 2 s). Measured: C_D 5.951 / 5.420 (+6.6 %, −2.9 % against the interval's middle
-/// 5.58), Δp 0.1007 / 0.1112 Pa (−14 %, −5.3 %), C_L 0.038 / 0.026 (the lift, 0.2 % of
+/// 5.58), Δp 0.1007 / 0.1112 Pa (−14 %, −5.3 %), C_L −0.038 / 0.026 (the lift, 0.2 % of
 /// the drag, needs d/32: 0.0108, `bench cylinder`). Asserted at d/8: C_D within 4 %
 /// and Δp within 7 % of the references (the interface is first order in h: its
 /// viscous boundary lies ≈ 0.25 h inside the body, docs/NUMERICS.md "IEFGM coupling";
