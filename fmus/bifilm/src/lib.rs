@@ -176,8 +176,8 @@ fn param_description(spec: &BifilmParam) -> String {
 }
 
 /// The units of the variables, in the order of the UnitDefinitions.
-const UNITS: [&str; 11] = [
-    "1", "m", "m2", "s", "m/s", "m/s2", "kg/m3", "Pa", "Pa.s", "rad", "rad/s",
+const UNITS: [&str; 13] = [
+    "1", "m", "m2", "s", "m/s", "m/s2", "kg/m3", "Pa", "Pa.s", "rad", "rad/s", "N/m", "N",
 ];
 
 fn build_model_info() -> ModelInfo {
@@ -362,7 +362,8 @@ impl Fmi2Model for BifilmModel {
         self.simulation = Some(sim);
         self.apply_farfield()?;
         if let Some(sim) = &self.simulation {
-            self.outputs = outputs::output_values(sim, start_time);
+            self.outputs =
+                outputs::output_values(sim, self.config.coefficient_scales(), start_time);
         }
         Ok(())
     }
@@ -378,6 +379,7 @@ impl Fmi2Model for BifilmModel {
             return StepOutcome::Failed { reason };
         }
         let start_time = self.start_time;
+        let scales = self.config.coefficient_scales();
         let Some(sim) = self.simulation.as_mut() else {
             unreachable!("checked above");
         };
@@ -400,7 +402,7 @@ impl Fmi2Model for BifilmModel {
         let before = sim.diagnostics().substeps;
         match sim.advance(h) {
             Ok(_) => {
-                self.outputs = outputs::output_values(sim, start_time);
+                self.outputs = outputs::output_values(sim, scales, start_time);
                 let taken = sim.diagnostics().substeps - before;
                 if taken > 1 {
                     log.log(
@@ -416,7 +418,7 @@ impl Fmi2Model for BifilmModel {
             }
             Err(error) => {
                 // The outputs show the consistent state the step stopped at.
-                self.outputs = outputs::output_values(sim, start_time);
+                self.outputs = outputs::output_values(sim, scales, start_time);
                 let reached = (start_time + error.reached_time).clamp(current, current + h);
                 StepOutcome::Discarded {
                     reached_time: reached,
