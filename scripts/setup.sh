@@ -5,7 +5,8 @@
 #    libclang-dev for bindgen (fmi-sys), fonts-dejavu-core (the font of the PNG pictures),
 #    a C compiler and valgrind for the C master of the tests (tests/c/)
 #  - Python venv .venv: fmpy (FMI master + validator), pytest, ziglang (a linker that
-#    targets glibc 2.28, so the FMU binaries load on older Linux)
+#    targets glibc 2.28, so the FMU binaries load on older Linux), dask[distributed]
+#    (scripts/sweep_dask.py: sweeps on a LocalCluster or any Dask scheduler)
 #  - cargo-zigbuild: drives cargo with zig as the linker
 set -euo pipefail
 cd "$(dirname "$0")/.."
