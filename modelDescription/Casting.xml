@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Casting"
-  guid="{0f9f5d21-b5bf-5b50-b4bf-639482307e0a}"
+  guid="{1bc6bd9f-6625-535a-a40d-729ce8759d83}"
   description="Casting-scale solidification of an A356 plate: energy with latent heat, multicomponent mushy zone (lever rule or Scheil), eutectic plateau; cooling rate, thermal gradient, solidification time, Niyama criterion, optional mushy-zone flow, macrosegregation and hydrogen microporosity (physics.porosity: pore volume fraction and diameter at the probe, the casting porosity f_P), and a sampling window of the temperature, superficial velocity, liquid fraction and porosity fields (PHYSICS.md part A); window.x0, window.y0, window.width and window.height are tunable, so a master moves the window between steps. Inputs origin.x, origin.y, origin.density: the bifilm feedback, pore origins an external model adds in the window; origin.density is cumulative (1/m3 requested so far), each fmi2DoStep adds its increase since the previous step at (origin.x, origin.y) before advancing; a decrease, a non-finite value, an increase with physics.porosity off or with the point outside the window is an fmi2Error that leaves the state untouched"
   version="0.1.0"
   generationTool="castfmu-fmi2 0.1.0"
@@ -438,4837 +438,4840 @@
       <Real unit="1" min="0.0" max="10.0" start="1.0"/>
     </ScalarVariable>
     <!-- 81 -->
-    <ScalarVariable name="porosity.flux" valueReference="1080" description="Radial hydrogen gradient at the pore (2.9) (0 = boundary-layer, 1 = epstein-plesset, 2 = similarity)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="2" start="0"/>
-    </ScalarVariable>
-    <!-- 82 -->
-    <ScalarVariable name="porosity.gas_pressure" valueReference="1081" description="Gas pressure of the pore volume rate (2.7) (0 = sievert, 1 = mechanical)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="porosity.origin" valueReference="1080" description="Pore origin criterion (2.5b): the Sievert pressure must exceed p + 2 sigma/r0 (laplace) or p (sievert) (0 = laplace, 1 = sievert)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
+    <!-- 82 -->
+    <ScalarVariable name="porosity.flux" valueReference="1081" description="Radial hydrogen gradient at the pore (2.9) (0 = boundary-layer, 1 = epstein-plesset, 2 = similarity)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="0"/>
+    </ScalarVariable>
     <!-- 83 -->
-    <ScalarVariable name="porosity.pressure" valueReference="1082" description="Liquid pressure seen by the pores (0 = metallostatic, 1 = flow)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="porosity.gas_pressure" valueReference="1082" description="Gas pressure of the pore volume rate (2.7) (0 = sievert, 1 = mechanical)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- 84 -->
-    <ScalarVariable name="porosity.confinement" valueReference="1083" description="Bound of the pore interface curvature in the mushy zone (arm-spacing: radius at most lambda2/2) (0 = free, 1 = arm-spacing)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="porosity.pressure" valueReference="1083" description="Liquid pressure seen by the pores (0 = metallostatic, 1 = flow)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- 85 -->
-    <ScalarVariable name="porosity.lambda2_coefficient" valueReference="1084" description="a of the pores&apos; arm spacing lambda2 = a (mean mushy cooling rate in K/s)^(-n) (0 = constant flow.lambda2); unit m at 1 K/s" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" max="0.01" start="0.0"/>
+    <ScalarVariable name="porosity.confinement" valueReference="1084" description="Bound of the pore interface curvature in the mushy zone (arm-spacing: radius at most lambda2/2) (0 = free, 1 = arm-spacing)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- 86 -->
-    <ScalarVariable name="porosity.lambda2_exponent" valueReference="1085" description="n of the pores&apos; arm spacing lambda2 = a (mean mushy cooling rate)^(-n)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" max="1.0" start="0.3333333333333333"/>
+    <ScalarVariable name="porosity.lambda2_coefficient" valueReference="1085" description="a of the pores&apos; arm spacing lambda2 = a (mean mushy cooling rate in K/s)^(-n) (0 = constant flow.lambda2); unit m at 1 K/s" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="0.01" start="0.0"/>
     </ScalarVariable>
     <!-- 87 -->
-    <ScalarVariable name="porosity.inclusion_partition" valueReference="1086" description="Partition coefficient of the inclusions (1 = engulfed by the solid)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" max="1.0" start="1.0"/>
+    <ScalarVariable name="porosity.lambda2_exponent" valueReference="1086" description="n of the pores&apos; arm spacing lambda2 = a (mean mushy cooling rate)^(-n)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.3333333333333333"/>
     </ScalarVariable>
     <!-- 88 -->
-    <ScalarVariable name="porosity.inclusion_x_min" valueReference="1087" description="Inclusion box: lowest x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" max="1000.0" start="0.0"/>
+    <ScalarVariable name="porosity.inclusion_partition" valueReference="1087" description="Partition coefficient of the inclusions (1 = engulfed by the solid)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="1.0"/>
     </ScalarVariable>
     <!-- 89 -->
-    <ScalarVariable name="porosity.inclusion_x_max" valueReference="1088" description="Inclusion box: highest x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" max="1000.0" start="1000.0"/>
-    </ScalarVariable>
-    <!-- 90 -->
-    <ScalarVariable name="porosity.inclusion_y_min" valueReference="1089" description="Inclusion box: lowest y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="porosity.inclusion_x_min" valueReference="1088" description="Inclusion box: lowest x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- 91 -->
-    <ScalarVariable name="porosity.inclusion_y_max" valueReference="1090" description="Inclusion box: highest y" causality="parameter" variability="fixed" initial="exact">
+    <!-- 90 -->
+    <ScalarVariable name="porosity.inclusion_x_max" valueReference="1089" description="Inclusion box: highest x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" max="1000.0" start="1000.0"/>
     </ScalarVariable>
+    <!-- 91 -->
+    <ScalarVariable name="porosity.inclusion_y_min" valueReference="1090" description="Inclusion box: lowest y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="1000.0" start="0.0"/>
+    </ScalarVariable>
     <!-- 92 -->
-    <ScalarVariable name="probe.x" valueReference="1091" description="Probe x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" max="10.0" start="0.013"/>
+    <ScalarVariable name="porosity.inclusion_y_max" valueReference="1091" description="Inclusion box: highest y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="1000.0" start="1000.0"/>
     </ScalarVariable>
     <!-- 93 -->
-    <ScalarVariable name="probe.y" valueReference="1092" description="Probe y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" max="10.0" start="0.05"/>
+    <ScalarVariable name="probe.x" valueReference="1092" description="Probe x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="10.0" start="0.013"/>
     </ScalarVariable>
     <!-- 94 -->
-    <ScalarVariable name="window.x0" valueReference="1093" description="Sampling window lower-left x" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" min="0.0" max="10.0" start="0.003"/>
+    <ScalarVariable name="probe.y" valueReference="1093" description="Probe y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="10.0" start="0.05"/>
     </ScalarVariable>
     <!-- 95 -->
-    <ScalarVariable name="window.y0" valueReference="1094" description="Sampling window lower-left y" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" min="0.0" max="10.0" start="0.04"/>
+    <ScalarVariable name="window.x0" valueReference="1094" description="Sampling window lower-left x" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" min="0.0" max="10.0" start="0.003"/>
     </ScalarVariable>
     <!-- 96 -->
-    <ScalarVariable name="window.width" valueReference="1095" description="Sampling window width" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" min="0.0" max="10.0" start="0.02"/>
-    </ScalarVariable>
-    <!-- 97 -->
-    <ScalarVariable name="window.height" valueReference="1096" description="Sampling window height" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="window.y0" valueReference="1095" description="Sampling window lower-left y" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" min="0.0" max="10.0" start="0.04"/>
     </ScalarVariable>
+    <!-- 97 -->
+    <ScalarVariable name="window.width" valueReference="1096" description="Sampling window width" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" min="0.0" max="10.0" start="0.02"/>
+    </ScalarVariable>
     <!-- 98 -->
+    <ScalarVariable name="window.height" valueReference="1097" description="Sampling window height" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" min="0.0" max="10.0" start="0.04"/>
+    </ScalarVariable>
+    <!-- 99 -->
     <ScalarVariable name="probe.T" valueReference="1" description="Temperature at the probe" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 99 -->
+    <!-- 100 -->
     <ScalarVariable name="probe.liquid_fraction" valueReference="2" description="Liquid volume fraction g_l at the probe" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 100 -->
+    <!-- 101 -->
     <ScalarVariable name="probe.cooling_rate" valueReference="3" description="Local cooling rate -dT/dt at the probe" causality="output" variability="continuous" initial="calculated">
       <Real unit="K/s"/>
     </ScalarVariable>
-    <!-- 101 -->
+    <!-- 102 -->
     <ScalarVariable name="probe.gradient" valueReference="4" description="Thermal gradient |grad T| at the probe" causality="output" variability="continuous" initial="calculated">
       <Real unit="K/m"/>
     </ScalarVariable>
-    <!-- 102 -->
+    <!-- 103 -->
     <ScalarVariable name="probe.solidification_time" valueReference="5" description="Local solidification time at the probe (liquidus to end of solidification; -1 until solid)" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- 103 -->
+    <!-- 104 -->
     <ScalarVariable name="probe.niyama" valueReference="6" description="Niyama criterion G/sqrt(-dT/dt) at the probe, taken when it passes T_sol + 0.1 (T_liq - T_sol); -1 until then" causality="output" variability="continuous" initial="calculated">
       <Real unit="K0.5.s0.5/m"/>
     </ScalarVariable>
-    <!-- 104 -->
+    <!-- 105 -->
     <ScalarVariable name="casting.solid_fraction" valueReference="20" description="Solid volume fraction of the whole casting" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 105 -->
+    <!-- 106 -->
     <ScalarVariable name="casting.enthalpy" valueReference="21" description="Total enthalpy of the casting per metre of depth (PHYSICS.md (2.3))" causality="output" variability="continuous" initial="calculated">
       <Real unit="J/m"/>
     </ScalarVariable>
-    <!-- 106 -->
+    <!-- 107 -->
     <ScalarVariable name="casting.boundary_heat_in" valueReference="22" description="Heat that entered through the walls since the start, per metre of depth (negative when cooling)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J/m"/>
     </ScalarVariable>
-    <!-- 107 -->
+    <!-- 108 -->
     <ScalarVariable name="casting.min_niyama" valueReference="23" description="Lowest Niyama value over the cells evaluated so far (-1 until the first)" causality="output" variability="continuous" initial="calculated">
       <Real unit="K0.5.s0.5/m"/>
     </ScalarVariable>
-    <!-- 108 -->
+    <!-- 109 -->
     <ScalarVariable name="casting.solidification_end" valueReference="24" description="Time at which the whole casting became solid (-1 until then)" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- 109 -->
+    <!-- 110 -->
     <ScalarVariable name="casting.fully_solid" valueReference="25" description="The whole casting is solid" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 110 -->
+    <!-- 111 -->
     <ScalarVariable name="solver.substeps" valueReference="26" description="Internal sub-steps taken by the last fmi2DoStep" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- 111 -->
+    <!-- 112 -->
     <ScalarVariable name="probe.u" valueReference="7" description="Superficial liquid velocity u = g_l v_l along x at the probe (zero without flow)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 112 -->
+    <!-- 113 -->
     <ScalarVariable name="probe.v" valueReference="8" description="Superficial liquid velocity along y at the probe (zero without flow)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 113 -->
+    <!-- 114 -->
     <ScalarVariable name="probe.pressure" valueReference="9" description="Pressure at the probe: the flow solution, or without flow the metallostatic pressure below the open top" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <!-- 114 -->
+    <!-- 115 -->
     <ScalarVariable name="casting.max_speed" valueReference="27" description="Largest superficial liquid speed in the casting" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 115 -->
+    <!-- 116 -->
     <ScalarVariable name="casting.advected_heat_in" valueReference="28" description="Heat carried into the casting by the liquid flow since the start, per metre of depth" causality="output" variability="continuous" initial="calculated">
       <Real unit="J/m"/>
     </ScalarVariable>
-    <!-- 116 -->
+    <!-- 117 -->
     <ScalarVariable name="probe.segregation_si" valueReference="10" description="Si macrosegregation (mixture concentration - nominal) at the probe (zero unless Si is transported)" causality="output" variability="continuous" initial="calculated">
       <Real unit="wt%"/>
     </ScalarVariable>
-    <!-- 117 -->
+    <!-- 118 -->
     <ScalarVariable name="probe.segregation_mg" valueReference="11" description="Mg macrosegregation at the probe (zero unless Mg is transported)" causality="output" variability="continuous" initial="calculated">
       <Real unit="wt%"/>
     </ScalarVariable>
-    <!-- 118 -->
+    <!-- 119 -->
     <ScalarVariable name="casting.max_segregation_si" valueReference="29" description="Largest Si macrosegregation in the casting" causality="output" variability="continuous" initial="calculated">
       <Real unit="wt%"/>
     </ScalarVariable>
-    <!-- 119 -->
+    <!-- 120 -->
     <ScalarVariable name="casting.min_segregation_si" valueReference="30" description="Smallest (most negative) Si macrosegregation in the casting" causality="output" variability="continuous" initial="calculated">
       <Real unit="wt%"/>
     </ScalarVariable>
-    <!-- 120 -->
+    <!-- 121 -->
     <ScalarVariable name="casting.fed_volume" valueReference="31" description="Melt volume fed through open walls since the start, per metre of depth" causality="output" variability="continuous" initial="calculated">
       <Real unit="m2"/>
     </ScalarVariable>
-    <!-- 121 -->
+    <!-- 122 -->
     <ScalarVariable name="casting.unfed_shrinkage" valueReference="32" description="Shrinkage of liquid pockets cut off from every opening since the start, per metre of depth (where shrinkage porosity forms)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m2"/>
     </ScalarVariable>
-    <!-- 122 -->
+    <!-- 123 -->
     <ScalarVariable name="probe.porosity" valueReference="12" description="Hydrogen pore volume fraction N V_P at the probe (PHYSICS.md (2.11) integrand; zero when physics.porosity is off)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 123 -->
+    <!-- 124 -->
     <ScalarVariable name="probe.pore_diameter" valueReference="13" description="Mean pore diameter in the cell containing the probe (zero when physics.porosity is off or before a pore originated there)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 124 -->
+    <!-- 125 -->
     <ScalarVariable name="probe.hydrogen" valueReference="14" description="Hydrogen dissolved in the liquid at the probe, C_l,H, cc(STP) per 100 g (zero unless physics.solutes.h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="cc/100g"/>
     </ScalarVariable>
-    <!-- 125 -->
+    <!-- 126 -->
     <ScalarVariable name="casting.porosity" valueReference="33" description="Porosity of the whole casting f_P = (1/V) integral of N V_P (PHYSICS.md (2.11); zero when physics.porosity is off)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 126 -->
+    <!-- 127 -->
     <ScalarVariable name="casting.max_porosity" valueReference="34" description="Largest pore volume fraction of any cell (zero when physics.porosity is off)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 127 -->
+    <!-- 128 -->
     <ScalarVariable name="casting.pore_hydrogen" valueReference="35" description="Hydrogen held in the pores per metre of depth: with the dissolved hydrogen it closes the hydrogen balance (2.12) (zero when physics.porosity is off)" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/m"/>
     </ScalarVariable>
-    <!-- 128 -->
+    <!-- 129 -->
     <ScalarVariable name="casting.dissolved_hydrogen" valueReference="36" description="Hydrogen dissolved in liquid and solid per metre of depth (zero unless physics.solutes.h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/m"/>
     </ScalarVariable>
-    <!-- 129 -->
+    <!-- 130 -->
     <ScalarVariable name="casting.fed_hydrogen" valueReference="37" description="Hydrogen carried in by the melt fed through open walls since the start, per metre of depth: dissolved + pores - fed is the hydrogen at t = 0 (2.12)" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg/m"/>
     </ScalarVariable>
-    <!-- 130 -->
+    <!-- 131 -->
     <ScalarVariable name="window.T[1,1]" valueReference="10000" description="Temperature at window grid point (1, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 131 -->
+    <!-- 132 -->
     <ScalarVariable name="window.T[2,1]" valueReference="10001" description="Temperature at window grid point (2, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 132 -->
+    <!-- 133 -->
     <ScalarVariable name="window.T[3,1]" valueReference="10002" description="Temperature at window grid point (3, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 133 -->
+    <!-- 134 -->
     <ScalarVariable name="window.T[4,1]" valueReference="10003" description="Temperature at window grid point (4, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 134 -->
+    <!-- 135 -->
     <ScalarVariable name="window.T[5,1]" valueReference="10004" description="Temperature at window grid point (5, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 135 -->
+    <!-- 136 -->
     <ScalarVariable name="window.T[6,1]" valueReference="10005" description="Temperature at window grid point (6, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 136 -->
+    <!-- 137 -->
     <ScalarVariable name="window.T[7,1]" valueReference="10006" description="Temperature at window grid point (7, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 137 -->
+    <!-- 138 -->
     <ScalarVariable name="window.T[8,1]" valueReference="10007" description="Temperature at window grid point (8, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 138 -->
+    <!-- 139 -->
     <ScalarVariable name="window.T[9,1]" valueReference="10008" description="Temperature at window grid point (9, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 139 -->
+    <!-- 140 -->
     <ScalarVariable name="window.T[10,1]" valueReference="10009" description="Temperature at window grid point (10, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 140 -->
+    <!-- 141 -->
     <ScalarVariable name="window.T[11,1]" valueReference="10010" description="Temperature at window grid point (11, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 141 -->
+    <!-- 142 -->
     <ScalarVariable name="window.T[1,2]" valueReference="10011" description="Temperature at window grid point (1, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 142 -->
+    <!-- 143 -->
     <ScalarVariable name="window.T[2,2]" valueReference="10012" description="Temperature at window grid point (2, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 143 -->
+    <!-- 144 -->
     <ScalarVariable name="window.T[3,2]" valueReference="10013" description="Temperature at window grid point (3, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 144 -->
+    <!-- 145 -->
     <ScalarVariable name="window.T[4,2]" valueReference="10014" description="Temperature at window grid point (4, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 145 -->
+    <!-- 146 -->
     <ScalarVariable name="window.T[5,2]" valueReference="10015" description="Temperature at window grid point (5, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 146 -->
+    <!-- 147 -->
     <ScalarVariable name="window.T[6,2]" valueReference="10016" description="Temperature at window grid point (6, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 147 -->
+    <!-- 148 -->
     <ScalarVariable name="window.T[7,2]" valueReference="10017" description="Temperature at window grid point (7, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 148 -->
+    <!-- 149 -->
     <ScalarVariable name="window.T[8,2]" valueReference="10018" description="Temperature at window grid point (8, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 149 -->
+    <!-- 150 -->
     <ScalarVariable name="window.T[9,2]" valueReference="10019" description="Temperature at window grid point (9, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 150 -->
+    <!-- 151 -->
     <ScalarVariable name="window.T[10,2]" valueReference="10020" description="Temperature at window grid point (10, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 151 -->
+    <!-- 152 -->
     <ScalarVariable name="window.T[11,2]" valueReference="10021" description="Temperature at window grid point (11, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 152 -->
+    <!-- 153 -->
     <ScalarVariable name="window.T[1,3]" valueReference="10022" description="Temperature at window grid point (1, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 153 -->
+    <!-- 154 -->
     <ScalarVariable name="window.T[2,3]" valueReference="10023" description="Temperature at window grid point (2, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 154 -->
+    <!-- 155 -->
     <ScalarVariable name="window.T[3,3]" valueReference="10024" description="Temperature at window grid point (3, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 155 -->
+    <!-- 156 -->
     <ScalarVariable name="window.T[4,3]" valueReference="10025" description="Temperature at window grid point (4, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 156 -->
+    <!-- 157 -->
     <ScalarVariable name="window.T[5,3]" valueReference="10026" description="Temperature at window grid point (5, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 157 -->
+    <!-- 158 -->
     <ScalarVariable name="window.T[6,3]" valueReference="10027" description="Temperature at window grid point (6, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 158 -->
+    <!-- 159 -->
     <ScalarVariable name="window.T[7,3]" valueReference="10028" description="Temperature at window grid point (7, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 159 -->
+    <!-- 160 -->
     <ScalarVariable name="window.T[8,3]" valueReference="10029" description="Temperature at window grid point (8, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 160 -->
+    <!-- 161 -->
     <ScalarVariable name="window.T[9,3]" valueReference="10030" description="Temperature at window grid point (9, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 161 -->
+    <!-- 162 -->
     <ScalarVariable name="window.T[10,3]" valueReference="10031" description="Temperature at window grid point (10, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 162 -->
+    <!-- 163 -->
     <ScalarVariable name="window.T[11,3]" valueReference="10032" description="Temperature at window grid point (11, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 163 -->
+    <!-- 164 -->
     <ScalarVariable name="window.T[1,4]" valueReference="10033" description="Temperature at window grid point (1, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 164 -->
+    <!-- 165 -->
     <ScalarVariable name="window.T[2,4]" valueReference="10034" description="Temperature at window grid point (2, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 165 -->
+    <!-- 166 -->
     <ScalarVariable name="window.T[3,4]" valueReference="10035" description="Temperature at window grid point (3, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 166 -->
+    <!-- 167 -->
     <ScalarVariable name="window.T[4,4]" valueReference="10036" description="Temperature at window grid point (4, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 167 -->
+    <!-- 168 -->
     <ScalarVariable name="window.T[5,4]" valueReference="10037" description="Temperature at window grid point (5, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 168 -->
+    <!-- 169 -->
     <ScalarVariable name="window.T[6,4]" valueReference="10038" description="Temperature at window grid point (6, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 169 -->
+    <!-- 170 -->
     <ScalarVariable name="window.T[7,4]" valueReference="10039" description="Temperature at window grid point (7, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 170 -->
+    <!-- 171 -->
     <ScalarVariable name="window.T[8,4]" valueReference="10040" description="Temperature at window grid point (8, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 171 -->
+    <!-- 172 -->
     <ScalarVariable name="window.T[9,4]" valueReference="10041" description="Temperature at window grid point (9, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 172 -->
+    <!-- 173 -->
     <ScalarVariable name="window.T[10,4]" valueReference="10042" description="Temperature at window grid point (10, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 173 -->
+    <!-- 174 -->
     <ScalarVariable name="window.T[11,4]" valueReference="10043" description="Temperature at window grid point (11, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 174 -->
+    <!-- 175 -->
     <ScalarVariable name="window.T[1,5]" valueReference="10044" description="Temperature at window grid point (1, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 175 -->
+    <!-- 176 -->
     <ScalarVariable name="window.T[2,5]" valueReference="10045" description="Temperature at window grid point (2, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 176 -->
+    <!-- 177 -->
     <ScalarVariable name="window.T[3,5]" valueReference="10046" description="Temperature at window grid point (3, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 177 -->
+    <!-- 178 -->
     <ScalarVariable name="window.T[4,5]" valueReference="10047" description="Temperature at window grid point (4, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 178 -->
+    <!-- 179 -->
     <ScalarVariable name="window.T[5,5]" valueReference="10048" description="Temperature at window grid point (5, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 179 -->
+    <!-- 180 -->
     <ScalarVariable name="window.T[6,5]" valueReference="10049" description="Temperature at window grid point (6, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 180 -->
+    <!-- 181 -->
     <ScalarVariable name="window.T[7,5]" valueReference="10050" description="Temperature at window grid point (7, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 181 -->
+    <!-- 182 -->
     <ScalarVariable name="window.T[8,5]" valueReference="10051" description="Temperature at window grid point (8, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 182 -->
+    <!-- 183 -->
     <ScalarVariable name="window.T[9,5]" valueReference="10052" description="Temperature at window grid point (9, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 183 -->
+    <!-- 184 -->
     <ScalarVariable name="window.T[10,5]" valueReference="10053" description="Temperature at window grid point (10, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 184 -->
+    <!-- 185 -->
     <ScalarVariable name="window.T[11,5]" valueReference="10054" description="Temperature at window grid point (11, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 185 -->
+    <!-- 186 -->
     <ScalarVariable name="window.T[1,6]" valueReference="10055" description="Temperature at window grid point (1, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 186 -->
+    <!-- 187 -->
     <ScalarVariable name="window.T[2,6]" valueReference="10056" description="Temperature at window grid point (2, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 187 -->
+    <!-- 188 -->
     <ScalarVariable name="window.T[3,6]" valueReference="10057" description="Temperature at window grid point (3, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 188 -->
+    <!-- 189 -->
     <ScalarVariable name="window.T[4,6]" valueReference="10058" description="Temperature at window grid point (4, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 189 -->
+    <!-- 190 -->
     <ScalarVariable name="window.T[5,6]" valueReference="10059" description="Temperature at window grid point (5, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 190 -->
+    <!-- 191 -->
     <ScalarVariable name="window.T[6,6]" valueReference="10060" description="Temperature at window grid point (6, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 191 -->
+    <!-- 192 -->
     <ScalarVariable name="window.T[7,6]" valueReference="10061" description="Temperature at window grid point (7, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 192 -->
+    <!-- 193 -->
     <ScalarVariable name="window.T[8,6]" valueReference="10062" description="Temperature at window grid point (8, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 193 -->
+    <!-- 194 -->
     <ScalarVariable name="window.T[9,6]" valueReference="10063" description="Temperature at window grid point (9, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 194 -->
+    <!-- 195 -->
     <ScalarVariable name="window.T[10,6]" valueReference="10064" description="Temperature at window grid point (10, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 195 -->
+    <!-- 196 -->
     <ScalarVariable name="window.T[11,6]" valueReference="10065" description="Temperature at window grid point (11, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 196 -->
+    <!-- 197 -->
     <ScalarVariable name="window.T[1,7]" valueReference="10066" description="Temperature at window grid point (1, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 197 -->
+    <!-- 198 -->
     <ScalarVariable name="window.T[2,7]" valueReference="10067" description="Temperature at window grid point (2, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 198 -->
+    <!-- 199 -->
     <ScalarVariable name="window.T[3,7]" valueReference="10068" description="Temperature at window grid point (3, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 199 -->
+    <!-- 200 -->
     <ScalarVariable name="window.T[4,7]" valueReference="10069" description="Temperature at window grid point (4, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 200 -->
+    <!-- 201 -->
     <ScalarVariable name="window.T[5,7]" valueReference="10070" description="Temperature at window grid point (5, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 201 -->
+    <!-- 202 -->
     <ScalarVariable name="window.T[6,7]" valueReference="10071" description="Temperature at window grid point (6, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 202 -->
+    <!-- 203 -->
     <ScalarVariable name="window.T[7,7]" valueReference="10072" description="Temperature at window grid point (7, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 203 -->
+    <!-- 204 -->
     <ScalarVariable name="window.T[8,7]" valueReference="10073" description="Temperature at window grid point (8, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 204 -->
+    <!-- 205 -->
     <ScalarVariable name="window.T[9,7]" valueReference="10074" description="Temperature at window grid point (9, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 205 -->
+    <!-- 206 -->
     <ScalarVariable name="window.T[10,7]" valueReference="10075" description="Temperature at window grid point (10, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 206 -->
+    <!-- 207 -->
     <ScalarVariable name="window.T[11,7]" valueReference="10076" description="Temperature at window grid point (11, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 207 -->
+    <!-- 208 -->
     <ScalarVariable name="window.T[1,8]" valueReference="10077" description="Temperature at window grid point (1, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 208 -->
+    <!-- 209 -->
     <ScalarVariable name="window.T[2,8]" valueReference="10078" description="Temperature at window grid point (2, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 209 -->
+    <!-- 210 -->
     <ScalarVariable name="window.T[3,8]" valueReference="10079" description="Temperature at window grid point (3, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 210 -->
+    <!-- 211 -->
     <ScalarVariable name="window.T[4,8]" valueReference="10080" description="Temperature at window grid point (4, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 211 -->
+    <!-- 212 -->
     <ScalarVariable name="window.T[5,8]" valueReference="10081" description="Temperature at window grid point (5, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 212 -->
+    <!-- 213 -->
     <ScalarVariable name="window.T[6,8]" valueReference="10082" description="Temperature at window grid point (6, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 213 -->
+    <!-- 214 -->
     <ScalarVariable name="window.T[7,8]" valueReference="10083" description="Temperature at window grid point (7, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 214 -->
+    <!-- 215 -->
     <ScalarVariable name="window.T[8,8]" valueReference="10084" description="Temperature at window grid point (8, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 215 -->
+    <!-- 216 -->
     <ScalarVariable name="window.T[9,8]" valueReference="10085" description="Temperature at window grid point (9, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 216 -->
+    <!-- 217 -->
     <ScalarVariable name="window.T[10,8]" valueReference="10086" description="Temperature at window grid point (10, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 217 -->
+    <!-- 218 -->
     <ScalarVariable name="window.T[11,8]" valueReference="10087" description="Temperature at window grid point (11, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 218 -->
+    <!-- 219 -->
     <ScalarVariable name="window.T[1,9]" valueReference="10088" description="Temperature at window grid point (1, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 219 -->
+    <!-- 220 -->
     <ScalarVariable name="window.T[2,9]" valueReference="10089" description="Temperature at window grid point (2, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 220 -->
+    <!-- 221 -->
     <ScalarVariable name="window.T[3,9]" valueReference="10090" description="Temperature at window grid point (3, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 221 -->
+    <!-- 222 -->
     <ScalarVariable name="window.T[4,9]" valueReference="10091" description="Temperature at window grid point (4, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 222 -->
+    <!-- 223 -->
     <ScalarVariable name="window.T[5,9]" valueReference="10092" description="Temperature at window grid point (5, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 223 -->
+    <!-- 224 -->
     <ScalarVariable name="window.T[6,9]" valueReference="10093" description="Temperature at window grid point (6, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 224 -->
+    <!-- 225 -->
     <ScalarVariable name="window.T[7,9]" valueReference="10094" description="Temperature at window grid point (7, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 225 -->
+    <!-- 226 -->
     <ScalarVariable name="window.T[8,9]" valueReference="10095" description="Temperature at window grid point (8, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 226 -->
+    <!-- 227 -->
     <ScalarVariable name="window.T[9,9]" valueReference="10096" description="Temperature at window grid point (9, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 227 -->
+    <!-- 228 -->
     <ScalarVariable name="window.T[10,9]" valueReference="10097" description="Temperature at window grid point (10, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 228 -->
+    <!-- 229 -->
     <ScalarVariable name="window.T[11,9]" valueReference="10098" description="Temperature at window grid point (11, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 229 -->
+    <!-- 230 -->
     <ScalarVariable name="window.T[1,10]" valueReference="10099" description="Temperature at window grid point (1, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 230 -->
+    <!-- 231 -->
     <ScalarVariable name="window.T[2,10]" valueReference="10100" description="Temperature at window grid point (2, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 231 -->
+    <!-- 232 -->
     <ScalarVariable name="window.T[3,10]" valueReference="10101" description="Temperature at window grid point (3, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 232 -->
+    <!-- 233 -->
     <ScalarVariable name="window.T[4,10]" valueReference="10102" description="Temperature at window grid point (4, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 233 -->
+    <!-- 234 -->
     <ScalarVariable name="window.T[5,10]" valueReference="10103" description="Temperature at window grid point (5, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 234 -->
+    <!-- 235 -->
     <ScalarVariable name="window.T[6,10]" valueReference="10104" description="Temperature at window grid point (6, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 235 -->
+    <!-- 236 -->
     <ScalarVariable name="window.T[7,10]" valueReference="10105" description="Temperature at window grid point (7, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 236 -->
+    <!-- 237 -->
     <ScalarVariable name="window.T[8,10]" valueReference="10106" description="Temperature at window grid point (8, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 237 -->
+    <!-- 238 -->
     <ScalarVariable name="window.T[9,10]" valueReference="10107" description="Temperature at window grid point (9, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 238 -->
+    <!-- 239 -->
     <ScalarVariable name="window.T[10,10]" valueReference="10108" description="Temperature at window grid point (10, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 239 -->
+    <!-- 240 -->
     <ScalarVariable name="window.T[11,10]" valueReference="10109" description="Temperature at window grid point (11, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 240 -->
+    <!-- 241 -->
     <ScalarVariable name="window.T[1,11]" valueReference="10110" description="Temperature at window grid point (1, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 241 -->
+    <!-- 242 -->
     <ScalarVariable name="window.T[2,11]" valueReference="10111" description="Temperature at window grid point (2, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 242 -->
+    <!-- 243 -->
     <ScalarVariable name="window.T[3,11]" valueReference="10112" description="Temperature at window grid point (3, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 243 -->
+    <!-- 244 -->
     <ScalarVariable name="window.T[4,11]" valueReference="10113" description="Temperature at window grid point (4, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 244 -->
+    <!-- 245 -->
     <ScalarVariable name="window.T[5,11]" valueReference="10114" description="Temperature at window grid point (5, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 245 -->
+    <!-- 246 -->
     <ScalarVariable name="window.T[6,11]" valueReference="10115" description="Temperature at window grid point (6, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 246 -->
+    <!-- 247 -->
     <ScalarVariable name="window.T[7,11]" valueReference="10116" description="Temperature at window grid point (7, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 247 -->
+    <!-- 248 -->
     <ScalarVariable name="window.T[8,11]" valueReference="10117" description="Temperature at window grid point (8, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 248 -->
+    <!-- 249 -->
     <ScalarVariable name="window.T[9,11]" valueReference="10118" description="Temperature at window grid point (9, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 249 -->
+    <!-- 250 -->
     <ScalarVariable name="window.T[10,11]" valueReference="10119" description="Temperature at window grid point (10, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 250 -->
+    <!-- 251 -->
     <ScalarVariable name="window.T[11,11]" valueReference="10120" description="Temperature at window grid point (11, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 251 -->
+    <!-- 252 -->
     <ScalarVariable name="window.T[1,12]" valueReference="10121" description="Temperature at window grid point (1, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 252 -->
+    <!-- 253 -->
     <ScalarVariable name="window.T[2,12]" valueReference="10122" description="Temperature at window grid point (2, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 253 -->
+    <!-- 254 -->
     <ScalarVariable name="window.T[3,12]" valueReference="10123" description="Temperature at window grid point (3, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 254 -->
+    <!-- 255 -->
     <ScalarVariable name="window.T[4,12]" valueReference="10124" description="Temperature at window grid point (4, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 255 -->
+    <!-- 256 -->
     <ScalarVariable name="window.T[5,12]" valueReference="10125" description="Temperature at window grid point (5, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 256 -->
+    <!-- 257 -->
     <ScalarVariable name="window.T[6,12]" valueReference="10126" description="Temperature at window grid point (6, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 257 -->
+    <!-- 258 -->
     <ScalarVariable name="window.T[7,12]" valueReference="10127" description="Temperature at window grid point (7, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 258 -->
+    <!-- 259 -->
     <ScalarVariable name="window.T[8,12]" valueReference="10128" description="Temperature at window grid point (8, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 259 -->
+    <!-- 260 -->
     <ScalarVariable name="window.T[9,12]" valueReference="10129" description="Temperature at window grid point (9, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 260 -->
+    <!-- 261 -->
     <ScalarVariable name="window.T[10,12]" valueReference="10130" description="Temperature at window grid point (10, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 261 -->
+    <!-- 262 -->
     <ScalarVariable name="window.T[11,12]" valueReference="10131" description="Temperature at window grid point (11, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 262 -->
+    <!-- 263 -->
     <ScalarVariable name="window.T[1,13]" valueReference="10132" description="Temperature at window grid point (1, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 263 -->
+    <!-- 264 -->
     <ScalarVariable name="window.T[2,13]" valueReference="10133" description="Temperature at window grid point (2, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 264 -->
+    <!-- 265 -->
     <ScalarVariable name="window.T[3,13]" valueReference="10134" description="Temperature at window grid point (3, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 265 -->
+    <!-- 266 -->
     <ScalarVariable name="window.T[4,13]" valueReference="10135" description="Temperature at window grid point (4, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 266 -->
+    <!-- 267 -->
     <ScalarVariable name="window.T[5,13]" valueReference="10136" description="Temperature at window grid point (5, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 267 -->
+    <!-- 268 -->
     <ScalarVariable name="window.T[6,13]" valueReference="10137" description="Temperature at window grid point (6, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 268 -->
+    <!-- 269 -->
     <ScalarVariable name="window.T[7,13]" valueReference="10138" description="Temperature at window grid point (7, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 269 -->
+    <!-- 270 -->
     <ScalarVariable name="window.T[8,13]" valueReference="10139" description="Temperature at window grid point (8, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 270 -->
+    <!-- 271 -->
     <ScalarVariable name="window.T[9,13]" valueReference="10140" description="Temperature at window grid point (9, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 271 -->
+    <!-- 272 -->
     <ScalarVariable name="window.T[10,13]" valueReference="10141" description="Temperature at window grid point (10, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 272 -->
+    <!-- 273 -->
     <ScalarVariable name="window.T[11,13]" valueReference="10142" description="Temperature at window grid point (11, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 273 -->
+    <!-- 274 -->
     <ScalarVariable name="window.T[1,14]" valueReference="10143" description="Temperature at window grid point (1, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 274 -->
+    <!-- 275 -->
     <ScalarVariable name="window.T[2,14]" valueReference="10144" description="Temperature at window grid point (2, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 275 -->
+    <!-- 276 -->
     <ScalarVariable name="window.T[3,14]" valueReference="10145" description="Temperature at window grid point (3, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 276 -->
+    <!-- 277 -->
     <ScalarVariable name="window.T[4,14]" valueReference="10146" description="Temperature at window grid point (4, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 277 -->
+    <!-- 278 -->
     <ScalarVariable name="window.T[5,14]" valueReference="10147" description="Temperature at window grid point (5, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 278 -->
+    <!-- 279 -->
     <ScalarVariable name="window.T[6,14]" valueReference="10148" description="Temperature at window grid point (6, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 279 -->
+    <!-- 280 -->
     <ScalarVariable name="window.T[7,14]" valueReference="10149" description="Temperature at window grid point (7, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 280 -->
+    <!-- 281 -->
     <ScalarVariable name="window.T[8,14]" valueReference="10150" description="Temperature at window grid point (8, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 281 -->
+    <!-- 282 -->
     <ScalarVariable name="window.T[9,14]" valueReference="10151" description="Temperature at window grid point (9, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 282 -->
+    <!-- 283 -->
     <ScalarVariable name="window.T[10,14]" valueReference="10152" description="Temperature at window grid point (10, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 283 -->
+    <!-- 284 -->
     <ScalarVariable name="window.T[11,14]" valueReference="10153" description="Temperature at window grid point (11, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 284 -->
+    <!-- 285 -->
     <ScalarVariable name="window.T[1,15]" valueReference="10154" description="Temperature at window grid point (1, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 285 -->
+    <!-- 286 -->
     <ScalarVariable name="window.T[2,15]" valueReference="10155" description="Temperature at window grid point (2, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 286 -->
+    <!-- 287 -->
     <ScalarVariable name="window.T[3,15]" valueReference="10156" description="Temperature at window grid point (3, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 287 -->
+    <!-- 288 -->
     <ScalarVariable name="window.T[4,15]" valueReference="10157" description="Temperature at window grid point (4, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 288 -->
+    <!-- 289 -->
     <ScalarVariable name="window.T[5,15]" valueReference="10158" description="Temperature at window grid point (5, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 289 -->
+    <!-- 290 -->
     <ScalarVariable name="window.T[6,15]" valueReference="10159" description="Temperature at window grid point (6, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 290 -->
+    <!-- 291 -->
     <ScalarVariable name="window.T[7,15]" valueReference="10160" description="Temperature at window grid point (7, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 291 -->
+    <!-- 292 -->
     <ScalarVariable name="window.T[8,15]" valueReference="10161" description="Temperature at window grid point (8, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 292 -->
+    <!-- 293 -->
     <ScalarVariable name="window.T[9,15]" valueReference="10162" description="Temperature at window grid point (9, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 293 -->
+    <!-- 294 -->
     <ScalarVariable name="window.T[10,15]" valueReference="10163" description="Temperature at window grid point (10, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 294 -->
+    <!-- 295 -->
     <ScalarVariable name="window.T[11,15]" valueReference="10164" description="Temperature at window grid point (11, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 295 -->
+    <!-- 296 -->
     <ScalarVariable name="window.T[1,16]" valueReference="10165" description="Temperature at window grid point (1, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 296 -->
+    <!-- 297 -->
     <ScalarVariable name="window.T[2,16]" valueReference="10166" description="Temperature at window grid point (2, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 297 -->
+    <!-- 298 -->
     <ScalarVariable name="window.T[3,16]" valueReference="10167" description="Temperature at window grid point (3, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 298 -->
+    <!-- 299 -->
     <ScalarVariable name="window.T[4,16]" valueReference="10168" description="Temperature at window grid point (4, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 299 -->
+    <!-- 300 -->
     <ScalarVariable name="window.T[5,16]" valueReference="10169" description="Temperature at window grid point (5, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 300 -->
+    <!-- 301 -->
     <ScalarVariable name="window.T[6,16]" valueReference="10170" description="Temperature at window grid point (6, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 301 -->
+    <!-- 302 -->
     <ScalarVariable name="window.T[7,16]" valueReference="10171" description="Temperature at window grid point (7, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 302 -->
+    <!-- 303 -->
     <ScalarVariable name="window.T[8,16]" valueReference="10172" description="Temperature at window grid point (8, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 303 -->
+    <!-- 304 -->
     <ScalarVariable name="window.T[9,16]" valueReference="10173" description="Temperature at window grid point (9, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 304 -->
+    <!-- 305 -->
     <ScalarVariable name="window.T[10,16]" valueReference="10174" description="Temperature at window grid point (10, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 305 -->
+    <!-- 306 -->
     <ScalarVariable name="window.T[11,16]" valueReference="10175" description="Temperature at window grid point (11, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 306 -->
+    <!-- 307 -->
     <ScalarVariable name="window.T[1,17]" valueReference="10176" description="Temperature at window grid point (1, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 307 -->
+    <!-- 308 -->
     <ScalarVariable name="window.T[2,17]" valueReference="10177" description="Temperature at window grid point (2, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 308 -->
+    <!-- 309 -->
     <ScalarVariable name="window.T[3,17]" valueReference="10178" description="Temperature at window grid point (3, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 309 -->
+    <!-- 310 -->
     <ScalarVariable name="window.T[4,17]" valueReference="10179" description="Temperature at window grid point (4, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 310 -->
+    <!-- 311 -->
     <ScalarVariable name="window.T[5,17]" valueReference="10180" description="Temperature at window grid point (5, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 311 -->
+    <!-- 312 -->
     <ScalarVariable name="window.T[6,17]" valueReference="10181" description="Temperature at window grid point (6, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 312 -->
+    <!-- 313 -->
     <ScalarVariable name="window.T[7,17]" valueReference="10182" description="Temperature at window grid point (7, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 313 -->
+    <!-- 314 -->
     <ScalarVariable name="window.T[8,17]" valueReference="10183" description="Temperature at window grid point (8, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 314 -->
+    <!-- 315 -->
     <ScalarVariable name="window.T[9,17]" valueReference="10184" description="Temperature at window grid point (9, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 315 -->
+    <!-- 316 -->
     <ScalarVariable name="window.T[10,17]" valueReference="10185" description="Temperature at window grid point (10, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 316 -->
+    <!-- 317 -->
     <ScalarVariable name="window.T[11,17]" valueReference="10186" description="Temperature at window grid point (11, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 317 -->
+    <!-- 318 -->
     <ScalarVariable name="window.T[1,18]" valueReference="10187" description="Temperature at window grid point (1, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 318 -->
+    <!-- 319 -->
     <ScalarVariable name="window.T[2,18]" valueReference="10188" description="Temperature at window grid point (2, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 319 -->
+    <!-- 320 -->
     <ScalarVariable name="window.T[3,18]" valueReference="10189" description="Temperature at window grid point (3, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 320 -->
+    <!-- 321 -->
     <ScalarVariable name="window.T[4,18]" valueReference="10190" description="Temperature at window grid point (4, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 321 -->
+    <!-- 322 -->
     <ScalarVariable name="window.T[5,18]" valueReference="10191" description="Temperature at window grid point (5, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 322 -->
+    <!-- 323 -->
     <ScalarVariable name="window.T[6,18]" valueReference="10192" description="Temperature at window grid point (6, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 323 -->
+    <!-- 324 -->
     <ScalarVariable name="window.T[7,18]" valueReference="10193" description="Temperature at window grid point (7, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 324 -->
+    <!-- 325 -->
     <ScalarVariable name="window.T[8,18]" valueReference="10194" description="Temperature at window grid point (8, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 325 -->
+    <!-- 326 -->
     <ScalarVariable name="window.T[9,18]" valueReference="10195" description="Temperature at window grid point (9, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 326 -->
+    <!-- 327 -->
     <ScalarVariable name="window.T[10,18]" valueReference="10196" description="Temperature at window grid point (10, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 327 -->
+    <!-- 328 -->
     <ScalarVariable name="window.T[11,18]" valueReference="10197" description="Temperature at window grid point (11, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 328 -->
+    <!-- 329 -->
     <ScalarVariable name="window.T[1,19]" valueReference="10198" description="Temperature at window grid point (1, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 329 -->
+    <!-- 330 -->
     <ScalarVariable name="window.T[2,19]" valueReference="10199" description="Temperature at window grid point (2, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 330 -->
+    <!-- 331 -->
     <ScalarVariable name="window.T[3,19]" valueReference="10200" description="Temperature at window grid point (3, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 331 -->
+    <!-- 332 -->
     <ScalarVariable name="window.T[4,19]" valueReference="10201" description="Temperature at window grid point (4, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 332 -->
+    <!-- 333 -->
     <ScalarVariable name="window.T[5,19]" valueReference="10202" description="Temperature at window grid point (5, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 333 -->
+    <!-- 334 -->
     <ScalarVariable name="window.T[6,19]" valueReference="10203" description="Temperature at window grid point (6, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 334 -->
+    <!-- 335 -->
     <ScalarVariable name="window.T[7,19]" valueReference="10204" description="Temperature at window grid point (7, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 335 -->
+    <!-- 336 -->
     <ScalarVariable name="window.T[8,19]" valueReference="10205" description="Temperature at window grid point (8, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 336 -->
+    <!-- 337 -->
     <ScalarVariable name="window.T[9,19]" valueReference="10206" description="Temperature at window grid point (9, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 337 -->
+    <!-- 338 -->
     <ScalarVariable name="window.T[10,19]" valueReference="10207" description="Temperature at window grid point (10, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 338 -->
+    <!-- 339 -->
     <ScalarVariable name="window.T[11,19]" valueReference="10208" description="Temperature at window grid point (11, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 339 -->
+    <!-- 340 -->
     <ScalarVariable name="window.T[1,20]" valueReference="10209" description="Temperature at window grid point (1, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 340 -->
+    <!-- 341 -->
     <ScalarVariable name="window.T[2,20]" valueReference="10210" description="Temperature at window grid point (2, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 341 -->
+    <!-- 342 -->
     <ScalarVariable name="window.T[3,20]" valueReference="10211" description="Temperature at window grid point (3, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 342 -->
+    <!-- 343 -->
     <ScalarVariable name="window.T[4,20]" valueReference="10212" description="Temperature at window grid point (4, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 343 -->
+    <!-- 344 -->
     <ScalarVariable name="window.T[5,20]" valueReference="10213" description="Temperature at window grid point (5, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 344 -->
+    <!-- 345 -->
     <ScalarVariable name="window.T[6,20]" valueReference="10214" description="Temperature at window grid point (6, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 345 -->
+    <!-- 346 -->
     <ScalarVariable name="window.T[7,20]" valueReference="10215" description="Temperature at window grid point (7, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 346 -->
+    <!-- 347 -->
     <ScalarVariable name="window.T[8,20]" valueReference="10216" description="Temperature at window grid point (8, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 347 -->
+    <!-- 348 -->
     <ScalarVariable name="window.T[9,20]" valueReference="10217" description="Temperature at window grid point (9, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 348 -->
+    <!-- 349 -->
     <ScalarVariable name="window.T[10,20]" valueReference="10218" description="Temperature at window grid point (10, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 349 -->
+    <!-- 350 -->
     <ScalarVariable name="window.T[11,20]" valueReference="10219" description="Temperature at window grid point (11, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 350 -->
+    <!-- 351 -->
     <ScalarVariable name="window.T[1,21]" valueReference="10220" description="Temperature at window grid point (1, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 351 -->
+    <!-- 352 -->
     <ScalarVariable name="window.T[2,21]" valueReference="10221" description="Temperature at window grid point (2, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 352 -->
+    <!-- 353 -->
     <ScalarVariable name="window.T[3,21]" valueReference="10222" description="Temperature at window grid point (3, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 353 -->
+    <!-- 354 -->
     <ScalarVariable name="window.T[4,21]" valueReference="10223" description="Temperature at window grid point (4, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 354 -->
+    <!-- 355 -->
     <ScalarVariable name="window.T[5,21]" valueReference="10224" description="Temperature at window grid point (5, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 355 -->
+    <!-- 356 -->
     <ScalarVariable name="window.T[6,21]" valueReference="10225" description="Temperature at window grid point (6, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 356 -->
+    <!-- 357 -->
     <ScalarVariable name="window.T[7,21]" valueReference="10226" description="Temperature at window grid point (7, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 357 -->
+    <!-- 358 -->
     <ScalarVariable name="window.T[8,21]" valueReference="10227" description="Temperature at window grid point (8, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 358 -->
+    <!-- 359 -->
     <ScalarVariable name="window.T[9,21]" valueReference="10228" description="Temperature at window grid point (9, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 359 -->
+    <!-- 360 -->
     <ScalarVariable name="window.T[10,21]" valueReference="10229" description="Temperature at window grid point (10, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 360 -->
+    <!-- 361 -->
     <ScalarVariable name="window.T[11,21]" valueReference="10230" description="Temperature at window grid point (11, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
-    <!-- 361 -->
+    <!-- 362 -->
     <ScalarVariable name="window.u[1,1]" valueReference="20000" description="Superficial liquid velocity along x (zero without flow) at window grid point (1, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 362 -->
+    <!-- 363 -->
     <ScalarVariable name="window.u[2,1]" valueReference="20001" description="Superficial liquid velocity along x (zero without flow) at window grid point (2, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 363 -->
+    <!-- 364 -->
     <ScalarVariable name="window.u[3,1]" valueReference="20002" description="Superficial liquid velocity along x (zero without flow) at window grid point (3, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 364 -->
+    <!-- 365 -->
     <ScalarVariable name="window.u[4,1]" valueReference="20003" description="Superficial liquid velocity along x (zero without flow) at window grid point (4, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 365 -->
+    <!-- 366 -->
     <ScalarVariable name="window.u[5,1]" valueReference="20004" description="Superficial liquid velocity along x (zero without flow) at window grid point (5, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 366 -->
+    <!-- 367 -->
     <ScalarVariable name="window.u[6,1]" valueReference="20005" description="Superficial liquid velocity along x (zero without flow) at window grid point (6, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 367 -->
+    <!-- 368 -->
     <ScalarVariable name="window.u[7,1]" valueReference="20006" description="Superficial liquid velocity along x (zero without flow) at window grid point (7, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 368 -->
+    <!-- 369 -->
     <ScalarVariable name="window.u[8,1]" valueReference="20007" description="Superficial liquid velocity along x (zero without flow) at window grid point (8, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 369 -->
+    <!-- 370 -->
     <ScalarVariable name="window.u[9,1]" valueReference="20008" description="Superficial liquid velocity along x (zero without flow) at window grid point (9, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 370 -->
+    <!-- 371 -->
     <ScalarVariable name="window.u[10,1]" valueReference="20009" description="Superficial liquid velocity along x (zero without flow) at window grid point (10, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 371 -->
+    <!-- 372 -->
     <ScalarVariable name="window.u[11,1]" valueReference="20010" description="Superficial liquid velocity along x (zero without flow) at window grid point (11, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 372 -->
+    <!-- 373 -->
     <ScalarVariable name="window.u[1,2]" valueReference="20011" description="Superficial liquid velocity along x (zero without flow) at window grid point (1, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 373 -->
+    <!-- 374 -->
     <ScalarVariable name="window.u[2,2]" valueReference="20012" description="Superficial liquid velocity along x (zero without flow) at window grid point (2, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 374 -->
+    <!-- 375 -->
     <ScalarVariable name="window.u[3,2]" valueReference="20013" description="Superficial liquid velocity along x (zero without flow) at window grid point (3, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 375 -->
+    <!-- 376 -->
     <ScalarVariable name="window.u[4,2]" valueReference="20014" description="Superficial liquid velocity along x (zero without flow) at window grid point (4, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 376 -->
+    <!-- 377 -->
     <ScalarVariable name="window.u[5,2]" valueReference="20015" description="Superficial liquid velocity along x (zero without flow) at window grid point (5, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 377 -->
+    <!-- 378 -->
     <ScalarVariable name="window.u[6,2]" valueReference="20016" description="Superficial liquid velocity along x (zero without flow) at window grid point (6, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 378 -->
+    <!-- 379 -->
     <ScalarVariable name="window.u[7,2]" valueReference="20017" description="Superficial liquid velocity along x (zero without flow) at window grid point (7, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 379 -->
+    <!-- 380 -->
     <ScalarVariable name="window.u[8,2]" valueReference="20018" description="Superficial liquid velocity along x (zero without flow) at window grid point (8, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 380 -->
+    <!-- 381 -->
     <ScalarVariable name="window.u[9,2]" valueReference="20019" description="Superficial liquid velocity along x (zero without flow) at window grid point (9, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 381 -->
+    <!-- 382 -->
     <ScalarVariable name="window.u[10,2]" valueReference="20020" description="Superficial liquid velocity along x (zero without flow) at window grid point (10, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 382 -->
+    <!-- 383 -->
     <ScalarVariable name="window.u[11,2]" valueReference="20021" description="Superficial liquid velocity along x (zero without flow) at window grid point (11, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 383 -->
+    <!-- 384 -->
     <ScalarVariable name="window.u[1,3]" valueReference="20022" description="Superficial liquid velocity along x (zero without flow) at window grid point (1, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 384 -->
+    <!-- 385 -->
     <ScalarVariable name="window.u[2,3]" valueReference="20023" description="Superficial liquid velocity along x (zero without flow) at window grid point (2, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 385 -->
+    <!-- 386 -->
     <ScalarVariable name="window.u[3,3]" valueReference="20024" description="Superficial liquid velocity along x (zero without flow) at window grid point (3, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 386 -->
+    <!-- 387 -->
     <ScalarVariable name="window.u[4,3]" valueReference="20025" description="Superficial liquid velocity along x (zero without flow) at window grid point (4, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 387 -->
+    <!-- 388 -->
     <ScalarVariable name="window.u[5,3]" valueReference="20026" description="Superficial liquid velocity along x (zero without flow) at window grid point (5, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 388 -->
+    <!-- 389 -->
     <ScalarVariable name="window.u[6,3]" valueReference="20027" description="Superficial liquid velocity along x (zero without flow) at window grid point (6, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 389 -->
+    <!-- 390 -->
     <ScalarVariable name="window.u[7,3]" valueReference="20028" description="Superficial liquid velocity along x (zero without flow) at window grid point (7, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 390 -->
+    <!-- 391 -->
     <ScalarVariable name="window.u[8,3]" valueReference="20029" description="Superficial liquid velocity along x (zero without flow) at window grid point (8, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 391 -->
+    <!-- 392 -->
     <ScalarVariable name="window.u[9,3]" valueReference="20030" description="Superficial liquid velocity along x (zero without flow) at window grid point (9, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 392 -->
+    <!-- 393 -->
     <ScalarVariable name="window.u[10,3]" valueReference="20031" description="Superficial liquid velocity along x (zero without flow) at window grid point (10, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 393 -->
+    <!-- 394 -->
     <ScalarVariable name="window.u[11,3]" valueReference="20032" description="Superficial liquid velocity along x (zero without flow) at window grid point (11, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 394 -->
+    <!-- 395 -->
     <ScalarVariable name="window.u[1,4]" valueReference="20033" description="Superficial liquid velocity along x (zero without flow) at window grid point (1, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 395 -->
+    <!-- 396 -->
     <ScalarVariable name="window.u[2,4]" valueReference="20034" description="Superficial liquid velocity along x (zero without flow) at window grid point (2, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 396 -->
+    <!-- 397 -->
     <ScalarVariable name="window.u[3,4]" valueReference="20035" description="Superficial liquid velocity along x (zero without flow) at window grid point (3, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 397 -->
+    <!-- 398 -->
     <ScalarVariable name="window.u[4,4]" valueReference="20036" description="Superficial liquid velocity along x (zero without flow) at window grid point (4, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 398 -->
+    <!-- 399 -->
     <ScalarVariable name="window.u[5,4]" valueReference="20037" description="Superficial liquid velocity along x (zero without flow) at window grid point (5, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 399 -->
+    <!-- 400 -->
     <ScalarVariable name="window.u[6,4]" valueReference="20038" description="Superficial liquid velocity along x (zero without flow) at window grid point (6, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 400 -->
+    <!-- 401 -->
     <ScalarVariable name="window.u[7,4]" valueReference="20039" description="Superficial liquid velocity along x (zero without flow) at window grid point (7, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 401 -->
+    <!-- 402 -->
     <ScalarVariable name="window.u[8,4]" valueReference="20040" description="Superficial liquid velocity along x (zero without flow) at window grid point (8, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 402 -->
+    <!-- 403 -->
     <ScalarVariable name="window.u[9,4]" valueReference="20041" description="Superficial liquid velocity along x (zero without flow) at window grid point (9, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 403 -->
+    <!-- 404 -->
     <ScalarVariable name="window.u[10,4]" valueReference="20042" description="Superficial liquid velocity along x (zero without flow) at window grid point (10, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 404 -->
+    <!-- 405 -->
     <ScalarVariable name="window.u[11,4]" valueReference="20043" description="Superficial liquid velocity along x (zero without flow) at window grid point (11, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 405 -->
+    <!-- 406 -->
     <ScalarVariable name="window.u[1,5]" valueReference="20044" description="Superficial liquid velocity along x (zero without flow) at window grid point (1, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 406 -->
+    <!-- 407 -->
     <ScalarVariable name="window.u[2,5]" valueReference="20045" description="Superficial liquid velocity along x (zero without flow) at window grid point (2, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 407 -->
+    <!-- 408 -->
     <ScalarVariable name="window.u[3,5]" valueReference="20046" description="Superficial liquid velocity along x (zero without flow) at window grid point (3, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 408 -->
+    <!-- 409 -->
     <ScalarVariable name="window.u[4,5]" valueReference="20047" description="Superficial liquid velocity along x (zero without flow) at window grid point (4, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 409 -->
+    <!-- 410 -->
     <ScalarVariable name="window.u[5,5]" valueReference="20048" description="Superficial liquid velocity along x (zero without flow) at window grid point (5, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 410 -->
+    <!-- 411 -->
     <ScalarVariable name="window.u[6,5]" valueReference="20049" description="Superficial liquid velocity along x (zero without flow) at window grid point (6, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 411 -->
+    <!-- 412 -->
     <ScalarVariable name="window.u[7,5]" valueReference="20050" description="Superficial liquid velocity along x (zero without flow) at window grid point (7, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 412 -->
+    <!-- 413 -->
     <ScalarVariable name="window.u[8,5]" valueReference="20051" description="Superficial liquid velocity along x (zero without flow) at window grid point (8, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 413 -->
+    <!-- 414 -->
     <ScalarVariable name="window.u[9,5]" valueReference="20052" description="Superficial liquid velocity along x (zero without flow) at window grid point (9, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 414 -->
+    <!-- 415 -->
     <ScalarVariable name="window.u[10,5]" valueReference="20053" description="Superficial liquid velocity along x (zero without flow) at window grid point (10, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 415 -->
+    <!-- 416 -->
     <ScalarVariable name="window.u[11,5]" valueReference="20054" description="Superficial liquid velocity along x (zero without flow) at window grid point (11, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 416 -->
+    <!-- 417 -->
     <ScalarVariable name="window.u[1,6]" valueReference="20055" description="Superficial liquid velocity along x (zero without flow) at window grid point (1, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 417 -->
+    <!-- 418 -->
     <ScalarVariable name="window.u[2,6]" valueReference="20056" description="Superficial liquid velocity along x (zero without flow) at window grid point (2, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 418 -->
+    <!-- 419 -->
     <ScalarVariable name="window.u[3,6]" valueReference="20057" description="Superficial liquid velocity along x (zero without flow) at window grid point (3, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 419 -->
+    <!-- 420 -->
     <ScalarVariable name="window.u[4,6]" valueReference="20058" description="Superficial liquid velocity along x (zero without flow) at window grid point (4, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 420 -->
+    <!-- 421 -->
     <ScalarVariable name="window.u[5,6]" valueReference="20059" description="Superficial liquid velocity along x (zero without flow) at window grid point (5, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 421 -->
+    <!-- 422 -->
     <ScalarVariable name="window.u[6,6]" valueReference="20060" description="Superficial liquid velocity along x (zero without flow) at window grid point (6, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 422 -->
+    <!-- 423 -->
     <ScalarVariable name="window.u[7,6]" valueReference="20061" description="Superficial liquid velocity along x (zero without flow) at window grid point (7, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 423 -->
+    <!-- 424 -->
     <ScalarVariable name="window.u[8,6]" valueReference="20062" description="Superficial liquid velocity along x (zero without flow) at window grid point (8, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 424 -->
+    <!-- 425 -->
     <ScalarVariable name="window.u[9,6]" valueReference="20063" description="Superficial liquid velocity along x (zero without flow) at window grid point (9, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 425 -->
+    <!-- 426 -->
     <ScalarVariable name="window.u[10,6]" valueReference="20064" description="Superficial liquid velocity along x (zero without flow) at window grid point (10, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 426 -->
+    <!-- 427 -->
     <ScalarVariable name="window.u[11,6]" valueReference="20065" description="Superficial liquid velocity along x (zero without flow) at window grid point (11, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 427 -->
+    <!-- 428 -->
     <ScalarVariable name="window.u[1,7]" valueReference="20066" description="Superficial liquid velocity along x (zero without flow) at window grid point (1, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 428 -->
+    <!-- 429 -->
     <ScalarVariable name="window.u[2,7]" valueReference="20067" description="Superficial liquid velocity along x (zero without flow) at window grid point (2, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 429 -->
+    <!-- 430 -->
     <ScalarVariable name="window.u[3,7]" valueReference="20068" description="Superficial liquid velocity along x (zero without flow) at window grid point (3, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 430 -->
+    <!-- 431 -->
     <ScalarVariable name="window.u[4,7]" valueReference="20069" description="Superficial liquid velocity along x (zero without flow) at window grid point (4, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 431 -->
+    <!-- 432 -->
     <ScalarVariable name="window.u[5,7]" valueReference="20070" description="Superficial liquid velocity along x (zero without flow) at window grid point (5, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 432 -->
+    <!-- 433 -->
     <ScalarVariable name="window.u[6,7]" valueReference="20071" description="Superficial liquid velocity along x (zero without flow) at window grid point (6, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 433 -->
+    <!-- 434 -->
     <ScalarVariable name="window.u[7,7]" valueReference="20072" description="Superficial liquid velocity along x (zero without flow) at window grid point (7, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 434 -->
+    <!-- 435 -->
     <ScalarVariable name="window.u[8,7]" valueReference="20073" description="Superficial liquid velocity along x (zero without flow) at window grid point (8, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 435 -->
+    <!-- 436 -->
     <ScalarVariable name="window.u[9,7]" valueReference="20074" description="Superficial liquid velocity along x (zero without flow) at window grid point (9, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 436 -->
+    <!-- 437 -->
     <ScalarVariable name="window.u[10,7]" valueReference="20075" description="Superficial liquid velocity along x (zero without flow) at window grid point (10, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 437 -->
+    <!-- 438 -->
     <ScalarVariable name="window.u[11,7]" valueReference="20076" description="Superficial liquid velocity along x (zero without flow) at window grid point (11, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 438 -->
+    <!-- 439 -->
     <ScalarVariable name="window.u[1,8]" valueReference="20077" description="Superficial liquid velocity along x (zero without flow) at window grid point (1, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 439 -->
+    <!-- 440 -->
     <ScalarVariable name="window.u[2,8]" valueReference="20078" description="Superficial liquid velocity along x (zero without flow) at window grid point (2, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 440 -->
+    <!-- 441 -->
     <ScalarVariable name="window.u[3,8]" valueReference="20079" description="Superficial liquid velocity along x (zero without flow) at window grid point (3, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 441 -->
+    <!-- 442 -->
     <ScalarVariable name="window.u[4,8]" valueReference="20080" description="Superficial liquid velocity along x (zero without flow) at window grid point (4, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 442 -->
+    <!-- 443 -->
     <ScalarVariable name="window.u[5,8]" valueReference="20081" description="Superficial liquid velocity along x (zero without flow) at window grid point (5, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 443 -->
+    <!-- 444 -->
     <ScalarVariable name="window.u[6,8]" valueReference="20082" description="Superficial liquid velocity along x (zero without flow) at window grid point (6, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 444 -->
+    <!-- 445 -->
     <ScalarVariable name="window.u[7,8]" valueReference="20083" description="Superficial liquid velocity along x (zero without flow) at window grid point (7, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 445 -->
+    <!-- 446 -->
     <ScalarVariable name="window.u[8,8]" valueReference="20084" description="Superficial liquid velocity along x (zero without flow) at window grid point (8, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 446 -->
+    <!-- 447 -->
     <ScalarVariable name="window.u[9,8]" valueReference="20085" description="Superficial liquid velocity along x (zero without flow) at window grid point (9, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 447 -->
+    <!-- 448 -->
     <ScalarVariable name="window.u[10,8]" valueReference="20086" description="Superficial liquid velocity along x (zero without flow) at window grid point (10, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 448 -->
+    <!-- 449 -->
     <ScalarVariable name="window.u[11,8]" valueReference="20087" description="Superficial liquid velocity along x (zero without flow) at window grid point (11, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 449 -->
+    <!-- 450 -->
     <ScalarVariable name="window.u[1,9]" valueReference="20088" description="Superficial liquid velocity along x (zero without flow) at window grid point (1, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 450 -->
+    <!-- 451 -->
     <ScalarVariable name="window.u[2,9]" valueReference="20089" description="Superficial liquid velocity along x (zero without flow) at window grid point (2, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 451 -->
+    <!-- 452 -->
     <ScalarVariable name="window.u[3,9]" valueReference="20090" description="Superficial liquid velocity along x (zero without flow) at window grid point (3, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 452 -->
+    <!-- 453 -->
     <ScalarVariable name="window.u[4,9]" valueReference="20091" description="Superficial liquid velocity along x (zero without flow) at window grid point (4, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 453 -->
+    <!-- 454 -->
     <ScalarVariable name="window.u[5,9]" valueReference="20092" description="Superficial liquid velocity along x (zero without flow) at window grid point (5, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 454 -->
+    <!-- 455 -->
     <ScalarVariable name="window.u[6,9]" valueReference="20093" description="Superficial liquid velocity along x (zero without flow) at window grid point (6, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 455 -->
+    <!-- 456 -->
     <ScalarVariable name="window.u[7,9]" valueReference="20094" description="Superficial liquid velocity along x (zero without flow) at window grid point (7, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 456 -->
+    <!-- 457 -->
     <ScalarVariable name="window.u[8,9]" valueReference="20095" description="Superficial liquid velocity along x (zero without flow) at window grid point (8, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 457 -->
+    <!-- 458 -->
     <ScalarVariable name="window.u[9,9]" valueReference="20096" description="Superficial liquid velocity along x (zero without flow) at window grid point (9, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 458 -->
+    <!-- 459 -->
     <ScalarVariable name="window.u[10,9]" valueReference="20097" description="Superficial liquid velocity along x (zero without flow) at window grid point (10, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 459 -->
+    <!-- 460 -->
     <ScalarVariable name="window.u[11,9]" valueReference="20098" description="Superficial liquid velocity along x (zero without flow) at window grid point (11, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 460 -->
+    <!-- 461 -->
     <ScalarVariable name="window.u[1,10]" valueReference="20099" description="Superficial liquid velocity along x (zero without flow) at window grid point (1, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 461 -->
+    <!-- 462 -->
     <ScalarVariable name="window.u[2,10]" valueReference="20100" description="Superficial liquid velocity along x (zero without flow) at window grid point (2, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 462 -->
+    <!-- 463 -->
     <ScalarVariable name="window.u[3,10]" valueReference="20101" description="Superficial liquid velocity along x (zero without flow) at window grid point (3, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 463 -->
+    <!-- 464 -->
     <ScalarVariable name="window.u[4,10]" valueReference="20102" description="Superficial liquid velocity along x (zero without flow) at window grid point (4, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 464 -->
+    <!-- 465 -->
     <ScalarVariable name="window.u[5,10]" valueReference="20103" description="Superficial liquid velocity along x (zero without flow) at window grid point (5, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 465 -->
+    <!-- 466 -->
     <ScalarVariable name="window.u[6,10]" valueReference="20104" description="Superficial liquid velocity along x (zero without flow) at window grid point (6, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 466 -->
+    <!-- 467 -->
     <ScalarVariable name="window.u[7,10]" valueReference="20105" description="Superficial liquid velocity along x (zero without flow) at window grid point (7, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 467 -->
+    <!-- 468 -->
     <ScalarVariable name="window.u[8,10]" valueReference="20106" description="Superficial liquid velocity along x (zero without flow) at window grid point (8, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 468 -->
+    <!-- 469 -->
     <ScalarVariable name="window.u[9,10]" valueReference="20107" description="Superficial liquid velocity along x (zero without flow) at window grid point (9, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 469 -->
+    <!-- 470 -->
     <ScalarVariable name="window.u[10,10]" valueReference="20108" description="Superficial liquid velocity along x (zero without flow) at window grid point (10, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 470 -->
+    <!-- 471 -->
     <ScalarVariable name="window.u[11,10]" valueReference="20109" description="Superficial liquid velocity along x (zero without flow) at window grid point (11, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 471 -->
+    <!-- 472 -->
     <ScalarVariable name="window.u[1,11]" valueReference="20110" description="Superficial liquid velocity along x (zero without flow) at window grid point (1, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 472 -->
+    <!-- 473 -->
     <ScalarVariable name="window.u[2,11]" valueReference="20111" description="Superficial liquid velocity along x (zero without flow) at window grid point (2, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 473 -->
+    <!-- 474 -->
     <ScalarVariable name="window.u[3,11]" valueReference="20112" description="Superficial liquid velocity along x (zero without flow) at window grid point (3, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 474 -->
+    <!-- 475 -->
     <ScalarVariable name="window.u[4,11]" valueReference="20113" description="Superficial liquid velocity along x (zero without flow) at window grid point (4, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 475 -->
+    <!-- 476 -->
     <ScalarVariable name="window.u[5,11]" valueReference="20114" description="Superficial liquid velocity along x (zero without flow) at window grid point (5, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 476 -->
+    <!-- 477 -->
     <ScalarVariable name="window.u[6,11]" valueReference="20115" description="Superficial liquid velocity along x (zero without flow) at window grid point (6, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 477 -->
+    <!-- 478 -->
     <ScalarVariable name="window.u[7,11]" valueReference="20116" description="Superficial liquid velocity along x (zero without flow) at window grid point (7, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 478 -->
+    <!-- 479 -->
     <ScalarVariable name="window.u[8,11]" valueReference="20117" description="Superficial liquid velocity along x (zero without flow) at window grid point (8, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 479 -->
+    <!-- 480 -->
     <ScalarVariable name="window.u[9,11]" valueReference="20118" description="Superficial liquid velocity along x (zero without flow) at window grid point (9, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 480 -->
+    <!-- 481 -->
     <ScalarVariable name="window.u[10,11]" valueReference="20119" description="Superficial liquid velocity along x (zero without flow) at window grid point (10, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 481 -->
+    <!-- 482 -->
     <ScalarVariable name="window.u[11,11]" valueReference="20120" description="Superficial liquid velocity along x (zero without flow) at window grid point (11, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 482 -->
+    <!-- 483 -->
     <ScalarVariable name="window.u[1,12]" valueReference="20121" description="Superficial liquid velocity along x (zero without flow) at window grid point (1, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 483 -->
+    <!-- 484 -->
     <ScalarVariable name="window.u[2,12]" valueReference="20122" description="Superficial liquid velocity along x (zero without flow) at window grid point (2, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 484 -->
+    <!-- 485 -->
     <ScalarVariable name="window.u[3,12]" valueReference="20123" description="Superficial liquid velocity along x (zero without flow) at window grid point (3, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 485 -->
+    <!-- 486 -->
     <ScalarVariable name="window.u[4,12]" valueReference="20124" description="Superficial liquid velocity along x (zero without flow) at window grid point (4, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 486 -->
+    <!-- 487 -->
     <ScalarVariable name="window.u[5,12]" valueReference="20125" description="Superficial liquid velocity along x (zero without flow) at window grid point (5, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 487 -->
+    <!-- 488 -->
     <ScalarVariable name="window.u[6,12]" valueReference="20126" description="Superficial liquid velocity along x (zero without flow) at window grid point (6, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 488 -->
+    <!-- 489 -->
     <ScalarVariable name="window.u[7,12]" valueReference="20127" description="Superficial liquid velocity along x (zero without flow) at window grid point (7, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 489 -->
+    <!-- 490 -->
     <ScalarVariable name="window.u[8,12]" valueReference="20128" description="Superficial liquid velocity along x (zero without flow) at window grid point (8, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 490 -->
+    <!-- 491 -->
     <ScalarVariable name="window.u[9,12]" valueReference="20129" description="Superficial liquid velocity along x (zero without flow) at window grid point (9, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 491 -->
+    <!-- 492 -->
     <ScalarVariable name="window.u[10,12]" valueReference="20130" description="Superficial liquid velocity along x (zero without flow) at window grid point (10, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 492 -->
+    <!-- 493 -->
     <ScalarVariable name="window.u[11,12]" valueReference="20131" description="Superficial liquid velocity along x (zero without flow) at window grid point (11, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 493 -->
+    <!-- 494 -->
     <ScalarVariable name="window.u[1,13]" valueReference="20132" description="Superficial liquid velocity along x (zero without flow) at window grid point (1, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 494 -->
+    <!-- 495 -->
     <ScalarVariable name="window.u[2,13]" valueReference="20133" description="Superficial liquid velocity along x (zero without flow) at window grid point (2, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 495 -->
+    <!-- 496 -->
     <ScalarVariable name="window.u[3,13]" valueReference="20134" description="Superficial liquid velocity along x (zero without flow) at window grid point (3, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 496 -->
+    <!-- 497 -->
     <ScalarVariable name="window.u[4,13]" valueReference="20135" description="Superficial liquid velocity along x (zero without flow) at window grid point (4, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 497 -->
+    <!-- 498 -->
     <ScalarVariable name="window.u[5,13]" valueReference="20136" description="Superficial liquid velocity along x (zero without flow) at window grid point (5, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 498 -->
+    <!-- 499 -->
     <ScalarVariable name="window.u[6,13]" valueReference="20137" description="Superficial liquid velocity along x (zero without flow) at window grid point (6, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 499 -->
+    <!-- 500 -->
     <ScalarVariable name="window.u[7,13]" valueReference="20138" description="Superficial liquid velocity along x (zero without flow) at window grid point (7, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 500 -->
+    <!-- 501 -->
     <ScalarVariable name="window.u[8,13]" valueReference="20139" description="Superficial liquid velocity along x (zero without flow) at window grid point (8, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 501 -->
+    <!-- 502 -->
     <ScalarVariable name="window.u[9,13]" valueReference="20140" description="Superficial liquid velocity along x (zero without flow) at window grid point (9, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 502 -->
+    <!-- 503 -->
     <ScalarVariable name="window.u[10,13]" valueReference="20141" description="Superficial liquid velocity along x (zero without flow) at window grid point (10, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 503 -->
+    <!-- 504 -->
     <ScalarVariable name="window.u[11,13]" valueReference="20142" description="Superficial liquid velocity along x (zero without flow) at window grid point (11, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 504 -->
+    <!-- 505 -->
     <ScalarVariable name="window.u[1,14]" valueReference="20143" description="Superficial liquid velocity along x (zero without flow) at window grid point (1, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 505 -->
+    <!-- 506 -->
     <ScalarVariable name="window.u[2,14]" valueReference="20144" description="Superficial liquid velocity along x (zero without flow) at window grid point (2, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 506 -->
+    <!-- 507 -->
     <ScalarVariable name="window.u[3,14]" valueReference="20145" description="Superficial liquid velocity along x (zero without flow) at window grid point (3, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 507 -->
+    <!-- 508 -->
     <ScalarVariable name="window.u[4,14]" valueReference="20146" description="Superficial liquid velocity along x (zero without flow) at window grid point (4, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 508 -->
+    <!-- 509 -->
     <ScalarVariable name="window.u[5,14]" valueReference="20147" description="Superficial liquid velocity along x (zero without flow) at window grid point (5, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 509 -->
+    <!-- 510 -->
     <ScalarVariable name="window.u[6,14]" valueReference="20148" description="Superficial liquid velocity along x (zero without flow) at window grid point (6, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 510 -->
+    <!-- 511 -->
     <ScalarVariable name="window.u[7,14]" valueReference="20149" description="Superficial liquid velocity along x (zero without flow) at window grid point (7, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 511 -->
+    <!-- 512 -->
     <ScalarVariable name="window.u[8,14]" valueReference="20150" description="Superficial liquid velocity along x (zero without flow) at window grid point (8, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 512 -->
+    <!-- 513 -->
     <ScalarVariable name="window.u[9,14]" valueReference="20151" description="Superficial liquid velocity along x (zero without flow) at window grid point (9, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 513 -->
+    <!-- 514 -->
     <ScalarVariable name="window.u[10,14]" valueReference="20152" description="Superficial liquid velocity along x (zero without flow) at window grid point (10, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 514 -->
+    <!-- 515 -->
     <ScalarVariable name="window.u[11,14]" valueReference="20153" description="Superficial liquid velocity along x (zero without flow) at window grid point (11, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 515 -->
+    <!-- 516 -->
     <ScalarVariable name="window.u[1,15]" valueReference="20154" description="Superficial liquid velocity along x (zero without flow) at window grid point (1, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 516 -->
+    <!-- 517 -->
     <ScalarVariable name="window.u[2,15]" valueReference="20155" description="Superficial liquid velocity along x (zero without flow) at window grid point (2, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 517 -->
+    <!-- 518 -->
     <ScalarVariable name="window.u[3,15]" valueReference="20156" description="Superficial liquid velocity along x (zero without flow) at window grid point (3, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 518 -->
+    <!-- 519 -->
     <ScalarVariable name="window.u[4,15]" valueReference="20157" description="Superficial liquid velocity along x (zero without flow) at window grid point (4, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 519 -->
+    <!-- 520 -->
     <ScalarVariable name="window.u[5,15]" valueReference="20158" description="Superficial liquid velocity along x (zero without flow) at window grid point (5, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 520 -->
+    <!-- 521 -->
     <ScalarVariable name="window.u[6,15]" valueReference="20159" description="Superficial liquid velocity along x (zero without flow) at window grid point (6, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 521 -->
+    <!-- 522 -->
     <ScalarVariable name="window.u[7,15]" valueReference="20160" description="Superficial liquid velocity along x (zero without flow) at window grid point (7, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 522 -->
+    <!-- 523 -->
     <ScalarVariable name="window.u[8,15]" valueReference="20161" description="Superficial liquid velocity along x (zero without flow) at window grid point (8, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 523 -->
+    <!-- 524 -->
     <ScalarVariable name="window.u[9,15]" valueReference="20162" description="Superficial liquid velocity along x (zero without flow) at window grid point (9, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 524 -->
+    <!-- 525 -->
     <ScalarVariable name="window.u[10,15]" valueReference="20163" description="Superficial liquid velocity along x (zero without flow) at window grid point (10, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 525 -->
+    <!-- 526 -->
     <ScalarVariable name="window.u[11,15]" valueReference="20164" description="Superficial liquid velocity along x (zero without flow) at window grid point (11, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 526 -->
+    <!-- 527 -->
     <ScalarVariable name="window.u[1,16]" valueReference="20165" description="Superficial liquid velocity along x (zero without flow) at window grid point (1, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 527 -->
+    <!-- 528 -->
     <ScalarVariable name="window.u[2,16]" valueReference="20166" description="Superficial liquid velocity along x (zero without flow) at window grid point (2, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 528 -->
+    <!-- 529 -->
     <ScalarVariable name="window.u[3,16]" valueReference="20167" description="Superficial liquid velocity along x (zero without flow) at window grid point (3, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 529 -->
+    <!-- 530 -->
     <ScalarVariable name="window.u[4,16]" valueReference="20168" description="Superficial liquid velocity along x (zero without flow) at window grid point (4, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 530 -->
+    <!-- 531 -->
     <ScalarVariable name="window.u[5,16]" valueReference="20169" description="Superficial liquid velocity along x (zero without flow) at window grid point (5, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 531 -->
+    <!-- 532 -->
     <ScalarVariable name="window.u[6,16]" valueReference="20170" description="Superficial liquid velocity along x (zero without flow) at window grid point (6, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 532 -->
+    <!-- 533 -->
     <ScalarVariable name="window.u[7,16]" valueReference="20171" description="Superficial liquid velocity along x (zero without flow) at window grid point (7, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 533 -->
+    <!-- 534 -->
     <ScalarVariable name="window.u[8,16]" valueReference="20172" description="Superficial liquid velocity along x (zero without flow) at window grid point (8, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 534 -->
+    <!-- 535 -->
     <ScalarVariable name="window.u[9,16]" valueReference="20173" description="Superficial liquid velocity along x (zero without flow) at window grid point (9, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 535 -->
+    <!-- 536 -->
     <ScalarVariable name="window.u[10,16]" valueReference="20174" description="Superficial liquid velocity along x (zero without flow) at window grid point (10, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 536 -->
+    <!-- 537 -->
     <ScalarVariable name="window.u[11,16]" valueReference="20175" description="Superficial liquid velocity along x (zero without flow) at window grid point (11, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 537 -->
+    <!-- 538 -->
     <ScalarVariable name="window.u[1,17]" valueReference="20176" description="Superficial liquid velocity along x (zero without flow) at window grid point (1, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 538 -->
+    <!-- 539 -->
     <ScalarVariable name="window.u[2,17]" valueReference="20177" description="Superficial liquid velocity along x (zero without flow) at window grid point (2, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 539 -->
+    <!-- 540 -->
     <ScalarVariable name="window.u[3,17]" valueReference="20178" description="Superficial liquid velocity along x (zero without flow) at window grid point (3, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 540 -->
+    <!-- 541 -->
     <ScalarVariable name="window.u[4,17]" valueReference="20179" description="Superficial liquid velocity along x (zero without flow) at window grid point (4, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 541 -->
+    <!-- 542 -->
     <ScalarVariable name="window.u[5,17]" valueReference="20180" description="Superficial liquid velocity along x (zero without flow) at window grid point (5, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 542 -->
+    <!-- 543 -->
     <ScalarVariable name="window.u[6,17]" valueReference="20181" description="Superficial liquid velocity along x (zero without flow) at window grid point (6, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 543 -->
+    <!-- 544 -->
     <ScalarVariable name="window.u[7,17]" valueReference="20182" description="Superficial liquid velocity along x (zero without flow) at window grid point (7, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 544 -->
+    <!-- 545 -->
     <ScalarVariable name="window.u[8,17]" valueReference="20183" description="Superficial liquid velocity along x (zero without flow) at window grid point (8, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 545 -->
+    <!-- 546 -->
     <ScalarVariable name="window.u[9,17]" valueReference="20184" description="Superficial liquid velocity along x (zero without flow) at window grid point (9, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 546 -->
+    <!-- 547 -->
     <ScalarVariable name="window.u[10,17]" valueReference="20185" description="Superficial liquid velocity along x (zero without flow) at window grid point (10, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 547 -->
+    <!-- 548 -->
     <ScalarVariable name="window.u[11,17]" valueReference="20186" description="Superficial liquid velocity along x (zero without flow) at window grid point (11, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 548 -->
+    <!-- 549 -->
     <ScalarVariable name="window.u[1,18]" valueReference="20187" description="Superficial liquid velocity along x (zero without flow) at window grid point (1, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 549 -->
+    <!-- 550 -->
     <ScalarVariable name="window.u[2,18]" valueReference="20188" description="Superficial liquid velocity along x (zero without flow) at window grid point (2, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 550 -->
+    <!-- 551 -->
     <ScalarVariable name="window.u[3,18]" valueReference="20189" description="Superficial liquid velocity along x (zero without flow) at window grid point (3, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 551 -->
+    <!-- 552 -->
     <ScalarVariable name="window.u[4,18]" valueReference="20190" description="Superficial liquid velocity along x (zero without flow) at window grid point (4, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 552 -->
+    <!-- 553 -->
     <ScalarVariable name="window.u[5,18]" valueReference="20191" description="Superficial liquid velocity along x (zero without flow) at window grid point (5, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 553 -->
+    <!-- 554 -->
     <ScalarVariable name="window.u[6,18]" valueReference="20192" description="Superficial liquid velocity along x (zero without flow) at window grid point (6, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 554 -->
+    <!-- 555 -->
     <ScalarVariable name="window.u[7,18]" valueReference="20193" description="Superficial liquid velocity along x (zero without flow) at window grid point (7, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 555 -->
+    <!-- 556 -->
     <ScalarVariable name="window.u[8,18]" valueReference="20194" description="Superficial liquid velocity along x (zero without flow) at window grid point (8, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 556 -->
+    <!-- 557 -->
     <ScalarVariable name="window.u[9,18]" valueReference="20195" description="Superficial liquid velocity along x (zero without flow) at window grid point (9, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 557 -->
+    <!-- 558 -->
     <ScalarVariable name="window.u[10,18]" valueReference="20196" description="Superficial liquid velocity along x (zero without flow) at window grid point (10, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 558 -->
+    <!-- 559 -->
     <ScalarVariable name="window.u[11,18]" valueReference="20197" description="Superficial liquid velocity along x (zero without flow) at window grid point (11, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 559 -->
+    <!-- 560 -->
     <ScalarVariable name="window.u[1,19]" valueReference="20198" description="Superficial liquid velocity along x (zero without flow) at window grid point (1, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 560 -->
+    <!-- 561 -->
     <ScalarVariable name="window.u[2,19]" valueReference="20199" description="Superficial liquid velocity along x (zero without flow) at window grid point (2, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 561 -->
+    <!-- 562 -->
     <ScalarVariable name="window.u[3,19]" valueReference="20200" description="Superficial liquid velocity along x (zero without flow) at window grid point (3, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 562 -->
+    <!-- 563 -->
     <ScalarVariable name="window.u[4,19]" valueReference="20201" description="Superficial liquid velocity along x (zero without flow) at window grid point (4, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 563 -->
+    <!-- 564 -->
     <ScalarVariable name="window.u[5,19]" valueReference="20202" description="Superficial liquid velocity along x (zero without flow) at window grid point (5, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 564 -->
+    <!-- 565 -->
     <ScalarVariable name="window.u[6,19]" valueReference="20203" description="Superficial liquid velocity along x (zero without flow) at window grid point (6, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 565 -->
+    <!-- 566 -->
     <ScalarVariable name="window.u[7,19]" valueReference="20204" description="Superficial liquid velocity along x (zero without flow) at window grid point (7, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 566 -->
+    <!-- 567 -->
     <ScalarVariable name="window.u[8,19]" valueReference="20205" description="Superficial liquid velocity along x (zero without flow) at window grid point (8, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 567 -->
+    <!-- 568 -->
     <ScalarVariable name="window.u[9,19]" valueReference="20206" description="Superficial liquid velocity along x (zero without flow) at window grid point (9, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 568 -->
+    <!-- 569 -->
     <ScalarVariable name="window.u[10,19]" valueReference="20207" description="Superficial liquid velocity along x (zero without flow) at window grid point (10, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 569 -->
+    <!-- 570 -->
     <ScalarVariable name="window.u[11,19]" valueReference="20208" description="Superficial liquid velocity along x (zero without flow) at window grid point (11, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 570 -->
+    <!-- 571 -->
     <ScalarVariable name="window.u[1,20]" valueReference="20209" description="Superficial liquid velocity along x (zero without flow) at window grid point (1, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 571 -->
+    <!-- 572 -->
     <ScalarVariable name="window.u[2,20]" valueReference="20210" description="Superficial liquid velocity along x (zero without flow) at window grid point (2, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 572 -->
+    <!-- 573 -->
     <ScalarVariable name="window.u[3,20]" valueReference="20211" description="Superficial liquid velocity along x (zero without flow) at window grid point (3, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 573 -->
+    <!-- 574 -->
     <ScalarVariable name="window.u[4,20]" valueReference="20212" description="Superficial liquid velocity along x (zero without flow) at window grid point (4, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 574 -->
+    <!-- 575 -->
     <ScalarVariable name="window.u[5,20]" valueReference="20213" description="Superficial liquid velocity along x (zero without flow) at window grid point (5, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 575 -->
+    <!-- 576 -->
     <ScalarVariable name="window.u[6,20]" valueReference="20214" description="Superficial liquid velocity along x (zero without flow) at window grid point (6, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 576 -->
+    <!-- 577 -->
     <ScalarVariable name="window.u[7,20]" valueReference="20215" description="Superficial liquid velocity along x (zero without flow) at window grid point (7, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 577 -->
+    <!-- 578 -->
     <ScalarVariable name="window.u[8,20]" valueReference="20216" description="Superficial liquid velocity along x (zero without flow) at window grid point (8, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 578 -->
+    <!-- 579 -->
     <ScalarVariable name="window.u[9,20]" valueReference="20217" description="Superficial liquid velocity along x (zero without flow) at window grid point (9, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 579 -->
+    <!-- 580 -->
     <ScalarVariable name="window.u[10,20]" valueReference="20218" description="Superficial liquid velocity along x (zero without flow) at window grid point (10, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 580 -->
+    <!-- 581 -->
     <ScalarVariable name="window.u[11,20]" valueReference="20219" description="Superficial liquid velocity along x (zero without flow) at window grid point (11, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 581 -->
+    <!-- 582 -->
     <ScalarVariable name="window.u[1,21]" valueReference="20220" description="Superficial liquid velocity along x (zero without flow) at window grid point (1, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 582 -->
+    <!-- 583 -->
     <ScalarVariable name="window.u[2,21]" valueReference="20221" description="Superficial liquid velocity along x (zero without flow) at window grid point (2, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 583 -->
+    <!-- 584 -->
     <ScalarVariable name="window.u[3,21]" valueReference="20222" description="Superficial liquid velocity along x (zero without flow) at window grid point (3, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 584 -->
+    <!-- 585 -->
     <ScalarVariable name="window.u[4,21]" valueReference="20223" description="Superficial liquid velocity along x (zero without flow) at window grid point (4, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 585 -->
+    <!-- 586 -->
     <ScalarVariable name="window.u[5,21]" valueReference="20224" description="Superficial liquid velocity along x (zero without flow) at window grid point (5, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 586 -->
+    <!-- 587 -->
     <ScalarVariable name="window.u[6,21]" valueReference="20225" description="Superficial liquid velocity along x (zero without flow) at window grid point (6, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 587 -->
+    <!-- 588 -->
     <ScalarVariable name="window.u[7,21]" valueReference="20226" description="Superficial liquid velocity along x (zero without flow) at window grid point (7, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 588 -->
+    <!-- 589 -->
     <ScalarVariable name="window.u[8,21]" valueReference="20227" description="Superficial liquid velocity along x (zero without flow) at window grid point (8, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 589 -->
+    <!-- 590 -->
     <ScalarVariable name="window.u[9,21]" valueReference="20228" description="Superficial liquid velocity along x (zero without flow) at window grid point (9, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 590 -->
+    <!-- 591 -->
     <ScalarVariable name="window.u[10,21]" valueReference="20229" description="Superficial liquid velocity along x (zero without flow) at window grid point (10, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 591 -->
+    <!-- 592 -->
     <ScalarVariable name="window.u[11,21]" valueReference="20230" description="Superficial liquid velocity along x (zero without flow) at window grid point (11, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 592 -->
+    <!-- 593 -->
     <ScalarVariable name="window.v[1,1]" valueReference="30000" description="Superficial liquid velocity along y (zero without flow) at window grid point (1, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 593 -->
+    <!-- 594 -->
     <ScalarVariable name="window.v[2,1]" valueReference="30001" description="Superficial liquid velocity along y (zero without flow) at window grid point (2, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 594 -->
+    <!-- 595 -->
     <ScalarVariable name="window.v[3,1]" valueReference="30002" description="Superficial liquid velocity along y (zero without flow) at window grid point (3, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 595 -->
+    <!-- 596 -->
     <ScalarVariable name="window.v[4,1]" valueReference="30003" description="Superficial liquid velocity along y (zero without flow) at window grid point (4, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 596 -->
+    <!-- 597 -->
     <ScalarVariable name="window.v[5,1]" valueReference="30004" description="Superficial liquid velocity along y (zero without flow) at window grid point (5, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 597 -->
+    <!-- 598 -->
     <ScalarVariable name="window.v[6,1]" valueReference="30005" description="Superficial liquid velocity along y (zero without flow) at window grid point (6, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 598 -->
+    <!-- 599 -->
     <ScalarVariable name="window.v[7,1]" valueReference="30006" description="Superficial liquid velocity along y (zero without flow) at window grid point (7, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 599 -->
+    <!-- 600 -->
     <ScalarVariable name="window.v[8,1]" valueReference="30007" description="Superficial liquid velocity along y (zero without flow) at window grid point (8, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 600 -->
+    <!-- 601 -->
     <ScalarVariable name="window.v[9,1]" valueReference="30008" description="Superficial liquid velocity along y (zero without flow) at window grid point (9, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 601 -->
+    <!-- 602 -->
     <ScalarVariable name="window.v[10,1]" valueReference="30009" description="Superficial liquid velocity along y (zero without flow) at window grid point (10, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 602 -->
+    <!-- 603 -->
     <ScalarVariable name="window.v[11,1]" valueReference="30010" description="Superficial liquid velocity along y (zero without flow) at window grid point (11, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 603 -->
+    <!-- 604 -->
     <ScalarVariable name="window.v[1,2]" valueReference="30011" description="Superficial liquid velocity along y (zero without flow) at window grid point (1, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 604 -->
+    <!-- 605 -->
     <ScalarVariable name="window.v[2,2]" valueReference="30012" description="Superficial liquid velocity along y (zero without flow) at window grid point (2, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 605 -->
+    <!-- 606 -->
     <ScalarVariable name="window.v[3,2]" valueReference="30013" description="Superficial liquid velocity along y (zero without flow) at window grid point (3, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 606 -->
+    <!-- 607 -->
     <ScalarVariable name="window.v[4,2]" valueReference="30014" description="Superficial liquid velocity along y (zero without flow) at window grid point (4, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 607 -->
+    <!-- 608 -->
     <ScalarVariable name="window.v[5,2]" valueReference="30015" description="Superficial liquid velocity along y (zero without flow) at window grid point (5, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 608 -->
+    <!-- 609 -->
     <ScalarVariable name="window.v[6,2]" valueReference="30016" description="Superficial liquid velocity along y (zero without flow) at window grid point (6, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 609 -->
+    <!-- 610 -->
     <ScalarVariable name="window.v[7,2]" valueReference="30017" description="Superficial liquid velocity along y (zero without flow) at window grid point (7, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 610 -->
+    <!-- 611 -->
     <ScalarVariable name="window.v[8,2]" valueReference="30018" description="Superficial liquid velocity along y (zero without flow) at window grid point (8, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 611 -->
+    <!-- 612 -->
     <ScalarVariable name="window.v[9,2]" valueReference="30019" description="Superficial liquid velocity along y (zero without flow) at window grid point (9, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 612 -->
+    <!-- 613 -->
     <ScalarVariable name="window.v[10,2]" valueReference="30020" description="Superficial liquid velocity along y (zero without flow) at window grid point (10, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 613 -->
+    <!-- 614 -->
     <ScalarVariable name="window.v[11,2]" valueReference="30021" description="Superficial liquid velocity along y (zero without flow) at window grid point (11, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 614 -->
+    <!-- 615 -->
     <ScalarVariable name="window.v[1,3]" valueReference="30022" description="Superficial liquid velocity along y (zero without flow) at window grid point (1, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 615 -->
+    <!-- 616 -->
     <ScalarVariable name="window.v[2,3]" valueReference="30023" description="Superficial liquid velocity along y (zero without flow) at window grid point (2, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 616 -->
+    <!-- 617 -->
     <ScalarVariable name="window.v[3,3]" valueReference="30024" description="Superficial liquid velocity along y (zero without flow) at window grid point (3, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 617 -->
+    <!-- 618 -->
     <ScalarVariable name="window.v[4,3]" valueReference="30025" description="Superficial liquid velocity along y (zero without flow) at window grid point (4, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 618 -->
+    <!-- 619 -->
     <ScalarVariable name="window.v[5,3]" valueReference="30026" description="Superficial liquid velocity along y (zero without flow) at window grid point (5, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 619 -->
+    <!-- 620 -->
     <ScalarVariable name="window.v[6,3]" valueReference="30027" description="Superficial liquid velocity along y (zero without flow) at window grid point (6, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 620 -->
+    <!-- 621 -->
     <ScalarVariable name="window.v[7,3]" valueReference="30028" description="Superficial liquid velocity along y (zero without flow) at window grid point (7, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 621 -->
+    <!-- 622 -->
     <ScalarVariable name="window.v[8,3]" valueReference="30029" description="Superficial liquid velocity along y (zero without flow) at window grid point (8, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 622 -->
+    <!-- 623 -->
     <ScalarVariable name="window.v[9,3]" valueReference="30030" description="Superficial liquid velocity along y (zero without flow) at window grid point (9, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 623 -->
+    <!-- 624 -->
     <ScalarVariable name="window.v[10,3]" valueReference="30031" description="Superficial liquid velocity along y (zero without flow) at window grid point (10, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 624 -->
+    <!-- 625 -->
     <ScalarVariable name="window.v[11,3]" valueReference="30032" description="Superficial liquid velocity along y (zero without flow) at window grid point (11, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 625 -->
+    <!-- 626 -->
     <ScalarVariable name="window.v[1,4]" valueReference="30033" description="Superficial liquid velocity along y (zero without flow) at window grid point (1, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 626 -->
+    <!-- 627 -->
     <ScalarVariable name="window.v[2,4]" valueReference="30034" description="Superficial liquid velocity along y (zero without flow) at window grid point (2, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 627 -->
+    <!-- 628 -->
     <ScalarVariable name="window.v[3,4]" valueReference="30035" description="Superficial liquid velocity along y (zero without flow) at window grid point (3, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 628 -->
+    <!-- 629 -->
     <ScalarVariable name="window.v[4,4]" valueReference="30036" description="Superficial liquid velocity along y (zero without flow) at window grid point (4, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 629 -->
+    <!-- 630 -->
     <ScalarVariable name="window.v[5,4]" valueReference="30037" description="Superficial liquid velocity along y (zero without flow) at window grid point (5, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 630 -->
+    <!-- 631 -->
     <ScalarVariable name="window.v[6,4]" valueReference="30038" description="Superficial liquid velocity along y (zero without flow) at window grid point (6, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 631 -->
+    <!-- 632 -->
     <ScalarVariable name="window.v[7,4]" valueReference="30039" description="Superficial liquid velocity along y (zero without flow) at window grid point (7, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 632 -->
+    <!-- 633 -->
     <ScalarVariable name="window.v[8,4]" valueReference="30040" description="Superficial liquid velocity along y (zero without flow) at window grid point (8, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 633 -->
+    <!-- 634 -->
     <ScalarVariable name="window.v[9,4]" valueReference="30041" description="Superficial liquid velocity along y (zero without flow) at window grid point (9, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 634 -->
+    <!-- 635 -->
     <ScalarVariable name="window.v[10,4]" valueReference="30042" description="Superficial liquid velocity along y (zero without flow) at window grid point (10, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 635 -->
+    <!-- 636 -->
     <ScalarVariable name="window.v[11,4]" valueReference="30043" description="Superficial liquid velocity along y (zero without flow) at window grid point (11, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 636 -->
+    <!-- 637 -->
     <ScalarVariable name="window.v[1,5]" valueReference="30044" description="Superficial liquid velocity along y (zero without flow) at window grid point (1, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 637 -->
+    <!-- 638 -->
     <ScalarVariable name="window.v[2,5]" valueReference="30045" description="Superficial liquid velocity along y (zero without flow) at window grid point (2, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 638 -->
+    <!-- 639 -->
     <ScalarVariable name="window.v[3,5]" valueReference="30046" description="Superficial liquid velocity along y (zero without flow) at window grid point (3, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 639 -->
+    <!-- 640 -->
     <ScalarVariable name="window.v[4,5]" valueReference="30047" description="Superficial liquid velocity along y (zero without flow) at window grid point (4, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 640 -->
+    <!-- 641 -->
     <ScalarVariable name="window.v[5,5]" valueReference="30048" description="Superficial liquid velocity along y (zero without flow) at window grid point (5, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 641 -->
+    <!-- 642 -->
     <ScalarVariable name="window.v[6,5]" valueReference="30049" description="Superficial liquid velocity along y (zero without flow) at window grid point (6, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 642 -->
+    <!-- 643 -->
     <ScalarVariable name="window.v[7,5]" valueReference="30050" description="Superficial liquid velocity along y (zero without flow) at window grid point (7, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 643 -->
+    <!-- 644 -->
     <ScalarVariable name="window.v[8,5]" valueReference="30051" description="Superficial liquid velocity along y (zero without flow) at window grid point (8, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 644 -->
+    <!-- 645 -->
     <ScalarVariable name="window.v[9,5]" valueReference="30052" description="Superficial liquid velocity along y (zero without flow) at window grid point (9, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 645 -->
+    <!-- 646 -->
     <ScalarVariable name="window.v[10,5]" valueReference="30053" description="Superficial liquid velocity along y (zero without flow) at window grid point (10, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 646 -->
+    <!-- 647 -->
     <ScalarVariable name="window.v[11,5]" valueReference="30054" description="Superficial liquid velocity along y (zero without flow) at window grid point (11, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 647 -->
+    <!-- 648 -->
     <ScalarVariable name="window.v[1,6]" valueReference="30055" description="Superficial liquid velocity along y (zero without flow) at window grid point (1, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 648 -->
+    <!-- 649 -->
     <ScalarVariable name="window.v[2,6]" valueReference="30056" description="Superficial liquid velocity along y (zero without flow) at window grid point (2, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 649 -->
+    <!-- 650 -->
     <ScalarVariable name="window.v[3,6]" valueReference="30057" description="Superficial liquid velocity along y (zero without flow) at window grid point (3, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 650 -->
+    <!-- 651 -->
     <ScalarVariable name="window.v[4,6]" valueReference="30058" description="Superficial liquid velocity along y (zero without flow) at window grid point (4, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 651 -->
+    <!-- 652 -->
     <ScalarVariable name="window.v[5,6]" valueReference="30059" description="Superficial liquid velocity along y (zero without flow) at window grid point (5, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 652 -->
+    <!-- 653 -->
     <ScalarVariable name="window.v[6,6]" valueReference="30060" description="Superficial liquid velocity along y (zero without flow) at window grid point (6, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 653 -->
+    <!-- 654 -->
     <ScalarVariable name="window.v[7,6]" valueReference="30061" description="Superficial liquid velocity along y (zero without flow) at window grid point (7, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 654 -->
+    <!-- 655 -->
     <ScalarVariable name="window.v[8,6]" valueReference="30062" description="Superficial liquid velocity along y (zero without flow) at window grid point (8, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 655 -->
+    <!-- 656 -->
     <ScalarVariable name="window.v[9,6]" valueReference="30063" description="Superficial liquid velocity along y (zero without flow) at window grid point (9, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 656 -->
+    <!-- 657 -->
     <ScalarVariable name="window.v[10,6]" valueReference="30064" description="Superficial liquid velocity along y (zero without flow) at window grid point (10, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 657 -->
+    <!-- 658 -->
     <ScalarVariable name="window.v[11,6]" valueReference="30065" description="Superficial liquid velocity along y (zero without flow) at window grid point (11, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 658 -->
+    <!-- 659 -->
     <ScalarVariable name="window.v[1,7]" valueReference="30066" description="Superficial liquid velocity along y (zero without flow) at window grid point (1, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 659 -->
+    <!-- 660 -->
     <ScalarVariable name="window.v[2,7]" valueReference="30067" description="Superficial liquid velocity along y (zero without flow) at window grid point (2, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 660 -->
+    <!-- 661 -->
     <ScalarVariable name="window.v[3,7]" valueReference="30068" description="Superficial liquid velocity along y (zero without flow) at window grid point (3, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 661 -->
+    <!-- 662 -->
     <ScalarVariable name="window.v[4,7]" valueReference="30069" description="Superficial liquid velocity along y (zero without flow) at window grid point (4, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 662 -->
+    <!-- 663 -->
     <ScalarVariable name="window.v[5,7]" valueReference="30070" description="Superficial liquid velocity along y (zero without flow) at window grid point (5, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 663 -->
+    <!-- 664 -->
     <ScalarVariable name="window.v[6,7]" valueReference="30071" description="Superficial liquid velocity along y (zero without flow) at window grid point (6, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 664 -->
+    <!-- 665 -->
     <ScalarVariable name="window.v[7,7]" valueReference="30072" description="Superficial liquid velocity along y (zero without flow) at window grid point (7, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 665 -->
+    <!-- 666 -->
     <ScalarVariable name="window.v[8,7]" valueReference="30073" description="Superficial liquid velocity along y (zero without flow) at window grid point (8, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 666 -->
+    <!-- 667 -->
     <ScalarVariable name="window.v[9,7]" valueReference="30074" description="Superficial liquid velocity along y (zero without flow) at window grid point (9, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 667 -->
+    <!-- 668 -->
     <ScalarVariable name="window.v[10,7]" valueReference="30075" description="Superficial liquid velocity along y (zero without flow) at window grid point (10, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 668 -->
+    <!-- 669 -->
     <ScalarVariable name="window.v[11,7]" valueReference="30076" description="Superficial liquid velocity along y (zero without flow) at window grid point (11, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 669 -->
+    <!-- 670 -->
     <ScalarVariable name="window.v[1,8]" valueReference="30077" description="Superficial liquid velocity along y (zero without flow) at window grid point (1, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 670 -->
+    <!-- 671 -->
     <ScalarVariable name="window.v[2,8]" valueReference="30078" description="Superficial liquid velocity along y (zero without flow) at window grid point (2, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 671 -->
+    <!-- 672 -->
     <ScalarVariable name="window.v[3,8]" valueReference="30079" description="Superficial liquid velocity along y (zero without flow) at window grid point (3, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 672 -->
+    <!-- 673 -->
     <ScalarVariable name="window.v[4,8]" valueReference="30080" description="Superficial liquid velocity along y (zero without flow) at window grid point (4, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 673 -->
+    <!-- 674 -->
     <ScalarVariable name="window.v[5,8]" valueReference="30081" description="Superficial liquid velocity along y (zero without flow) at window grid point (5, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 674 -->
+    <!-- 675 -->
     <ScalarVariable name="window.v[6,8]" valueReference="30082" description="Superficial liquid velocity along y (zero without flow) at window grid point (6, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 675 -->
+    <!-- 676 -->
     <ScalarVariable name="window.v[7,8]" valueReference="30083" description="Superficial liquid velocity along y (zero without flow) at window grid point (7, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 676 -->
+    <!-- 677 -->
     <ScalarVariable name="window.v[8,8]" valueReference="30084" description="Superficial liquid velocity along y (zero without flow) at window grid point (8, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 677 -->
+    <!-- 678 -->
     <ScalarVariable name="window.v[9,8]" valueReference="30085" description="Superficial liquid velocity along y (zero without flow) at window grid point (9, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 678 -->
+    <!-- 679 -->
     <ScalarVariable name="window.v[10,8]" valueReference="30086" description="Superficial liquid velocity along y (zero without flow) at window grid point (10, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 679 -->
+    <!-- 680 -->
     <ScalarVariable name="window.v[11,8]" valueReference="30087" description="Superficial liquid velocity along y (zero without flow) at window grid point (11, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 680 -->
+    <!-- 681 -->
     <ScalarVariable name="window.v[1,9]" valueReference="30088" description="Superficial liquid velocity along y (zero without flow) at window grid point (1, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 681 -->
+    <!-- 682 -->
     <ScalarVariable name="window.v[2,9]" valueReference="30089" description="Superficial liquid velocity along y (zero without flow) at window grid point (2, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 682 -->
+    <!-- 683 -->
     <ScalarVariable name="window.v[3,9]" valueReference="30090" description="Superficial liquid velocity along y (zero without flow) at window grid point (3, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 683 -->
+    <!-- 684 -->
     <ScalarVariable name="window.v[4,9]" valueReference="30091" description="Superficial liquid velocity along y (zero without flow) at window grid point (4, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 684 -->
+    <!-- 685 -->
     <ScalarVariable name="window.v[5,9]" valueReference="30092" description="Superficial liquid velocity along y (zero without flow) at window grid point (5, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 685 -->
+    <!-- 686 -->
     <ScalarVariable name="window.v[6,9]" valueReference="30093" description="Superficial liquid velocity along y (zero without flow) at window grid point (6, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 686 -->
+    <!-- 687 -->
     <ScalarVariable name="window.v[7,9]" valueReference="30094" description="Superficial liquid velocity along y (zero without flow) at window grid point (7, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 687 -->
+    <!-- 688 -->
     <ScalarVariable name="window.v[8,9]" valueReference="30095" description="Superficial liquid velocity along y (zero without flow) at window grid point (8, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 688 -->
+    <!-- 689 -->
     <ScalarVariable name="window.v[9,9]" valueReference="30096" description="Superficial liquid velocity along y (zero without flow) at window grid point (9, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 689 -->
+    <!-- 690 -->
     <ScalarVariable name="window.v[10,9]" valueReference="30097" description="Superficial liquid velocity along y (zero without flow) at window grid point (10, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 690 -->
+    <!-- 691 -->
     <ScalarVariable name="window.v[11,9]" valueReference="30098" description="Superficial liquid velocity along y (zero without flow) at window grid point (11, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 691 -->
+    <!-- 692 -->
     <ScalarVariable name="window.v[1,10]" valueReference="30099" description="Superficial liquid velocity along y (zero without flow) at window grid point (1, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 692 -->
+    <!-- 693 -->
     <ScalarVariable name="window.v[2,10]" valueReference="30100" description="Superficial liquid velocity along y (zero without flow) at window grid point (2, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 693 -->
+    <!-- 694 -->
     <ScalarVariable name="window.v[3,10]" valueReference="30101" description="Superficial liquid velocity along y (zero without flow) at window grid point (3, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 694 -->
+    <!-- 695 -->
     <ScalarVariable name="window.v[4,10]" valueReference="30102" description="Superficial liquid velocity along y (zero without flow) at window grid point (4, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 695 -->
+    <!-- 696 -->
     <ScalarVariable name="window.v[5,10]" valueReference="30103" description="Superficial liquid velocity along y (zero without flow) at window grid point (5, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 696 -->
+    <!-- 697 -->
     <ScalarVariable name="window.v[6,10]" valueReference="30104" description="Superficial liquid velocity along y (zero without flow) at window grid point (6, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 697 -->
+    <!-- 698 -->
     <ScalarVariable name="window.v[7,10]" valueReference="30105" description="Superficial liquid velocity along y (zero without flow) at window grid point (7, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 698 -->
+    <!-- 699 -->
     <ScalarVariable name="window.v[8,10]" valueReference="30106" description="Superficial liquid velocity along y (zero without flow) at window grid point (8, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 699 -->
+    <!-- 700 -->
     <ScalarVariable name="window.v[9,10]" valueReference="30107" description="Superficial liquid velocity along y (zero without flow) at window grid point (9, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 700 -->
+    <!-- 701 -->
     <ScalarVariable name="window.v[10,10]" valueReference="30108" description="Superficial liquid velocity along y (zero without flow) at window grid point (10, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 701 -->
+    <!-- 702 -->
     <ScalarVariable name="window.v[11,10]" valueReference="30109" description="Superficial liquid velocity along y (zero without flow) at window grid point (11, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 702 -->
+    <!-- 703 -->
     <ScalarVariable name="window.v[1,11]" valueReference="30110" description="Superficial liquid velocity along y (zero without flow) at window grid point (1, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 703 -->
+    <!-- 704 -->
     <ScalarVariable name="window.v[2,11]" valueReference="30111" description="Superficial liquid velocity along y (zero without flow) at window grid point (2, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 704 -->
+    <!-- 705 -->
     <ScalarVariable name="window.v[3,11]" valueReference="30112" description="Superficial liquid velocity along y (zero without flow) at window grid point (3, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 705 -->
+    <!-- 706 -->
     <ScalarVariable name="window.v[4,11]" valueReference="30113" description="Superficial liquid velocity along y (zero without flow) at window grid point (4, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 706 -->
+    <!-- 707 -->
     <ScalarVariable name="window.v[5,11]" valueReference="30114" description="Superficial liquid velocity along y (zero without flow) at window grid point (5, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 707 -->
+    <!-- 708 -->
     <ScalarVariable name="window.v[6,11]" valueReference="30115" description="Superficial liquid velocity along y (zero without flow) at window grid point (6, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 708 -->
+    <!-- 709 -->
     <ScalarVariable name="window.v[7,11]" valueReference="30116" description="Superficial liquid velocity along y (zero without flow) at window grid point (7, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 709 -->
+    <!-- 710 -->
     <ScalarVariable name="window.v[8,11]" valueReference="30117" description="Superficial liquid velocity along y (zero without flow) at window grid point (8, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 710 -->
+    <!-- 711 -->
     <ScalarVariable name="window.v[9,11]" valueReference="30118" description="Superficial liquid velocity along y (zero without flow) at window grid point (9, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 711 -->
+    <!-- 712 -->
     <ScalarVariable name="window.v[10,11]" valueReference="30119" description="Superficial liquid velocity along y (zero without flow) at window grid point (10, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 712 -->
+    <!-- 713 -->
     <ScalarVariable name="window.v[11,11]" valueReference="30120" description="Superficial liquid velocity along y (zero without flow) at window grid point (11, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 713 -->
+    <!-- 714 -->
     <ScalarVariable name="window.v[1,12]" valueReference="30121" description="Superficial liquid velocity along y (zero without flow) at window grid point (1, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 714 -->
+    <!-- 715 -->
     <ScalarVariable name="window.v[2,12]" valueReference="30122" description="Superficial liquid velocity along y (zero without flow) at window grid point (2, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 715 -->
+    <!-- 716 -->
     <ScalarVariable name="window.v[3,12]" valueReference="30123" description="Superficial liquid velocity along y (zero without flow) at window grid point (3, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 716 -->
+    <!-- 717 -->
     <ScalarVariable name="window.v[4,12]" valueReference="30124" description="Superficial liquid velocity along y (zero without flow) at window grid point (4, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 717 -->
+    <!-- 718 -->
     <ScalarVariable name="window.v[5,12]" valueReference="30125" description="Superficial liquid velocity along y (zero without flow) at window grid point (5, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 718 -->
+    <!-- 719 -->
     <ScalarVariable name="window.v[6,12]" valueReference="30126" description="Superficial liquid velocity along y (zero without flow) at window grid point (6, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 719 -->
+    <!-- 720 -->
     <ScalarVariable name="window.v[7,12]" valueReference="30127" description="Superficial liquid velocity along y (zero without flow) at window grid point (7, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 720 -->
+    <!-- 721 -->
     <ScalarVariable name="window.v[8,12]" valueReference="30128" description="Superficial liquid velocity along y (zero without flow) at window grid point (8, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 721 -->
+    <!-- 722 -->
     <ScalarVariable name="window.v[9,12]" valueReference="30129" description="Superficial liquid velocity along y (zero without flow) at window grid point (9, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 722 -->
+    <!-- 723 -->
     <ScalarVariable name="window.v[10,12]" valueReference="30130" description="Superficial liquid velocity along y (zero without flow) at window grid point (10, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 723 -->
+    <!-- 724 -->
     <ScalarVariable name="window.v[11,12]" valueReference="30131" description="Superficial liquid velocity along y (zero without flow) at window grid point (11, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 724 -->
+    <!-- 725 -->
     <ScalarVariable name="window.v[1,13]" valueReference="30132" description="Superficial liquid velocity along y (zero without flow) at window grid point (1, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 725 -->
+    <!-- 726 -->
     <ScalarVariable name="window.v[2,13]" valueReference="30133" description="Superficial liquid velocity along y (zero without flow) at window grid point (2, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 726 -->
+    <!-- 727 -->
     <ScalarVariable name="window.v[3,13]" valueReference="30134" description="Superficial liquid velocity along y (zero without flow) at window grid point (3, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 727 -->
+    <!-- 728 -->
     <ScalarVariable name="window.v[4,13]" valueReference="30135" description="Superficial liquid velocity along y (zero without flow) at window grid point (4, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 728 -->
+    <!-- 729 -->
     <ScalarVariable name="window.v[5,13]" valueReference="30136" description="Superficial liquid velocity along y (zero without flow) at window grid point (5, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 729 -->
+    <!-- 730 -->
     <ScalarVariable name="window.v[6,13]" valueReference="30137" description="Superficial liquid velocity along y (zero without flow) at window grid point (6, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 730 -->
+    <!-- 731 -->
     <ScalarVariable name="window.v[7,13]" valueReference="30138" description="Superficial liquid velocity along y (zero without flow) at window grid point (7, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 731 -->
+    <!-- 732 -->
     <ScalarVariable name="window.v[8,13]" valueReference="30139" description="Superficial liquid velocity along y (zero without flow) at window grid point (8, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 732 -->
+    <!-- 733 -->
     <ScalarVariable name="window.v[9,13]" valueReference="30140" description="Superficial liquid velocity along y (zero without flow) at window grid point (9, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 733 -->
+    <!-- 734 -->
     <ScalarVariable name="window.v[10,13]" valueReference="30141" description="Superficial liquid velocity along y (zero without flow) at window grid point (10, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 734 -->
+    <!-- 735 -->
     <ScalarVariable name="window.v[11,13]" valueReference="30142" description="Superficial liquid velocity along y (zero without flow) at window grid point (11, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 735 -->
+    <!-- 736 -->
     <ScalarVariable name="window.v[1,14]" valueReference="30143" description="Superficial liquid velocity along y (zero without flow) at window grid point (1, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 736 -->
+    <!-- 737 -->
     <ScalarVariable name="window.v[2,14]" valueReference="30144" description="Superficial liquid velocity along y (zero without flow) at window grid point (2, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 737 -->
+    <!-- 738 -->
     <ScalarVariable name="window.v[3,14]" valueReference="30145" description="Superficial liquid velocity along y (zero without flow) at window grid point (3, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 738 -->
+    <!-- 739 -->
     <ScalarVariable name="window.v[4,14]" valueReference="30146" description="Superficial liquid velocity along y (zero without flow) at window grid point (4, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 739 -->
+    <!-- 740 -->
     <ScalarVariable name="window.v[5,14]" valueReference="30147" description="Superficial liquid velocity along y (zero without flow) at window grid point (5, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 740 -->
+    <!-- 741 -->
     <ScalarVariable name="window.v[6,14]" valueReference="30148" description="Superficial liquid velocity along y (zero without flow) at window grid point (6, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 741 -->
+    <!-- 742 -->
     <ScalarVariable name="window.v[7,14]" valueReference="30149" description="Superficial liquid velocity along y (zero without flow) at window grid point (7, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 742 -->
+    <!-- 743 -->
     <ScalarVariable name="window.v[8,14]" valueReference="30150" description="Superficial liquid velocity along y (zero without flow) at window grid point (8, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 743 -->
+    <!-- 744 -->
     <ScalarVariable name="window.v[9,14]" valueReference="30151" description="Superficial liquid velocity along y (zero without flow) at window grid point (9, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 744 -->
+    <!-- 745 -->
     <ScalarVariable name="window.v[10,14]" valueReference="30152" description="Superficial liquid velocity along y (zero without flow) at window grid point (10, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 745 -->
+    <!-- 746 -->
     <ScalarVariable name="window.v[11,14]" valueReference="30153" description="Superficial liquid velocity along y (zero without flow) at window grid point (11, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 746 -->
+    <!-- 747 -->
     <ScalarVariable name="window.v[1,15]" valueReference="30154" description="Superficial liquid velocity along y (zero without flow) at window grid point (1, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 747 -->
+    <!-- 748 -->
     <ScalarVariable name="window.v[2,15]" valueReference="30155" description="Superficial liquid velocity along y (zero without flow) at window grid point (2, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 748 -->
+    <!-- 749 -->
     <ScalarVariable name="window.v[3,15]" valueReference="30156" description="Superficial liquid velocity along y (zero without flow) at window grid point (3, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 749 -->
+    <!-- 750 -->
     <ScalarVariable name="window.v[4,15]" valueReference="30157" description="Superficial liquid velocity along y (zero without flow) at window grid point (4, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 750 -->
+    <!-- 751 -->
     <ScalarVariable name="window.v[5,15]" valueReference="30158" description="Superficial liquid velocity along y (zero without flow) at window grid point (5, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 751 -->
+    <!-- 752 -->
     <ScalarVariable name="window.v[6,15]" valueReference="30159" description="Superficial liquid velocity along y (zero without flow) at window grid point (6, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 752 -->
+    <!-- 753 -->
     <ScalarVariable name="window.v[7,15]" valueReference="30160" description="Superficial liquid velocity along y (zero without flow) at window grid point (7, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 753 -->
+    <!-- 754 -->
     <ScalarVariable name="window.v[8,15]" valueReference="30161" description="Superficial liquid velocity along y (zero without flow) at window grid point (8, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 754 -->
+    <!-- 755 -->
     <ScalarVariable name="window.v[9,15]" valueReference="30162" description="Superficial liquid velocity along y (zero without flow) at window grid point (9, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 755 -->
+    <!-- 756 -->
     <ScalarVariable name="window.v[10,15]" valueReference="30163" description="Superficial liquid velocity along y (zero without flow) at window grid point (10, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 756 -->
+    <!-- 757 -->
     <ScalarVariable name="window.v[11,15]" valueReference="30164" description="Superficial liquid velocity along y (zero without flow) at window grid point (11, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 757 -->
+    <!-- 758 -->
     <ScalarVariable name="window.v[1,16]" valueReference="30165" description="Superficial liquid velocity along y (zero without flow) at window grid point (1, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 758 -->
+    <!-- 759 -->
     <ScalarVariable name="window.v[2,16]" valueReference="30166" description="Superficial liquid velocity along y (zero without flow) at window grid point (2, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 759 -->
+    <!-- 760 -->
     <ScalarVariable name="window.v[3,16]" valueReference="30167" description="Superficial liquid velocity along y (zero without flow) at window grid point (3, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 760 -->
+    <!-- 761 -->
     <ScalarVariable name="window.v[4,16]" valueReference="30168" description="Superficial liquid velocity along y (zero without flow) at window grid point (4, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 761 -->
+    <!-- 762 -->
     <ScalarVariable name="window.v[5,16]" valueReference="30169" description="Superficial liquid velocity along y (zero without flow) at window grid point (5, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 762 -->
+    <!-- 763 -->
     <ScalarVariable name="window.v[6,16]" valueReference="30170" description="Superficial liquid velocity along y (zero without flow) at window grid point (6, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 763 -->
+    <!-- 764 -->
     <ScalarVariable name="window.v[7,16]" valueReference="30171" description="Superficial liquid velocity along y (zero without flow) at window grid point (7, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 764 -->
+    <!-- 765 -->
     <ScalarVariable name="window.v[8,16]" valueReference="30172" description="Superficial liquid velocity along y (zero without flow) at window grid point (8, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 765 -->
+    <!-- 766 -->
     <ScalarVariable name="window.v[9,16]" valueReference="30173" description="Superficial liquid velocity along y (zero without flow) at window grid point (9, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 766 -->
+    <!-- 767 -->
     <ScalarVariable name="window.v[10,16]" valueReference="30174" description="Superficial liquid velocity along y (zero without flow) at window grid point (10, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 767 -->
+    <!-- 768 -->
     <ScalarVariable name="window.v[11,16]" valueReference="30175" description="Superficial liquid velocity along y (zero without flow) at window grid point (11, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 768 -->
+    <!-- 769 -->
     <ScalarVariable name="window.v[1,17]" valueReference="30176" description="Superficial liquid velocity along y (zero without flow) at window grid point (1, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 769 -->
+    <!-- 770 -->
     <ScalarVariable name="window.v[2,17]" valueReference="30177" description="Superficial liquid velocity along y (zero without flow) at window grid point (2, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 770 -->
+    <!-- 771 -->
     <ScalarVariable name="window.v[3,17]" valueReference="30178" description="Superficial liquid velocity along y (zero without flow) at window grid point (3, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 771 -->
+    <!-- 772 -->
     <ScalarVariable name="window.v[4,17]" valueReference="30179" description="Superficial liquid velocity along y (zero without flow) at window grid point (4, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 772 -->
+    <!-- 773 -->
     <ScalarVariable name="window.v[5,17]" valueReference="30180" description="Superficial liquid velocity along y (zero without flow) at window grid point (5, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 773 -->
+    <!-- 774 -->
     <ScalarVariable name="window.v[6,17]" valueReference="30181" description="Superficial liquid velocity along y (zero without flow) at window grid point (6, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 774 -->
+    <!-- 775 -->
     <ScalarVariable name="window.v[7,17]" valueReference="30182" description="Superficial liquid velocity along y (zero without flow) at window grid point (7, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 775 -->
+    <!-- 776 -->
     <ScalarVariable name="window.v[8,17]" valueReference="30183" description="Superficial liquid velocity along y (zero without flow) at window grid point (8, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 776 -->
+    <!-- 777 -->
     <ScalarVariable name="window.v[9,17]" valueReference="30184" description="Superficial liquid velocity along y (zero without flow) at window grid point (9, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 777 -->
+    <!-- 778 -->
     <ScalarVariable name="window.v[10,17]" valueReference="30185" description="Superficial liquid velocity along y (zero without flow) at window grid point (10, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 778 -->
+    <!-- 779 -->
     <ScalarVariable name="window.v[11,17]" valueReference="30186" description="Superficial liquid velocity along y (zero without flow) at window grid point (11, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 779 -->
+    <!-- 780 -->
     <ScalarVariable name="window.v[1,18]" valueReference="30187" description="Superficial liquid velocity along y (zero without flow) at window grid point (1, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 780 -->
+    <!-- 781 -->
     <ScalarVariable name="window.v[2,18]" valueReference="30188" description="Superficial liquid velocity along y (zero without flow) at window grid point (2, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 781 -->
+    <!-- 782 -->
     <ScalarVariable name="window.v[3,18]" valueReference="30189" description="Superficial liquid velocity along y (zero without flow) at window grid point (3, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 782 -->
+    <!-- 783 -->
     <ScalarVariable name="window.v[4,18]" valueReference="30190" description="Superficial liquid velocity along y (zero without flow) at window grid point (4, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 783 -->
+    <!-- 784 -->
     <ScalarVariable name="window.v[5,18]" valueReference="30191" description="Superficial liquid velocity along y (zero without flow) at window grid point (5, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 784 -->
+    <!-- 785 -->
     <ScalarVariable name="window.v[6,18]" valueReference="30192" description="Superficial liquid velocity along y (zero without flow) at window grid point (6, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 785 -->
+    <!-- 786 -->
     <ScalarVariable name="window.v[7,18]" valueReference="30193" description="Superficial liquid velocity along y (zero without flow) at window grid point (7, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 786 -->
+    <!-- 787 -->
     <ScalarVariable name="window.v[8,18]" valueReference="30194" description="Superficial liquid velocity along y (zero without flow) at window grid point (8, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 787 -->
+    <!-- 788 -->
     <ScalarVariable name="window.v[9,18]" valueReference="30195" description="Superficial liquid velocity along y (zero without flow) at window grid point (9, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 788 -->
+    <!-- 789 -->
     <ScalarVariable name="window.v[10,18]" valueReference="30196" description="Superficial liquid velocity along y (zero without flow) at window grid point (10, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 789 -->
+    <!-- 790 -->
     <ScalarVariable name="window.v[11,18]" valueReference="30197" description="Superficial liquid velocity along y (zero without flow) at window grid point (11, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 790 -->
+    <!-- 791 -->
     <ScalarVariable name="window.v[1,19]" valueReference="30198" description="Superficial liquid velocity along y (zero without flow) at window grid point (1, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 791 -->
+    <!-- 792 -->
     <ScalarVariable name="window.v[2,19]" valueReference="30199" description="Superficial liquid velocity along y (zero without flow) at window grid point (2, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 792 -->
+    <!-- 793 -->
     <ScalarVariable name="window.v[3,19]" valueReference="30200" description="Superficial liquid velocity along y (zero without flow) at window grid point (3, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 793 -->
+    <!-- 794 -->
     <ScalarVariable name="window.v[4,19]" valueReference="30201" description="Superficial liquid velocity along y (zero without flow) at window grid point (4, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 794 -->
+    <!-- 795 -->
     <ScalarVariable name="window.v[5,19]" valueReference="30202" description="Superficial liquid velocity along y (zero without flow) at window grid point (5, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 795 -->
+    <!-- 796 -->
     <ScalarVariable name="window.v[6,19]" valueReference="30203" description="Superficial liquid velocity along y (zero without flow) at window grid point (6, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 796 -->
+    <!-- 797 -->
     <ScalarVariable name="window.v[7,19]" valueReference="30204" description="Superficial liquid velocity along y (zero without flow) at window grid point (7, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 797 -->
+    <!-- 798 -->
     <ScalarVariable name="window.v[8,19]" valueReference="30205" description="Superficial liquid velocity along y (zero without flow) at window grid point (8, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 798 -->
+    <!-- 799 -->
     <ScalarVariable name="window.v[9,19]" valueReference="30206" description="Superficial liquid velocity along y (zero without flow) at window grid point (9, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 799 -->
+    <!-- 800 -->
     <ScalarVariable name="window.v[10,19]" valueReference="30207" description="Superficial liquid velocity along y (zero without flow) at window grid point (10, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 800 -->
+    <!-- 801 -->
     <ScalarVariable name="window.v[11,19]" valueReference="30208" description="Superficial liquid velocity along y (zero without flow) at window grid point (11, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 801 -->
+    <!-- 802 -->
     <ScalarVariable name="window.v[1,20]" valueReference="30209" description="Superficial liquid velocity along y (zero without flow) at window grid point (1, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 802 -->
+    <!-- 803 -->
     <ScalarVariable name="window.v[2,20]" valueReference="30210" description="Superficial liquid velocity along y (zero without flow) at window grid point (2, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 803 -->
+    <!-- 804 -->
     <ScalarVariable name="window.v[3,20]" valueReference="30211" description="Superficial liquid velocity along y (zero without flow) at window grid point (3, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 804 -->
+    <!-- 805 -->
     <ScalarVariable name="window.v[4,20]" valueReference="30212" description="Superficial liquid velocity along y (zero without flow) at window grid point (4, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 805 -->
+    <!-- 806 -->
     <ScalarVariable name="window.v[5,20]" valueReference="30213" description="Superficial liquid velocity along y (zero without flow) at window grid point (5, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 806 -->
+    <!-- 807 -->
     <ScalarVariable name="window.v[6,20]" valueReference="30214" description="Superficial liquid velocity along y (zero without flow) at window grid point (6, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 807 -->
+    <!-- 808 -->
     <ScalarVariable name="window.v[7,20]" valueReference="30215" description="Superficial liquid velocity along y (zero without flow) at window grid point (7, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 808 -->
+    <!-- 809 -->
     <ScalarVariable name="window.v[8,20]" valueReference="30216" description="Superficial liquid velocity along y (zero without flow) at window grid point (8, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 809 -->
+    <!-- 810 -->
     <ScalarVariable name="window.v[9,20]" valueReference="30217" description="Superficial liquid velocity along y (zero without flow) at window grid point (9, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 810 -->
+    <!-- 811 -->
     <ScalarVariable name="window.v[10,20]" valueReference="30218" description="Superficial liquid velocity along y (zero without flow) at window grid point (10, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 811 -->
+    <!-- 812 -->
     <ScalarVariable name="window.v[11,20]" valueReference="30219" description="Superficial liquid velocity along y (zero without flow) at window grid point (11, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 812 -->
+    <!-- 813 -->
     <ScalarVariable name="window.v[1,21]" valueReference="30220" description="Superficial liquid velocity along y (zero without flow) at window grid point (1, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 813 -->
+    <!-- 814 -->
     <ScalarVariable name="window.v[2,21]" valueReference="30221" description="Superficial liquid velocity along y (zero without flow) at window grid point (2, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 814 -->
+    <!-- 815 -->
     <ScalarVariable name="window.v[3,21]" valueReference="30222" description="Superficial liquid velocity along y (zero without flow) at window grid point (3, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 815 -->
+    <!-- 816 -->
     <ScalarVariable name="window.v[4,21]" valueReference="30223" description="Superficial liquid velocity along y (zero without flow) at window grid point (4, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 816 -->
+    <!-- 817 -->
     <ScalarVariable name="window.v[5,21]" valueReference="30224" description="Superficial liquid velocity along y (zero without flow) at window grid point (5, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 817 -->
+    <!-- 818 -->
     <ScalarVariable name="window.v[6,21]" valueReference="30225" description="Superficial liquid velocity along y (zero without flow) at window grid point (6, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 818 -->
+    <!-- 819 -->
     <ScalarVariable name="window.v[7,21]" valueReference="30226" description="Superficial liquid velocity along y (zero without flow) at window grid point (7, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 819 -->
+    <!-- 820 -->
     <ScalarVariable name="window.v[8,21]" valueReference="30227" description="Superficial liquid velocity along y (zero without flow) at window grid point (8, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 820 -->
+    <!-- 821 -->
     <ScalarVariable name="window.v[9,21]" valueReference="30228" description="Superficial liquid velocity along y (zero without flow) at window grid point (9, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 821 -->
+    <!-- 822 -->
     <ScalarVariable name="window.v[10,21]" valueReference="30229" description="Superficial liquid velocity along y (zero without flow) at window grid point (10, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 822 -->
+    <!-- 823 -->
     <ScalarVariable name="window.v[11,21]" valueReference="30230" description="Superficial liquid velocity along y (zero without flow) at window grid point (11, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 823 -->
+    <!-- 824 -->
     <ScalarVariable name="window.liquid_fraction[1,1]" valueReference="40000" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 824 -->
+    <!-- 825 -->
     <ScalarVariable name="window.liquid_fraction[2,1]" valueReference="40001" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 825 -->
+    <!-- 826 -->
     <ScalarVariable name="window.liquid_fraction[3,1]" valueReference="40002" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 826 -->
+    <!-- 827 -->
     <ScalarVariable name="window.liquid_fraction[4,1]" valueReference="40003" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 827 -->
+    <!-- 828 -->
     <ScalarVariable name="window.liquid_fraction[5,1]" valueReference="40004" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 828 -->
+    <!-- 829 -->
     <ScalarVariable name="window.liquid_fraction[6,1]" valueReference="40005" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 829 -->
+    <!-- 830 -->
     <ScalarVariable name="window.liquid_fraction[7,1]" valueReference="40006" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 830 -->
+    <!-- 831 -->
     <ScalarVariable name="window.liquid_fraction[8,1]" valueReference="40007" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 831 -->
+    <!-- 832 -->
     <ScalarVariable name="window.liquid_fraction[9,1]" valueReference="40008" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 832 -->
+    <!-- 833 -->
     <ScalarVariable name="window.liquid_fraction[10,1]" valueReference="40009" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 833 -->
+    <!-- 834 -->
     <ScalarVariable name="window.liquid_fraction[11,1]" valueReference="40010" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 834 -->
+    <!-- 835 -->
     <ScalarVariable name="window.liquid_fraction[1,2]" valueReference="40011" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 835 -->
+    <!-- 836 -->
     <ScalarVariable name="window.liquid_fraction[2,2]" valueReference="40012" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 836 -->
+    <!-- 837 -->
     <ScalarVariable name="window.liquid_fraction[3,2]" valueReference="40013" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 837 -->
+    <!-- 838 -->
     <ScalarVariable name="window.liquid_fraction[4,2]" valueReference="40014" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 838 -->
+    <!-- 839 -->
     <ScalarVariable name="window.liquid_fraction[5,2]" valueReference="40015" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 839 -->
+    <!-- 840 -->
     <ScalarVariable name="window.liquid_fraction[6,2]" valueReference="40016" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 840 -->
+    <!-- 841 -->
     <ScalarVariable name="window.liquid_fraction[7,2]" valueReference="40017" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 841 -->
+    <!-- 842 -->
     <ScalarVariable name="window.liquid_fraction[8,2]" valueReference="40018" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 842 -->
+    <!-- 843 -->
     <ScalarVariable name="window.liquid_fraction[9,2]" valueReference="40019" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 843 -->
+    <!-- 844 -->
     <ScalarVariable name="window.liquid_fraction[10,2]" valueReference="40020" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 844 -->
+    <!-- 845 -->
     <ScalarVariable name="window.liquid_fraction[11,2]" valueReference="40021" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 845 -->
+    <!-- 846 -->
     <ScalarVariable name="window.liquid_fraction[1,3]" valueReference="40022" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 846 -->
+    <!-- 847 -->
     <ScalarVariable name="window.liquid_fraction[2,3]" valueReference="40023" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 847 -->
+    <!-- 848 -->
     <ScalarVariable name="window.liquid_fraction[3,3]" valueReference="40024" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 848 -->
+    <!-- 849 -->
     <ScalarVariable name="window.liquid_fraction[4,3]" valueReference="40025" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 849 -->
+    <!-- 850 -->
     <ScalarVariable name="window.liquid_fraction[5,3]" valueReference="40026" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 850 -->
+    <!-- 851 -->
     <ScalarVariable name="window.liquid_fraction[6,3]" valueReference="40027" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 851 -->
+    <!-- 852 -->
     <ScalarVariable name="window.liquid_fraction[7,3]" valueReference="40028" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 852 -->
+    <!-- 853 -->
     <ScalarVariable name="window.liquid_fraction[8,3]" valueReference="40029" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 853 -->
+    <!-- 854 -->
     <ScalarVariable name="window.liquid_fraction[9,3]" valueReference="40030" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 854 -->
+    <!-- 855 -->
     <ScalarVariable name="window.liquid_fraction[10,3]" valueReference="40031" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 855 -->
+    <!-- 856 -->
     <ScalarVariable name="window.liquid_fraction[11,3]" valueReference="40032" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 856 -->
+    <!-- 857 -->
     <ScalarVariable name="window.liquid_fraction[1,4]" valueReference="40033" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 857 -->
+    <!-- 858 -->
     <ScalarVariable name="window.liquid_fraction[2,4]" valueReference="40034" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 858 -->
+    <!-- 859 -->
     <ScalarVariable name="window.liquid_fraction[3,4]" valueReference="40035" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 859 -->
+    <!-- 860 -->
     <ScalarVariable name="window.liquid_fraction[4,4]" valueReference="40036" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 860 -->
+    <!-- 861 -->
     <ScalarVariable name="window.liquid_fraction[5,4]" valueReference="40037" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 861 -->
+    <!-- 862 -->
     <ScalarVariable name="window.liquid_fraction[6,4]" valueReference="40038" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 862 -->
+    <!-- 863 -->
     <ScalarVariable name="window.liquid_fraction[7,4]" valueReference="40039" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 863 -->
+    <!-- 864 -->
     <ScalarVariable name="window.liquid_fraction[8,4]" valueReference="40040" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 864 -->
+    <!-- 865 -->
     <ScalarVariable name="window.liquid_fraction[9,4]" valueReference="40041" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 865 -->
+    <!-- 866 -->
     <ScalarVariable name="window.liquid_fraction[10,4]" valueReference="40042" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 866 -->
+    <!-- 867 -->
     <ScalarVariable name="window.liquid_fraction[11,4]" valueReference="40043" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 867 -->
+    <!-- 868 -->
     <ScalarVariable name="window.liquid_fraction[1,5]" valueReference="40044" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 868 -->
+    <!-- 869 -->
     <ScalarVariable name="window.liquid_fraction[2,5]" valueReference="40045" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 869 -->
+    <!-- 870 -->
     <ScalarVariable name="window.liquid_fraction[3,5]" valueReference="40046" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 870 -->
+    <!-- 871 -->
     <ScalarVariable name="window.liquid_fraction[4,5]" valueReference="40047" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 871 -->
+    <!-- 872 -->
     <ScalarVariable name="window.liquid_fraction[5,5]" valueReference="40048" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 872 -->
+    <!-- 873 -->
     <ScalarVariable name="window.liquid_fraction[6,5]" valueReference="40049" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 873 -->
+    <!-- 874 -->
     <ScalarVariable name="window.liquid_fraction[7,5]" valueReference="40050" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 874 -->
+    <!-- 875 -->
     <ScalarVariable name="window.liquid_fraction[8,5]" valueReference="40051" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 875 -->
+    <!-- 876 -->
     <ScalarVariable name="window.liquid_fraction[9,5]" valueReference="40052" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 876 -->
+    <!-- 877 -->
     <ScalarVariable name="window.liquid_fraction[10,5]" valueReference="40053" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 877 -->
+    <!-- 878 -->
     <ScalarVariable name="window.liquid_fraction[11,5]" valueReference="40054" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 878 -->
+    <!-- 879 -->
     <ScalarVariable name="window.liquid_fraction[1,6]" valueReference="40055" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 879 -->
+    <!-- 880 -->
     <ScalarVariable name="window.liquid_fraction[2,6]" valueReference="40056" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 880 -->
+    <!-- 881 -->
     <ScalarVariable name="window.liquid_fraction[3,6]" valueReference="40057" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 881 -->
+    <!-- 882 -->
     <ScalarVariable name="window.liquid_fraction[4,6]" valueReference="40058" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 882 -->
+    <!-- 883 -->
     <ScalarVariable name="window.liquid_fraction[5,6]" valueReference="40059" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 883 -->
+    <!-- 884 -->
     <ScalarVariable name="window.liquid_fraction[6,6]" valueReference="40060" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 884 -->
+    <!-- 885 -->
     <ScalarVariable name="window.liquid_fraction[7,6]" valueReference="40061" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 885 -->
+    <!-- 886 -->
     <ScalarVariable name="window.liquid_fraction[8,6]" valueReference="40062" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 886 -->
+    <!-- 887 -->
     <ScalarVariable name="window.liquid_fraction[9,6]" valueReference="40063" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 887 -->
+    <!-- 888 -->
     <ScalarVariable name="window.liquid_fraction[10,6]" valueReference="40064" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 888 -->
+    <!-- 889 -->
     <ScalarVariable name="window.liquid_fraction[11,6]" valueReference="40065" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 889 -->
+    <!-- 890 -->
     <ScalarVariable name="window.liquid_fraction[1,7]" valueReference="40066" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 890 -->
+    <!-- 891 -->
     <ScalarVariable name="window.liquid_fraction[2,7]" valueReference="40067" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 891 -->
+    <!-- 892 -->
     <ScalarVariable name="window.liquid_fraction[3,7]" valueReference="40068" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 892 -->
+    <!-- 893 -->
     <ScalarVariable name="window.liquid_fraction[4,7]" valueReference="40069" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 893 -->
+    <!-- 894 -->
     <ScalarVariable name="window.liquid_fraction[5,7]" valueReference="40070" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 894 -->
+    <!-- 895 -->
     <ScalarVariable name="window.liquid_fraction[6,7]" valueReference="40071" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 895 -->
+    <!-- 896 -->
     <ScalarVariable name="window.liquid_fraction[7,7]" valueReference="40072" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 896 -->
+    <!-- 897 -->
     <ScalarVariable name="window.liquid_fraction[8,7]" valueReference="40073" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 897 -->
+    <!-- 898 -->
     <ScalarVariable name="window.liquid_fraction[9,7]" valueReference="40074" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 898 -->
+    <!-- 899 -->
     <ScalarVariable name="window.liquid_fraction[10,7]" valueReference="40075" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 899 -->
+    <!-- 900 -->
     <ScalarVariable name="window.liquid_fraction[11,7]" valueReference="40076" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 900 -->
+    <!-- 901 -->
     <ScalarVariable name="window.liquid_fraction[1,8]" valueReference="40077" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 901 -->
+    <!-- 902 -->
     <ScalarVariable name="window.liquid_fraction[2,8]" valueReference="40078" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 902 -->
+    <!-- 903 -->
     <ScalarVariable name="window.liquid_fraction[3,8]" valueReference="40079" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 903 -->
+    <!-- 904 -->
     <ScalarVariable name="window.liquid_fraction[4,8]" valueReference="40080" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 904 -->
+    <!-- 905 -->
     <ScalarVariable name="window.liquid_fraction[5,8]" valueReference="40081" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 905 -->
+    <!-- 906 -->
     <ScalarVariable name="window.liquid_fraction[6,8]" valueReference="40082" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 906 -->
+    <!-- 907 -->
     <ScalarVariable name="window.liquid_fraction[7,8]" valueReference="40083" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 907 -->
+    <!-- 908 -->
     <ScalarVariable name="window.liquid_fraction[8,8]" valueReference="40084" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 908 -->
+    <!-- 909 -->
     <ScalarVariable name="window.liquid_fraction[9,8]" valueReference="40085" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 909 -->
+    <!-- 910 -->
     <ScalarVariable name="window.liquid_fraction[10,8]" valueReference="40086" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 910 -->
+    <!-- 911 -->
     <ScalarVariable name="window.liquid_fraction[11,8]" valueReference="40087" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 911 -->
+    <!-- 912 -->
     <ScalarVariable name="window.liquid_fraction[1,9]" valueReference="40088" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 912 -->
+    <!-- 913 -->
     <ScalarVariable name="window.liquid_fraction[2,9]" valueReference="40089" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 913 -->
+    <!-- 914 -->
     <ScalarVariable name="window.liquid_fraction[3,9]" valueReference="40090" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 914 -->
+    <!-- 915 -->
     <ScalarVariable name="window.liquid_fraction[4,9]" valueReference="40091" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 915 -->
+    <!-- 916 -->
     <ScalarVariable name="window.liquid_fraction[5,9]" valueReference="40092" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 916 -->
+    <!-- 917 -->
     <ScalarVariable name="window.liquid_fraction[6,9]" valueReference="40093" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 917 -->
+    <!-- 918 -->
     <ScalarVariable name="window.liquid_fraction[7,9]" valueReference="40094" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 918 -->
+    <!-- 919 -->
     <ScalarVariable name="window.liquid_fraction[8,9]" valueReference="40095" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 919 -->
+    <!-- 920 -->
     <ScalarVariable name="window.liquid_fraction[9,9]" valueReference="40096" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 920 -->
+    <!-- 921 -->
     <ScalarVariable name="window.liquid_fraction[10,9]" valueReference="40097" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 921 -->
+    <!-- 922 -->
     <ScalarVariable name="window.liquid_fraction[11,9]" valueReference="40098" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 922 -->
+    <!-- 923 -->
     <ScalarVariable name="window.liquid_fraction[1,10]" valueReference="40099" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 923 -->
+    <!-- 924 -->
     <ScalarVariable name="window.liquid_fraction[2,10]" valueReference="40100" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 924 -->
+    <!-- 925 -->
     <ScalarVariable name="window.liquid_fraction[3,10]" valueReference="40101" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 925 -->
+    <!-- 926 -->
     <ScalarVariable name="window.liquid_fraction[4,10]" valueReference="40102" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 926 -->
+    <!-- 927 -->
     <ScalarVariable name="window.liquid_fraction[5,10]" valueReference="40103" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 927 -->
+    <!-- 928 -->
     <ScalarVariable name="window.liquid_fraction[6,10]" valueReference="40104" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 928 -->
+    <!-- 929 -->
     <ScalarVariable name="window.liquid_fraction[7,10]" valueReference="40105" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 929 -->
+    <!-- 930 -->
     <ScalarVariable name="window.liquid_fraction[8,10]" valueReference="40106" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 930 -->
+    <!-- 931 -->
     <ScalarVariable name="window.liquid_fraction[9,10]" valueReference="40107" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 931 -->
+    <!-- 932 -->
     <ScalarVariable name="window.liquid_fraction[10,10]" valueReference="40108" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 932 -->
+    <!-- 933 -->
     <ScalarVariable name="window.liquid_fraction[11,10]" valueReference="40109" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 933 -->
+    <!-- 934 -->
     <ScalarVariable name="window.liquid_fraction[1,11]" valueReference="40110" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 934 -->
+    <!-- 935 -->
     <ScalarVariable name="window.liquid_fraction[2,11]" valueReference="40111" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 935 -->
+    <!-- 936 -->
     <ScalarVariable name="window.liquid_fraction[3,11]" valueReference="40112" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 936 -->
+    <!-- 937 -->
     <ScalarVariable name="window.liquid_fraction[4,11]" valueReference="40113" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 937 -->
+    <!-- 938 -->
     <ScalarVariable name="window.liquid_fraction[5,11]" valueReference="40114" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 938 -->
+    <!-- 939 -->
     <ScalarVariable name="window.liquid_fraction[6,11]" valueReference="40115" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 939 -->
+    <!-- 940 -->
     <ScalarVariable name="window.liquid_fraction[7,11]" valueReference="40116" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 940 -->
+    <!-- 941 -->
     <ScalarVariable name="window.liquid_fraction[8,11]" valueReference="40117" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 941 -->
+    <!-- 942 -->
     <ScalarVariable name="window.liquid_fraction[9,11]" valueReference="40118" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 942 -->
+    <!-- 943 -->
     <ScalarVariable name="window.liquid_fraction[10,11]" valueReference="40119" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 943 -->
+    <!-- 944 -->
     <ScalarVariable name="window.liquid_fraction[11,11]" valueReference="40120" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 944 -->
+    <!-- 945 -->
     <ScalarVariable name="window.liquid_fraction[1,12]" valueReference="40121" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 945 -->
+    <!-- 946 -->
     <ScalarVariable name="window.liquid_fraction[2,12]" valueReference="40122" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 946 -->
+    <!-- 947 -->
     <ScalarVariable name="window.liquid_fraction[3,12]" valueReference="40123" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 947 -->
+    <!-- 948 -->
     <ScalarVariable name="window.liquid_fraction[4,12]" valueReference="40124" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 948 -->
+    <!-- 949 -->
     <ScalarVariable name="window.liquid_fraction[5,12]" valueReference="40125" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 949 -->
+    <!-- 950 -->
     <ScalarVariable name="window.liquid_fraction[6,12]" valueReference="40126" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 950 -->
+    <!-- 951 -->
     <ScalarVariable name="window.liquid_fraction[7,12]" valueReference="40127" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 951 -->
+    <!-- 952 -->
     <ScalarVariable name="window.liquid_fraction[8,12]" valueReference="40128" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 952 -->
+    <!-- 953 -->
     <ScalarVariable name="window.liquid_fraction[9,12]" valueReference="40129" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 953 -->
+    <!-- 954 -->
     <ScalarVariable name="window.liquid_fraction[10,12]" valueReference="40130" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 954 -->
+    <!-- 955 -->
     <ScalarVariable name="window.liquid_fraction[11,12]" valueReference="40131" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 955 -->
+    <!-- 956 -->
     <ScalarVariable name="window.liquid_fraction[1,13]" valueReference="40132" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 956 -->
+    <!-- 957 -->
     <ScalarVariable name="window.liquid_fraction[2,13]" valueReference="40133" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 957 -->
+    <!-- 958 -->
     <ScalarVariable name="window.liquid_fraction[3,13]" valueReference="40134" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 958 -->
+    <!-- 959 -->
     <ScalarVariable name="window.liquid_fraction[4,13]" valueReference="40135" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 959 -->
+    <!-- 960 -->
     <ScalarVariable name="window.liquid_fraction[5,13]" valueReference="40136" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 960 -->
+    <!-- 961 -->
     <ScalarVariable name="window.liquid_fraction[6,13]" valueReference="40137" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 961 -->
+    <!-- 962 -->
     <ScalarVariable name="window.liquid_fraction[7,13]" valueReference="40138" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 962 -->
+    <!-- 963 -->
     <ScalarVariable name="window.liquid_fraction[8,13]" valueReference="40139" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 963 -->
+    <!-- 964 -->
     <ScalarVariable name="window.liquid_fraction[9,13]" valueReference="40140" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 964 -->
+    <!-- 965 -->
     <ScalarVariable name="window.liquid_fraction[10,13]" valueReference="40141" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 965 -->
+    <!-- 966 -->
     <ScalarVariable name="window.liquid_fraction[11,13]" valueReference="40142" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 966 -->
+    <!-- 967 -->
     <ScalarVariable name="window.liquid_fraction[1,14]" valueReference="40143" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 967 -->
+    <!-- 968 -->
     <ScalarVariable name="window.liquid_fraction[2,14]" valueReference="40144" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 968 -->
+    <!-- 969 -->
     <ScalarVariable name="window.liquid_fraction[3,14]" valueReference="40145" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 969 -->
+    <!-- 970 -->
     <ScalarVariable name="window.liquid_fraction[4,14]" valueReference="40146" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 970 -->
+    <!-- 971 -->
     <ScalarVariable name="window.liquid_fraction[5,14]" valueReference="40147" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 971 -->
+    <!-- 972 -->
     <ScalarVariable name="window.liquid_fraction[6,14]" valueReference="40148" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 972 -->
+    <!-- 973 -->
     <ScalarVariable name="window.liquid_fraction[7,14]" valueReference="40149" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 973 -->
+    <!-- 974 -->
     <ScalarVariable name="window.liquid_fraction[8,14]" valueReference="40150" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 974 -->
+    <!-- 975 -->
     <ScalarVariable name="window.liquid_fraction[9,14]" valueReference="40151" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 975 -->
+    <!-- 976 -->
     <ScalarVariable name="window.liquid_fraction[10,14]" valueReference="40152" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 976 -->
+    <!-- 977 -->
     <ScalarVariable name="window.liquid_fraction[11,14]" valueReference="40153" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 977 -->
+    <!-- 978 -->
     <ScalarVariable name="window.liquid_fraction[1,15]" valueReference="40154" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 978 -->
+    <!-- 979 -->
     <ScalarVariable name="window.liquid_fraction[2,15]" valueReference="40155" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 979 -->
+    <!-- 980 -->
     <ScalarVariable name="window.liquid_fraction[3,15]" valueReference="40156" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 980 -->
+    <!-- 981 -->
     <ScalarVariable name="window.liquid_fraction[4,15]" valueReference="40157" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 981 -->
+    <!-- 982 -->
     <ScalarVariable name="window.liquid_fraction[5,15]" valueReference="40158" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 982 -->
+    <!-- 983 -->
     <ScalarVariable name="window.liquid_fraction[6,15]" valueReference="40159" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 983 -->
+    <!-- 984 -->
     <ScalarVariable name="window.liquid_fraction[7,15]" valueReference="40160" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 984 -->
+    <!-- 985 -->
     <ScalarVariable name="window.liquid_fraction[8,15]" valueReference="40161" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 985 -->
+    <!-- 986 -->
     <ScalarVariable name="window.liquid_fraction[9,15]" valueReference="40162" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 986 -->
+    <!-- 987 -->
     <ScalarVariable name="window.liquid_fraction[10,15]" valueReference="40163" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 987 -->
+    <!-- 988 -->
     <ScalarVariable name="window.liquid_fraction[11,15]" valueReference="40164" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 988 -->
+    <!-- 989 -->
     <ScalarVariable name="window.liquid_fraction[1,16]" valueReference="40165" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 989 -->
+    <!-- 990 -->
     <ScalarVariable name="window.liquid_fraction[2,16]" valueReference="40166" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 990 -->
+    <!-- 991 -->
     <ScalarVariable name="window.liquid_fraction[3,16]" valueReference="40167" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 991 -->
+    <!-- 992 -->
     <ScalarVariable name="window.liquid_fraction[4,16]" valueReference="40168" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 992 -->
+    <!-- 993 -->
     <ScalarVariable name="window.liquid_fraction[5,16]" valueReference="40169" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 993 -->
+    <!-- 994 -->
     <ScalarVariable name="window.liquid_fraction[6,16]" valueReference="40170" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 994 -->
+    <!-- 995 -->
     <ScalarVariable name="window.liquid_fraction[7,16]" valueReference="40171" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 995 -->
+    <!-- 996 -->
     <ScalarVariable name="window.liquid_fraction[8,16]" valueReference="40172" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 996 -->
+    <!-- 997 -->
     <ScalarVariable name="window.liquid_fraction[9,16]" valueReference="40173" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 997 -->
+    <!-- 998 -->
     <ScalarVariable name="window.liquid_fraction[10,16]" valueReference="40174" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 998 -->
+    <!-- 999 -->
     <ScalarVariable name="window.liquid_fraction[11,16]" valueReference="40175" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 999 -->
+    <!-- 1000 -->
     <ScalarVariable name="window.liquid_fraction[1,17]" valueReference="40176" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1000 -->
+    <!-- 1001 -->
     <ScalarVariable name="window.liquid_fraction[2,17]" valueReference="40177" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1001 -->
+    <!-- 1002 -->
     <ScalarVariable name="window.liquid_fraction[3,17]" valueReference="40178" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1002 -->
+    <!-- 1003 -->
     <ScalarVariable name="window.liquid_fraction[4,17]" valueReference="40179" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1003 -->
+    <!-- 1004 -->
     <ScalarVariable name="window.liquid_fraction[5,17]" valueReference="40180" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1004 -->
+    <!-- 1005 -->
     <ScalarVariable name="window.liquid_fraction[6,17]" valueReference="40181" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1005 -->
+    <!-- 1006 -->
     <ScalarVariable name="window.liquid_fraction[7,17]" valueReference="40182" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1006 -->
+    <!-- 1007 -->
     <ScalarVariable name="window.liquid_fraction[8,17]" valueReference="40183" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1007 -->
+    <!-- 1008 -->
     <ScalarVariable name="window.liquid_fraction[9,17]" valueReference="40184" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1008 -->
+    <!-- 1009 -->
     <ScalarVariable name="window.liquid_fraction[10,17]" valueReference="40185" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1009 -->
+    <!-- 1010 -->
     <ScalarVariable name="window.liquid_fraction[11,17]" valueReference="40186" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1010 -->
+    <!-- 1011 -->
     <ScalarVariable name="window.liquid_fraction[1,18]" valueReference="40187" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1011 -->
+    <!-- 1012 -->
     <ScalarVariable name="window.liquid_fraction[2,18]" valueReference="40188" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1012 -->
+    <!-- 1013 -->
     <ScalarVariable name="window.liquid_fraction[3,18]" valueReference="40189" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1013 -->
+    <!-- 1014 -->
     <ScalarVariable name="window.liquid_fraction[4,18]" valueReference="40190" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1014 -->
+    <!-- 1015 -->
     <ScalarVariable name="window.liquid_fraction[5,18]" valueReference="40191" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1015 -->
+    <!-- 1016 -->
     <ScalarVariable name="window.liquid_fraction[6,18]" valueReference="40192" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1016 -->
+    <!-- 1017 -->
     <ScalarVariable name="window.liquid_fraction[7,18]" valueReference="40193" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1017 -->
+    <!-- 1018 -->
     <ScalarVariable name="window.liquid_fraction[8,18]" valueReference="40194" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1018 -->
+    <!-- 1019 -->
     <ScalarVariable name="window.liquid_fraction[9,18]" valueReference="40195" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1019 -->
+    <!-- 1020 -->
     <ScalarVariable name="window.liquid_fraction[10,18]" valueReference="40196" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1020 -->
+    <!-- 1021 -->
     <ScalarVariable name="window.liquid_fraction[11,18]" valueReference="40197" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1021 -->
+    <!-- 1022 -->
     <ScalarVariable name="window.liquid_fraction[1,19]" valueReference="40198" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1022 -->
+    <!-- 1023 -->
     <ScalarVariable name="window.liquid_fraction[2,19]" valueReference="40199" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1023 -->
+    <!-- 1024 -->
     <ScalarVariable name="window.liquid_fraction[3,19]" valueReference="40200" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1024 -->
+    <!-- 1025 -->
     <ScalarVariable name="window.liquid_fraction[4,19]" valueReference="40201" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1025 -->
+    <!-- 1026 -->
     <ScalarVariable name="window.liquid_fraction[5,19]" valueReference="40202" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1026 -->
+    <!-- 1027 -->
     <ScalarVariable name="window.liquid_fraction[6,19]" valueReference="40203" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1027 -->
+    <!-- 1028 -->
     <ScalarVariable name="window.liquid_fraction[7,19]" valueReference="40204" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1028 -->
+    <!-- 1029 -->
     <ScalarVariable name="window.liquid_fraction[8,19]" valueReference="40205" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1029 -->
+    <!-- 1030 -->
     <ScalarVariable name="window.liquid_fraction[9,19]" valueReference="40206" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1030 -->
+    <!-- 1031 -->
     <ScalarVariable name="window.liquid_fraction[10,19]" valueReference="40207" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1031 -->
+    <!-- 1032 -->
     <ScalarVariable name="window.liquid_fraction[11,19]" valueReference="40208" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1032 -->
+    <!-- 1033 -->
     <ScalarVariable name="window.liquid_fraction[1,20]" valueReference="40209" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1033 -->
+    <!-- 1034 -->
     <ScalarVariable name="window.liquid_fraction[2,20]" valueReference="40210" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1034 -->
+    <!-- 1035 -->
     <ScalarVariable name="window.liquid_fraction[3,20]" valueReference="40211" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1035 -->
+    <!-- 1036 -->
     <ScalarVariable name="window.liquid_fraction[4,20]" valueReference="40212" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1036 -->
+    <!-- 1037 -->
     <ScalarVariable name="window.liquid_fraction[5,20]" valueReference="40213" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1037 -->
+    <!-- 1038 -->
     <ScalarVariable name="window.liquid_fraction[6,20]" valueReference="40214" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1038 -->
+    <!-- 1039 -->
     <ScalarVariable name="window.liquid_fraction[7,20]" valueReference="40215" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1039 -->
+    <!-- 1040 -->
     <ScalarVariable name="window.liquid_fraction[8,20]" valueReference="40216" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1040 -->
+    <!-- 1041 -->
     <ScalarVariable name="window.liquid_fraction[9,20]" valueReference="40217" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1041 -->
+    <!-- 1042 -->
     <ScalarVariable name="window.liquid_fraction[10,20]" valueReference="40218" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1042 -->
+    <!-- 1043 -->
     <ScalarVariable name="window.liquid_fraction[11,20]" valueReference="40219" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1043 -->
+    <!-- 1044 -->
     <ScalarVariable name="window.liquid_fraction[1,21]" valueReference="40220" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (1, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1044 -->
+    <!-- 1045 -->
     <ScalarVariable name="window.liquid_fraction[2,21]" valueReference="40221" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (2, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1045 -->
+    <!-- 1046 -->
     <ScalarVariable name="window.liquid_fraction[3,21]" valueReference="40222" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (3, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1046 -->
+    <!-- 1047 -->
     <ScalarVariable name="window.liquid_fraction[4,21]" valueReference="40223" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (4, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1047 -->
+    <!-- 1048 -->
     <ScalarVariable name="window.liquid_fraction[5,21]" valueReference="40224" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (5, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1048 -->
+    <!-- 1049 -->
     <ScalarVariable name="window.liquid_fraction[6,21]" valueReference="40225" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (6, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1049 -->
+    <!-- 1050 -->
     <ScalarVariable name="window.liquid_fraction[7,21]" valueReference="40226" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (7, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1050 -->
+    <!-- 1051 -->
     <ScalarVariable name="window.liquid_fraction[8,21]" valueReference="40227" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (8, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1051 -->
+    <!-- 1052 -->
     <ScalarVariable name="window.liquid_fraction[9,21]" valueReference="40228" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (9, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1052 -->
+    <!-- 1053 -->
     <ScalarVariable name="window.liquid_fraction[10,21]" valueReference="40229" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (10, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1053 -->
+    <!-- 1054 -->
     <ScalarVariable name="window.liquid_fraction[11,21]" valueReference="40230" description="Liquid volume fraction g_l (interstitial velocity = window.u / g_l) at window grid point (11, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1054 -->
+    <!-- 1055 -->
     <ScalarVariable name="window.porosity[1,1]" valueReference="50000" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1055 -->
+    <!-- 1056 -->
     <ScalarVariable name="window.porosity[2,1]" valueReference="50001" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1056 -->
+    <!-- 1057 -->
     <ScalarVariable name="window.porosity[3,1]" valueReference="50002" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1057 -->
+    <!-- 1058 -->
     <ScalarVariable name="window.porosity[4,1]" valueReference="50003" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1058 -->
+    <!-- 1059 -->
     <ScalarVariable name="window.porosity[5,1]" valueReference="50004" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1059 -->
+    <!-- 1060 -->
     <ScalarVariable name="window.porosity[6,1]" valueReference="50005" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1060 -->
+    <!-- 1061 -->
     <ScalarVariable name="window.porosity[7,1]" valueReference="50006" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1061 -->
+    <!-- 1062 -->
     <ScalarVariable name="window.porosity[8,1]" valueReference="50007" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1062 -->
+    <!-- 1063 -->
     <ScalarVariable name="window.porosity[9,1]" valueReference="50008" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1063 -->
+    <!-- 1064 -->
     <ScalarVariable name="window.porosity[10,1]" valueReference="50009" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1064 -->
+    <!-- 1065 -->
     <ScalarVariable name="window.porosity[11,1]" valueReference="50010" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 1) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1065 -->
+    <!-- 1066 -->
     <ScalarVariable name="window.porosity[1,2]" valueReference="50011" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1066 -->
+    <!-- 1067 -->
     <ScalarVariable name="window.porosity[2,2]" valueReference="50012" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1067 -->
+    <!-- 1068 -->
     <ScalarVariable name="window.porosity[3,2]" valueReference="50013" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1068 -->
+    <!-- 1069 -->
     <ScalarVariable name="window.porosity[4,2]" valueReference="50014" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1069 -->
+    <!-- 1070 -->
     <ScalarVariable name="window.porosity[5,2]" valueReference="50015" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1070 -->
+    <!-- 1071 -->
     <ScalarVariable name="window.porosity[6,2]" valueReference="50016" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1071 -->
+    <!-- 1072 -->
     <ScalarVariable name="window.porosity[7,2]" valueReference="50017" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1072 -->
+    <!-- 1073 -->
     <ScalarVariable name="window.porosity[8,2]" valueReference="50018" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1073 -->
+    <!-- 1074 -->
     <ScalarVariable name="window.porosity[9,2]" valueReference="50019" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1074 -->
+    <!-- 1075 -->
     <ScalarVariable name="window.porosity[10,2]" valueReference="50020" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1075 -->
+    <!-- 1076 -->
     <ScalarVariable name="window.porosity[11,2]" valueReference="50021" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 2) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1076 -->
+    <!-- 1077 -->
     <ScalarVariable name="window.porosity[1,3]" valueReference="50022" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1077 -->
+    <!-- 1078 -->
     <ScalarVariable name="window.porosity[2,3]" valueReference="50023" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1078 -->
+    <!-- 1079 -->
     <ScalarVariable name="window.porosity[3,3]" valueReference="50024" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1079 -->
+    <!-- 1080 -->
     <ScalarVariable name="window.porosity[4,3]" valueReference="50025" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1080 -->
+    <!-- 1081 -->
     <ScalarVariable name="window.porosity[5,3]" valueReference="50026" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1081 -->
+    <!-- 1082 -->
     <ScalarVariable name="window.porosity[6,3]" valueReference="50027" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1082 -->
+    <!-- 1083 -->
     <ScalarVariable name="window.porosity[7,3]" valueReference="50028" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1083 -->
+    <!-- 1084 -->
     <ScalarVariable name="window.porosity[8,3]" valueReference="50029" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1084 -->
+    <!-- 1085 -->
     <ScalarVariable name="window.porosity[9,3]" valueReference="50030" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1085 -->
+    <!-- 1086 -->
     <ScalarVariable name="window.porosity[10,3]" valueReference="50031" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1086 -->
+    <!-- 1087 -->
     <ScalarVariable name="window.porosity[11,3]" valueReference="50032" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 3) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1087 -->
+    <!-- 1088 -->
     <ScalarVariable name="window.porosity[1,4]" valueReference="50033" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1088 -->
+    <!-- 1089 -->
     <ScalarVariable name="window.porosity[2,4]" valueReference="50034" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1089 -->
+    <!-- 1090 -->
     <ScalarVariable name="window.porosity[3,4]" valueReference="50035" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1090 -->
+    <!-- 1091 -->
     <ScalarVariable name="window.porosity[4,4]" valueReference="50036" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1091 -->
+    <!-- 1092 -->
     <ScalarVariable name="window.porosity[5,4]" valueReference="50037" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1092 -->
+    <!-- 1093 -->
     <ScalarVariable name="window.porosity[6,4]" valueReference="50038" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1093 -->
+    <!-- 1094 -->
     <ScalarVariable name="window.porosity[7,4]" valueReference="50039" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1094 -->
+    <!-- 1095 -->
     <ScalarVariable name="window.porosity[8,4]" valueReference="50040" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1095 -->
+    <!-- 1096 -->
     <ScalarVariable name="window.porosity[9,4]" valueReference="50041" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1096 -->
+    <!-- 1097 -->
     <ScalarVariable name="window.porosity[10,4]" valueReference="50042" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1097 -->
+    <!-- 1098 -->
     <ScalarVariable name="window.porosity[11,4]" valueReference="50043" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 4) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1098 -->
+    <!-- 1099 -->
     <ScalarVariable name="window.porosity[1,5]" valueReference="50044" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1099 -->
+    <!-- 1100 -->
     <ScalarVariable name="window.porosity[2,5]" valueReference="50045" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1100 -->
+    <!-- 1101 -->
     <ScalarVariable name="window.porosity[3,5]" valueReference="50046" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1101 -->
+    <!-- 1102 -->
     <ScalarVariable name="window.porosity[4,5]" valueReference="50047" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1102 -->
+    <!-- 1103 -->
     <ScalarVariable name="window.porosity[5,5]" valueReference="50048" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1103 -->
+    <!-- 1104 -->
     <ScalarVariable name="window.porosity[6,5]" valueReference="50049" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1104 -->
+    <!-- 1105 -->
     <ScalarVariable name="window.porosity[7,5]" valueReference="50050" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1105 -->
+    <!-- 1106 -->
     <ScalarVariable name="window.porosity[8,5]" valueReference="50051" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1106 -->
+    <!-- 1107 -->
     <ScalarVariable name="window.porosity[9,5]" valueReference="50052" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1107 -->
+    <!-- 1108 -->
     <ScalarVariable name="window.porosity[10,5]" valueReference="50053" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1108 -->
+    <!-- 1109 -->
     <ScalarVariable name="window.porosity[11,5]" valueReference="50054" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 5) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1109 -->
+    <!-- 1110 -->
     <ScalarVariable name="window.porosity[1,6]" valueReference="50055" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1110 -->
+    <!-- 1111 -->
     <ScalarVariable name="window.porosity[2,6]" valueReference="50056" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1111 -->
+    <!-- 1112 -->
     <ScalarVariable name="window.porosity[3,6]" valueReference="50057" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1112 -->
+    <!-- 1113 -->
     <ScalarVariable name="window.porosity[4,6]" valueReference="50058" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1113 -->
+    <!-- 1114 -->
     <ScalarVariable name="window.porosity[5,6]" valueReference="50059" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1114 -->
+    <!-- 1115 -->
     <ScalarVariable name="window.porosity[6,6]" valueReference="50060" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1115 -->
+    <!-- 1116 -->
     <ScalarVariable name="window.porosity[7,6]" valueReference="50061" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1116 -->
+    <!-- 1117 -->
     <ScalarVariable name="window.porosity[8,6]" valueReference="50062" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1117 -->
+    <!-- 1118 -->
     <ScalarVariable name="window.porosity[9,6]" valueReference="50063" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1118 -->
+    <!-- 1119 -->
     <ScalarVariable name="window.porosity[10,6]" valueReference="50064" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1119 -->
+    <!-- 1120 -->
     <ScalarVariable name="window.porosity[11,6]" valueReference="50065" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 6) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1120 -->
+    <!-- 1121 -->
     <ScalarVariable name="window.porosity[1,7]" valueReference="50066" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1121 -->
+    <!-- 1122 -->
     <ScalarVariable name="window.porosity[2,7]" valueReference="50067" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1122 -->
+    <!-- 1123 -->
     <ScalarVariable name="window.porosity[3,7]" valueReference="50068" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1123 -->
+    <!-- 1124 -->
     <ScalarVariable name="window.porosity[4,7]" valueReference="50069" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1124 -->
+    <!-- 1125 -->
     <ScalarVariable name="window.porosity[5,7]" valueReference="50070" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1125 -->
+    <!-- 1126 -->
     <ScalarVariable name="window.porosity[6,7]" valueReference="50071" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1126 -->
+    <!-- 1127 -->
     <ScalarVariable name="window.porosity[7,7]" valueReference="50072" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1127 -->
+    <!-- 1128 -->
     <ScalarVariable name="window.porosity[8,7]" valueReference="50073" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1128 -->
+    <!-- 1129 -->
     <ScalarVariable name="window.porosity[9,7]" valueReference="50074" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1129 -->
+    <!-- 1130 -->
     <ScalarVariable name="window.porosity[10,7]" valueReference="50075" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1130 -->
+    <!-- 1131 -->
     <ScalarVariable name="window.porosity[11,7]" valueReference="50076" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 7) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1131 -->
+    <!-- 1132 -->
     <ScalarVariable name="window.porosity[1,8]" valueReference="50077" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1132 -->
+    <!-- 1133 -->
     <ScalarVariable name="window.porosity[2,8]" valueReference="50078" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1133 -->
+    <!-- 1134 -->
     <ScalarVariable name="window.porosity[3,8]" valueReference="50079" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1134 -->
+    <!-- 1135 -->
     <ScalarVariable name="window.porosity[4,8]" valueReference="50080" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1135 -->
+    <!-- 1136 -->
     <ScalarVariable name="window.porosity[5,8]" valueReference="50081" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1136 -->
+    <!-- 1137 -->
     <ScalarVariable name="window.porosity[6,8]" valueReference="50082" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1137 -->
+    <!-- 1138 -->
     <ScalarVariable name="window.porosity[7,8]" valueReference="50083" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1138 -->
+    <!-- 1139 -->
     <ScalarVariable name="window.porosity[8,8]" valueReference="50084" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1139 -->
+    <!-- 1140 -->
     <ScalarVariable name="window.porosity[9,8]" valueReference="50085" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1140 -->
+    <!-- 1141 -->
     <ScalarVariable name="window.porosity[10,8]" valueReference="50086" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1141 -->
+    <!-- 1142 -->
     <ScalarVariable name="window.porosity[11,8]" valueReference="50087" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 8) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1142 -->
+    <!-- 1143 -->
     <ScalarVariable name="window.porosity[1,9]" valueReference="50088" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1143 -->
+    <!-- 1144 -->
     <ScalarVariable name="window.porosity[2,9]" valueReference="50089" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1144 -->
+    <!-- 1145 -->
     <ScalarVariable name="window.porosity[3,9]" valueReference="50090" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1145 -->
+    <!-- 1146 -->
     <ScalarVariable name="window.porosity[4,9]" valueReference="50091" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1146 -->
+    <!-- 1147 -->
     <ScalarVariable name="window.porosity[5,9]" valueReference="50092" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1147 -->
+    <!-- 1148 -->
     <ScalarVariable name="window.porosity[6,9]" valueReference="50093" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1148 -->
+    <!-- 1149 -->
     <ScalarVariable name="window.porosity[7,9]" valueReference="50094" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1149 -->
+    <!-- 1150 -->
     <ScalarVariable name="window.porosity[8,9]" valueReference="50095" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1150 -->
+    <!-- 1151 -->
     <ScalarVariable name="window.porosity[9,9]" valueReference="50096" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1151 -->
+    <!-- 1152 -->
     <ScalarVariable name="window.porosity[10,9]" valueReference="50097" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1152 -->
+    <!-- 1153 -->
     <ScalarVariable name="window.porosity[11,9]" valueReference="50098" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 9) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1153 -->
+    <!-- 1154 -->
     <ScalarVariable name="window.porosity[1,10]" valueReference="50099" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1154 -->
+    <!-- 1155 -->
     <ScalarVariable name="window.porosity[2,10]" valueReference="50100" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1155 -->
+    <!-- 1156 -->
     <ScalarVariable name="window.porosity[3,10]" valueReference="50101" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1156 -->
+    <!-- 1157 -->
     <ScalarVariable name="window.porosity[4,10]" valueReference="50102" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1157 -->
+    <!-- 1158 -->
     <ScalarVariable name="window.porosity[5,10]" valueReference="50103" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1158 -->
+    <!-- 1159 -->
     <ScalarVariable name="window.porosity[6,10]" valueReference="50104" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1159 -->
+    <!-- 1160 -->
     <ScalarVariable name="window.porosity[7,10]" valueReference="50105" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1160 -->
+    <!-- 1161 -->
     <ScalarVariable name="window.porosity[8,10]" valueReference="50106" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1161 -->
+    <!-- 1162 -->
     <ScalarVariable name="window.porosity[9,10]" valueReference="50107" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1162 -->
+    <!-- 1163 -->
     <ScalarVariable name="window.porosity[10,10]" valueReference="50108" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1163 -->
+    <!-- 1164 -->
     <ScalarVariable name="window.porosity[11,10]" valueReference="50109" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 10) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1164 -->
+    <!-- 1165 -->
     <ScalarVariable name="window.porosity[1,11]" valueReference="50110" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1165 -->
+    <!-- 1166 -->
     <ScalarVariable name="window.porosity[2,11]" valueReference="50111" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1166 -->
+    <!-- 1167 -->
     <ScalarVariable name="window.porosity[3,11]" valueReference="50112" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1167 -->
+    <!-- 1168 -->
     <ScalarVariable name="window.porosity[4,11]" valueReference="50113" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1168 -->
+    <!-- 1169 -->
     <ScalarVariable name="window.porosity[5,11]" valueReference="50114" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1169 -->
+    <!-- 1170 -->
     <ScalarVariable name="window.porosity[6,11]" valueReference="50115" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1170 -->
+    <!-- 1171 -->
     <ScalarVariable name="window.porosity[7,11]" valueReference="50116" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1171 -->
+    <!-- 1172 -->
     <ScalarVariable name="window.porosity[8,11]" valueReference="50117" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1172 -->
+    <!-- 1173 -->
     <ScalarVariable name="window.porosity[9,11]" valueReference="50118" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1173 -->
+    <!-- 1174 -->
     <ScalarVariable name="window.porosity[10,11]" valueReference="50119" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1174 -->
+    <!-- 1175 -->
     <ScalarVariable name="window.porosity[11,11]" valueReference="50120" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 11) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1175 -->
+    <!-- 1176 -->
     <ScalarVariable name="window.porosity[1,12]" valueReference="50121" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1176 -->
+    <!-- 1177 -->
     <ScalarVariable name="window.porosity[2,12]" valueReference="50122" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1177 -->
+    <!-- 1178 -->
     <ScalarVariable name="window.porosity[3,12]" valueReference="50123" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1178 -->
+    <!-- 1179 -->
     <ScalarVariable name="window.porosity[4,12]" valueReference="50124" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1179 -->
+    <!-- 1180 -->
     <ScalarVariable name="window.porosity[5,12]" valueReference="50125" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1180 -->
+    <!-- 1181 -->
     <ScalarVariable name="window.porosity[6,12]" valueReference="50126" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1181 -->
+    <!-- 1182 -->
     <ScalarVariable name="window.porosity[7,12]" valueReference="50127" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1182 -->
+    <!-- 1183 -->
     <ScalarVariable name="window.porosity[8,12]" valueReference="50128" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1183 -->
+    <!-- 1184 -->
     <ScalarVariable name="window.porosity[9,12]" valueReference="50129" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1184 -->
+    <!-- 1185 -->
     <ScalarVariable name="window.porosity[10,12]" valueReference="50130" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1185 -->
+    <!-- 1186 -->
     <ScalarVariable name="window.porosity[11,12]" valueReference="50131" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 12) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1186 -->
+    <!-- 1187 -->
     <ScalarVariable name="window.porosity[1,13]" valueReference="50132" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1187 -->
+    <!-- 1188 -->
     <ScalarVariable name="window.porosity[2,13]" valueReference="50133" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1188 -->
+    <!-- 1189 -->
     <ScalarVariable name="window.porosity[3,13]" valueReference="50134" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1189 -->
+    <!-- 1190 -->
     <ScalarVariable name="window.porosity[4,13]" valueReference="50135" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1190 -->
+    <!-- 1191 -->
     <ScalarVariable name="window.porosity[5,13]" valueReference="50136" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1191 -->
+    <!-- 1192 -->
     <ScalarVariable name="window.porosity[6,13]" valueReference="50137" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1192 -->
+    <!-- 1193 -->
     <ScalarVariable name="window.porosity[7,13]" valueReference="50138" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1193 -->
+    <!-- 1194 -->
     <ScalarVariable name="window.porosity[8,13]" valueReference="50139" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1194 -->
+    <!-- 1195 -->
     <ScalarVariable name="window.porosity[9,13]" valueReference="50140" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1195 -->
+    <!-- 1196 -->
     <ScalarVariable name="window.porosity[10,13]" valueReference="50141" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1196 -->
+    <!-- 1197 -->
     <ScalarVariable name="window.porosity[11,13]" valueReference="50142" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 13) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1197 -->
+    <!-- 1198 -->
     <ScalarVariable name="window.porosity[1,14]" valueReference="50143" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1198 -->
+    <!-- 1199 -->
     <ScalarVariable name="window.porosity[2,14]" valueReference="50144" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1199 -->
+    <!-- 1200 -->
     <ScalarVariable name="window.porosity[3,14]" valueReference="50145" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1200 -->
+    <!-- 1201 -->
     <ScalarVariable name="window.porosity[4,14]" valueReference="50146" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1201 -->
+    <!-- 1202 -->
     <ScalarVariable name="window.porosity[5,14]" valueReference="50147" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1202 -->
+    <!-- 1203 -->
     <ScalarVariable name="window.porosity[6,14]" valueReference="50148" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1203 -->
+    <!-- 1204 -->
     <ScalarVariable name="window.porosity[7,14]" valueReference="50149" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1204 -->
+    <!-- 1205 -->
     <ScalarVariable name="window.porosity[8,14]" valueReference="50150" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1205 -->
+    <!-- 1206 -->
     <ScalarVariable name="window.porosity[9,14]" valueReference="50151" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1206 -->
+    <!-- 1207 -->
     <ScalarVariable name="window.porosity[10,14]" valueReference="50152" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1207 -->
+    <!-- 1208 -->
     <ScalarVariable name="window.porosity[11,14]" valueReference="50153" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 14) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1208 -->
+    <!-- 1209 -->
     <ScalarVariable name="window.porosity[1,15]" valueReference="50154" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1209 -->
+    <!-- 1210 -->
     <ScalarVariable name="window.porosity[2,15]" valueReference="50155" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1210 -->
+    <!-- 1211 -->
     <ScalarVariable name="window.porosity[3,15]" valueReference="50156" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1211 -->
+    <!-- 1212 -->
     <ScalarVariable name="window.porosity[4,15]" valueReference="50157" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1212 -->
+    <!-- 1213 -->
     <ScalarVariable name="window.porosity[5,15]" valueReference="50158" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1213 -->
+    <!-- 1214 -->
     <ScalarVariable name="window.porosity[6,15]" valueReference="50159" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1214 -->
+    <!-- 1215 -->
     <ScalarVariable name="window.porosity[7,15]" valueReference="50160" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1215 -->
+    <!-- 1216 -->
     <ScalarVariable name="window.porosity[8,15]" valueReference="50161" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1216 -->
+    <!-- 1217 -->
     <ScalarVariable name="window.porosity[9,15]" valueReference="50162" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1217 -->
+    <!-- 1218 -->
     <ScalarVariable name="window.porosity[10,15]" valueReference="50163" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1218 -->
+    <!-- 1219 -->
     <ScalarVariable name="window.porosity[11,15]" valueReference="50164" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 15) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1219 -->
+    <!-- 1220 -->
     <ScalarVariable name="window.porosity[1,16]" valueReference="50165" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1220 -->
+    <!-- 1221 -->
     <ScalarVariable name="window.porosity[2,16]" valueReference="50166" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1221 -->
+    <!-- 1222 -->
     <ScalarVariable name="window.porosity[3,16]" valueReference="50167" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1222 -->
+    <!-- 1223 -->
     <ScalarVariable name="window.porosity[4,16]" valueReference="50168" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1223 -->
+    <!-- 1224 -->
     <ScalarVariable name="window.porosity[5,16]" valueReference="50169" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1224 -->
+    <!-- 1225 -->
     <ScalarVariable name="window.porosity[6,16]" valueReference="50170" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1225 -->
+    <!-- 1226 -->
     <ScalarVariable name="window.porosity[7,16]" valueReference="50171" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1226 -->
+    <!-- 1227 -->
     <ScalarVariable name="window.porosity[8,16]" valueReference="50172" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1227 -->
+    <!-- 1228 -->
     <ScalarVariable name="window.porosity[9,16]" valueReference="50173" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1228 -->
+    <!-- 1229 -->
     <ScalarVariable name="window.porosity[10,16]" valueReference="50174" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1229 -->
+    <!-- 1230 -->
     <ScalarVariable name="window.porosity[11,16]" valueReference="50175" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 16) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1230 -->
+    <!-- 1231 -->
     <ScalarVariable name="window.porosity[1,17]" valueReference="50176" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1231 -->
+    <!-- 1232 -->
     <ScalarVariable name="window.porosity[2,17]" valueReference="50177" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1232 -->
+    <!-- 1233 -->
     <ScalarVariable name="window.porosity[3,17]" valueReference="50178" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1233 -->
+    <!-- 1234 -->
     <ScalarVariable name="window.porosity[4,17]" valueReference="50179" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1234 -->
+    <!-- 1235 -->
     <ScalarVariable name="window.porosity[5,17]" valueReference="50180" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1235 -->
+    <!-- 1236 -->
     <ScalarVariable name="window.porosity[6,17]" valueReference="50181" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1236 -->
+    <!-- 1237 -->
     <ScalarVariable name="window.porosity[7,17]" valueReference="50182" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1237 -->
+    <!-- 1238 -->
     <ScalarVariable name="window.porosity[8,17]" valueReference="50183" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1238 -->
+    <!-- 1239 -->
     <ScalarVariable name="window.porosity[9,17]" valueReference="50184" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1239 -->
+    <!-- 1240 -->
     <ScalarVariable name="window.porosity[10,17]" valueReference="50185" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1240 -->
+    <!-- 1241 -->
     <ScalarVariable name="window.porosity[11,17]" valueReference="50186" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 17) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1241 -->
+    <!-- 1242 -->
     <ScalarVariable name="window.porosity[1,18]" valueReference="50187" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1242 -->
+    <!-- 1243 -->
     <ScalarVariable name="window.porosity[2,18]" valueReference="50188" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1243 -->
+    <!-- 1244 -->
     <ScalarVariable name="window.porosity[3,18]" valueReference="50189" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1244 -->
+    <!-- 1245 -->
     <ScalarVariable name="window.porosity[4,18]" valueReference="50190" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1245 -->
+    <!-- 1246 -->
     <ScalarVariable name="window.porosity[5,18]" valueReference="50191" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1246 -->
+    <!-- 1247 -->
     <ScalarVariable name="window.porosity[6,18]" valueReference="50192" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1247 -->
+    <!-- 1248 -->
     <ScalarVariable name="window.porosity[7,18]" valueReference="50193" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1248 -->
+    <!-- 1249 -->
     <ScalarVariable name="window.porosity[8,18]" valueReference="50194" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1249 -->
+    <!-- 1250 -->
     <ScalarVariable name="window.porosity[9,18]" valueReference="50195" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1250 -->
+    <!-- 1251 -->
     <ScalarVariable name="window.porosity[10,18]" valueReference="50196" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1251 -->
+    <!-- 1252 -->
     <ScalarVariable name="window.porosity[11,18]" valueReference="50197" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 18) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1252 -->
+    <!-- 1253 -->
     <ScalarVariable name="window.porosity[1,19]" valueReference="50198" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1253 -->
+    <!-- 1254 -->
     <ScalarVariable name="window.porosity[2,19]" valueReference="50199" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1254 -->
+    <!-- 1255 -->
     <ScalarVariable name="window.porosity[3,19]" valueReference="50200" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1255 -->
+    <!-- 1256 -->
     <ScalarVariable name="window.porosity[4,19]" valueReference="50201" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1256 -->
+    <!-- 1257 -->
     <ScalarVariable name="window.porosity[5,19]" valueReference="50202" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1257 -->
+    <!-- 1258 -->
     <ScalarVariable name="window.porosity[6,19]" valueReference="50203" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1258 -->
+    <!-- 1259 -->
     <ScalarVariable name="window.porosity[7,19]" valueReference="50204" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1259 -->
+    <!-- 1260 -->
     <ScalarVariable name="window.porosity[8,19]" valueReference="50205" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1260 -->
+    <!-- 1261 -->
     <ScalarVariable name="window.porosity[9,19]" valueReference="50206" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1261 -->
+    <!-- 1262 -->
     <ScalarVariable name="window.porosity[10,19]" valueReference="50207" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1262 -->
+    <!-- 1263 -->
     <ScalarVariable name="window.porosity[11,19]" valueReference="50208" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 19) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1263 -->
+    <!-- 1264 -->
     <ScalarVariable name="window.porosity[1,20]" valueReference="50209" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1264 -->
+    <!-- 1265 -->
     <ScalarVariable name="window.porosity[2,20]" valueReference="50210" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1265 -->
+    <!-- 1266 -->
     <ScalarVariable name="window.porosity[3,20]" valueReference="50211" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1266 -->
+    <!-- 1267 -->
     <ScalarVariable name="window.porosity[4,20]" valueReference="50212" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1267 -->
+    <!-- 1268 -->
     <ScalarVariable name="window.porosity[5,20]" valueReference="50213" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1268 -->
+    <!-- 1269 -->
     <ScalarVariable name="window.porosity[6,20]" valueReference="50214" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1269 -->
+    <!-- 1270 -->
     <ScalarVariable name="window.porosity[7,20]" valueReference="50215" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1270 -->
+    <!-- 1271 -->
     <ScalarVariable name="window.porosity[8,20]" valueReference="50216" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1271 -->
+    <!-- 1272 -->
     <ScalarVariable name="window.porosity[9,20]" valueReference="50217" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1272 -->
+    <!-- 1273 -->
     <ScalarVariable name="window.porosity[10,20]" valueReference="50218" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1273 -->
+    <!-- 1274 -->
     <ScalarVariable name="window.porosity[11,20]" valueReference="50219" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 20) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1274 -->
+    <!-- 1275 -->
     <ScalarVariable name="window.porosity[1,21]" valueReference="50220" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (1, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1275 -->
+    <!-- 1276 -->
     <ScalarVariable name="window.porosity[2,21]" valueReference="50221" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (2, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1276 -->
+    <!-- 1277 -->
     <ScalarVariable name="window.porosity[3,21]" valueReference="50222" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (3, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1277 -->
+    <!-- 1278 -->
     <ScalarVariable name="window.porosity[4,21]" valueReference="50223" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (4, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1278 -->
+    <!-- 1279 -->
     <ScalarVariable name="window.porosity[5,21]" valueReference="50224" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (5, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1279 -->
+    <!-- 1280 -->
     <ScalarVariable name="window.porosity[6,21]" valueReference="50225" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (6, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1280 -->
+    <!-- 1281 -->
     <ScalarVariable name="window.porosity[7,21]" valueReference="50226" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (7, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1281 -->
+    <!-- 1282 -->
     <ScalarVariable name="window.porosity[8,21]" valueReference="50227" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (8, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1282 -->
+    <!-- 1283 -->
     <ScalarVariable name="window.porosity[9,21]" valueReference="50228" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (9, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1283 -->
+    <!-- 1284 -->
     <ScalarVariable name="window.porosity[10,21]" valueReference="50229" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (10, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1284 -->
+    <!-- 1285 -->
     <ScalarVariable name="window.porosity[11,21]" valueReference="50230" description="Hydrogen pore volume fraction N V_P (zero when physics.porosity is off) at window grid point (11, 21) of 11 × 21 spanning window.x0 .. x0 + width, window.y0 .. y0 + height" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 1285 -->
+    <!-- 1286 -->
     <ScalarVariable name="origin.x" valueReference="100" description="x of the point where external pore origins are added (casting coordinates); read when origin.density has increased, then it must lie in [window.x0, window.x0 + window.width]" causality="input" variability="continuous">
       <Real unit="m" start="0.013000000000000001"/>
     </ScalarVariable>
-    <!-- 1286 -->
+    <!-- 1287 -->
     <ScalarVariable name="origin.y" valueReference="101" description="y of the point where external pore origins are added; read when origin.density has increased, then it must lie in [window.y0, window.y0 + window.height]" causality="input" variability="continuous">
       <Real unit="m" start="0.06"/>
     </ScalarVariable>
-    <!-- 1287 -->
+    <!-- 1288 -->
     <ScalarVariable name="origin.density" valueReference="102" description="Cumulative pore-origin density requested by an external model (the bifilm feedback): each fmi2DoStep adds the increase since the previous fmi2DoStep to the cell at (origin.x, origin.y) before advancing; these origins become pores where p + 2 sigma/r0 &lt; p_S (PHYSICS.md (2.5b)). Never decreases: a value below the one already applied, or an increase with physics.porosity off, is an fmi2Error" causality="input" variability="continuous">
       <Real unit="1/m3" start="0.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="98"/>
       <Unknown index="99"/>
       <Unknown index="100"/>
       <Unknown index="101"/>
@@ -6455,9 +6458,9 @@
       <Unknown index="1282"/>
       <Unknown index="1283"/>
       <Unknown index="1284"/>
+      <Unknown index="1285"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="98"/>
       <Unknown index="99"/>
       <Unknown index="100"/>
       <Unknown index="101"/>
@@ -7644,6 +7647,7 @@
       <Unknown index="1282"/>
       <Unknown index="1283"/>
       <Unknown index="1284"/>
+      <Unknown index="1285"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -437,6 +437,9 @@ pub struct PorosityConfig {
     pub sigma: f64,
     /// Alloy correction f of the hydrogen solubility, C = f S(T) √(p/p°) (–).
     pub solubility_factor: f64,
+    /// Origin criterion (2.5b): "laplace" (p + 2σ/r0 < p_S, as written) or
+    /// "sievert" (p < p_S).
+    pub origin: crate::casting::porosity::PoreOrigin,
     /// Radial gradient at the pore (2.9): the thesis's boundary layer √(4 D t), or
     /// Epstein–Plesset.
     pub flux: crate::casting::porosity::PoreFlux,
@@ -477,6 +480,7 @@ impl Default for PorosityConfig {
             alpha: 1.0,
             sigma: 0.86,
             solubility_factor: 1.0,
+            origin: crate::casting::porosity::PoreOrigin::Laplace,
             flux: crate::casting::porosity::PoreFlux::BoundaryLayer,
             gas_pressure: crate::casting::porosity::GasPressure::Sievert,
             pressure: crate::casting::porosity::PorePressure::Metallostatic,
@@ -508,6 +512,7 @@ impl PorosityConfig {
             shape_factor: self.alpha,
             surface_tension: self.sigma,
             solubility_factor: self.solubility_factor,
+            origin: self.origin,
             flux: self.flux,
             gas_pressure: self.gas_pressure,
             confinement: self.confinement,

@@ -8,7 +8,7 @@
 //! meanings listed; optional numbers use 0 = "from preset".
 
 use super::config::{CastingConfig, WallKind};
-use super::porosity::{GasPressure, PoreConfinement, PoreFlux, PorePressure};
+use super::porosity::{GasPressure, PoreConfinement, PoreFlux, PoreOrigin, PorePressure};
 use super::solidification::Microsegregation;
 use crate::config::registry::{
     bool_param, count_param, enum_param, optional_real_param, positive, real, real_or_preset,
@@ -652,10 +652,19 @@ fn pore_params() -> Vec<CastingParam> {
     ]
 }
 
-/// `[porosity]` model choices: pore flux (2.9), gas pressure (2.7), liquid pressure,
-/// confinement and its arm spacing.
+/// `[porosity]` model choices: origin criterion (2.5b), pore flux (2.9), gas pressure
+/// (2.7), liquid pressure, confinement and its arm spacing.
 fn pore_model_params() -> Vec<CastingParam> {
     vec![
+        enum_param!(
+            "porosity.origin",
+            "Pore origin criterion (2.5b): the Sievert pressure must exceed p + 2 sigma/r0 (laplace) or p (sievert)",
+            porosity.origin,
+            [
+                (0, "laplace", PoreOrigin::Laplace),
+                (1, "sievert", PoreOrigin::Sievert),
+            ]
+        ),
         enum_param!(
             "porosity.flux",
             "Radial hydrogen gradient at the pore (2.9)",

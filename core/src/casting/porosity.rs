@@ -3,8 +3,9 @@
 //! (2.6)–(2.10); the sink (2.12) is implicit in the cell's dissolved hydrogen, so that
 //! liquid + solid + pores conserve hydrogen to round-off; the casting average (2.11).
 //!
-//! Options: the gradient closure [`PoreFlux`] (the thesis's boundary layer (2.9) or
-//! Epstein–Plesset), the gas pressure [`GasPressure`] (the thesis's rate form or
+//! Options: the origin criterion [`PoreOrigin`] ((2.5b) with or without the
+//! Laplace pressure 2σ/r0), the gradient closure [`PoreFlux`] (the thesis's boundary
+//! layer (2.9) or Epstein–Plesset), the gas pressure [`GasPressure`] (the thesis's rate form or
 //! mechanical equilibrium), the pressure the pores see [`PorePressure`] (metallostatic
 //! or the flow's), and [`PoreConfinement`] (pores pinned between the dendrite arms,
 //! curvature radius at most λ2/2; not in PHYSICS.md). Types: [`PoreParams`], [`Pore`],
@@ -95,6 +96,22 @@ pub fn similarity_factor(eps: f64) -> f64 {
     let t = x - i as f64;
     let (a, b, c) = (table[i - 1], table[i], table[i + 1]);
     b + 0.5 * t * (c - a) + 0.5 * t * t * (c - 2.0 * b + a)
+}
+
+/// The origin criterion (2.5b): what the Sievert pressure p_S of the dissolved
+/// hydrogen must exceed for a pore to originate on an inclusion.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum PoreOrigin {
+    /// (2.5b) as written: `p + 2σ/r0 < p_S`, the gas of a spherical nucleus of
+    /// radius r0 (with [`PoreConfinement`]'s curvature bound).
+    #[default]
+    Laplace,
+    /// `p < p_S`, no 2σ/r0: the nucleus has no curvature to overcome (an
+    /// unfurled bifilm, a gas film on an inclusion). The nucleus forms from the
+    /// hydrogen above the solubility at p; it grows, by (2.6), only once C_l
+    /// exceeds C_P at its own gas pressure.
+    Sievert,
 }
 
 /// Gas pressure of the ideal-gas volume rate (2.7).
@@ -218,6 +235,10 @@ pub struct PoreParams {
     pub surface_tension: f64,
     /// Alloy correction f of the solubility, `C = f S(T) √(p/p°)` (–).
     pub solubility_factor: f64,
+    /// Origin criterion (2.5b); FMU states written before it existed load as
+    /// the then only criterion, laplace.
+    #[serde(default)]
+    pub origin: PoreOrigin,
     /// Radial gradient closure.
     pub flux: PoreFlux,
     /// Gas pressure of (2.7).
@@ -245,6 +266,7 @@ impl PoreParams {
             shape_factor: 1.0,
             surface_tension: 0.86,
             solubility_factor: 1.0,
+            origin: PoreOrigin::Laplace,
             flux: PoreFlux::BoundaryLayer,
             gas_pressure: GasPressure::Sievert,
             confinement: PoreConfinement::Free,
@@ -455,12 +477,28 @@ impl PoreParams {
         volume.min(m * HYDROGEN_GAS_CONSTANT * t / MIN_GAS_PRESSURE)
     }
 
-    /// True when (2.5b) holds for a pore of radius r0 in `s`:
-    /// `p + 2σ/r0 < p_S(C_l, T)`.
+    /// The pressure p_S must exceed for a pore to originate in `s` (Pa), (2.5b):
+    /// `p + 2σ/r_c(r0)` ([`PoreOrigin::Laplace`]) or `p` ([`PoreOrigin::Sievert`]),
+    /// both floored at [`MIN_GAS_PRESSURE`].
+    pub fn origin_pressure(&self, s: &Surroundings) -> f64 {
+        match self.origin {
+            PoreOrigin::Laplace => self.gas_pressure_in(s, self.initial_radius()),
+            PoreOrigin::Sievert => s.pressure.max(0.0).max(MIN_GAS_PRESSURE),
+        }
+    }
+
+    /// The dissolved hydrogen (mass fraction) above which a pore originates in
+    /// `s`: the solubility at [`Self::origin_pressure`]. The supersaturation above
+    /// it is what the new pores may take from the liquid.
+    pub fn origin_solubility(&self, s: &Surroundings) -> f64 {
+        self.solubility(s.temperature, self.origin_pressure(s))
+    }
+
+    /// True when (2.5b) holds in `s` under [`Self::origin`]:
+    /// `origin_pressure < p_S(C_l, T)`.
     pub fn can_originate(&self, s: &Surroundings) -> bool {
         s.liquid_fraction > 0.0
-            && self.gas_pressure_in(s, self.initial_radius())
-                < self.sievert_pressure(s.liquid_hydrogen, s.temperature)
+            && self.origin_pressure(s) < self.sievert_pressure(s.liquid_hydrogen, s.temperature)
     }
 }
 
@@ -794,8 +832,9 @@ impl PoreField {
             let candidates = cc.inclusions.max(0.0) + self.pending[k];
             if candidates > 0.0 && params.can_originate(&s) {
                 let new = Pore::originate(params, &s);
-                let r0 = params.initial_radius();
-                let c_p = params.pore_solubility(&s, r0);
+                // (2.5b): the solubility at the criterion's pressure (for
+                // "laplace" C_P of the r0 nucleus).
+                let c_p = params.origin_solubility(&s);
                 let available = (cc.capacity * (c - c_p)).max(0.0);
                 // As many sites as the supersaturation can fill become pores; the
                 // rest wait for more (a fraction of every kind of site).
@@ -1095,6 +1134,35 @@ mod tests {
         let threshold = p.solubility(870.0, STANDARD_PRESSURE + 2.0 * 0.86 / r0);
         assert!(!p.can_originate(&liquid(0.99 * threshold)));
         assert!(p.can_originate(&liquid(1.01 * threshold)));
+    }
+
+    #[test]
+    fn the_sievert_origin_needs_the_sievert_pressure_above_the_liquid_pressure_only() {
+        // origin = "sievert": p < p_S, the threshold is the solubility at p itself
+        // (C(T, p) ↔ p_S = p, one law); 2σ/r0 ≈ 11 atm at r0 = 1.5 µm is gone, so
+        // the threshold is √12 ≈ 3.5 times lower than the laplace one.
+        let laplace = PoreParams::a356();
+        let p = PoreParams {
+            origin: PoreOrigin::Sievert,
+            ..laplace.clone()
+        };
+        let threshold = p.solubility(870.0, STANDARD_PRESSURE);
+        assert!(!p.can_originate(&liquid(0.99 * threshold)));
+        assert!(p.can_originate(&liquid(1.01 * threshold)));
+        assert_eq!(p.origin_solubility(&liquid(0.0)), threshold);
+        let ratio = laplace.origin_solubility(&liquid(0.0)) / threshold;
+        let r0 = laplace.initial_radius();
+        let expected = (1.0 + 2.0 * 0.86 / (r0 * STANDARD_PRESSURE)).sqrt();
+        assert!(
+            (ratio / expected - 1.0).abs() < 1e-14,
+            "{ratio} vs {expected}"
+        );
+        // A cut-off pocket (p ≤ 0) still needs the floor MIN_GAS_PRESSURE.
+        let sucking = Surroundings {
+            pressure: -5e4,
+            ..liquid(0.0)
+        };
+        assert_eq!(p.origin_pressure(&sucking), MIN_GAS_PRESSURE);
     }
 
     #[test]

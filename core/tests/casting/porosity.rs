@@ -1,7 +1,9 @@
 //! Hydrogen microporosity in the casting (PHYSICS.md (2.5)–(2.12)): pores originate on inclusions
 //! (2.5), grow by diffusion (2.6)–(2.10), and the sink (2.12) removes exactly what
 //! enters them — in `CastingSimulation` with the flow and the solutes.
-use castfmu_core::casting::porosity::{PoreConfinement, PoreFlux, HYDROGEN_GAS_CONSTANT};
+use castfmu_core::casting::porosity::{
+    PoreConfinement, PoreFlux, PoreOrigin, HYDROGEN_GAS_CONSTANT,
+};
 use castfmu_core::casting::{CastingConfig, CastingSimulation};
 use castfmu_core::config::Preset;
 use castfmu_core::verification::{mushy_cooling_rate, plate_config, porosity_config, power_fit};
@@ -97,6 +99,59 @@ fn castings_conserve_hydrogen_and_porosity_falls_with_the_cooling_rate_at_025_03
     }
     // Porosity grows with the initial hydrogen.
     assert!(mean[0] < mean[1] && mean[1] < mean[2], "{mean:?}");
+}
+
+/// Area-weighted mean liquid fraction at pore origin over the cells with pores (the
+/// `activation_liquid_fraction_mean` of `castfmu run`).
+fn mean_activation_fraction(sim: &CastingSimulation) -> f64 {
+    let mesh = sim.mesh();
+    let g = sim.pore_origin_fraction().expect("porosity");
+    let (mut sum, mut area) = (0.0, 0.0);
+    for j in 0..mesh.ny {
+        for i in 0..mesh.nx {
+            let c = mesh.index(i, j);
+            if g[c] >= 0.0 {
+                sum += mesh.volume(i, j) * g[c];
+                area += mesh.volume(i, j);
+            }
+        }
+    }
+    sum / area
+}
+
+#[test]
+fn the_sievert_origin_activates_pores_earlier_and_leaves_the_porosity() {
+    // porosity.origin = "sievert" (p < p_S, no 2σ/r0 ≈ 11 atm at d0 = 3 µm): pores
+    // originate as soon as the melt is supersaturated at the local pressure, at a
+    // hydrogen √12 ≈ 3.5 times below the laplace threshold, so at a higher liquid
+    // fraction. Measured (fast / balanced): laplace 0.055 / 0.048, 0.160 / 0.153,
+    // 0.212 / 0.207; sievert 0.282 / 0.271, 0.626 / 0.629, 0.728 / 0.728 for 0.11 /
+    // 0.25 / 0.31 cc/100 g (thesis 0.45 / 0.75 / 0.85). Asserted: sievert at least
+    // three times laplace and rising with the hydrogen. The porosity stays: a pore
+    // born early grows by (2.6) only once C_l exceeds C_P at its own gas pressure
+    // p + 2σ/r, the laplace threshold again, and the gas of the waiting nuclei
+    // (n0 V0 at ~12 atm) is ~2e-3 of the dissolved hydrogen (0.25 cc/100 g): f_P within 0.5 % of
+    // laplace (measured 0.004 % / 0.13 % / 0.21 % fast).
+    let mut previous = 0.0;
+    for h0 in [0.11, 0.25, 0.31] {
+        let laplace = porous_plate(h0);
+        let mut sievert = laplace.clone();
+        sievert.porosity.origin = PoreOrigin::Sievert;
+        let (a, balance_a) = run(&laplace);
+        let (b, balance_b) = run(&sievert);
+        assert!(balance_a.abs() < 1e-8 && balance_b.abs() < 1e-8);
+        let (ga, gb) = (mean_activation_fraction(&a), mean_activation_fraction(&b));
+        let (fa, fb) = (a.mean_porosity(), b.mean_porosity());
+        eprintln!(
+            "H0 {h0}: activation g_l laplace {ga:.4} sievert {gb:.4}; f_P {fa:.4e} / {fb:.4e}"
+        );
+        assert!(gb > 3.0 * ga && gb > previous, "H0 {h0}: {ga} {gb}");
+        assert!(
+            (fb / fa - 1.0).abs() < 5e-3,
+            "H0 {h0}: f_P {fa:e} vs {fb:e}"
+        );
+        previous = gb;
+    }
 }
 
 #[test]
