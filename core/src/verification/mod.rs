@@ -5,10 +5,13 @@
 //! * The conduction-only A356 plate (scenes/a356-plate-thermal.toml): [`run_plate`].
 //! * Diffusion-controlled growth of one gas bubble (the independent reference
 //!   for the single-pore model): [`bubble`].
+//! * Inverse segregation at an impermeable chill, the chill-face composition in
+//!   closed form (scenes/inverse-segregation-column.toml): [`segregation`].
 
 pub mod bubble;
 pub mod cavity;
 pub mod disk;
+pub mod segregation;
 
 use std::f64::consts::PI;
 use std::time::Instant;

@@ -8,6 +8,7 @@ mod casting_flow;
 mod config;
 mod energy;
 mod heat_advection;
+mod inverse_segregation;
 mod mushy_flow;
 mod pore_closure;
 mod pore_growth;
