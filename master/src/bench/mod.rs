@@ -11,6 +11,7 @@ pub mod cavity;
 pub mod couple;
 pub mod disk;
 pub mod fmu_overhead;
+pub mod macroseg;
 pub mod plate;
 pub mod plate_flow;
 pub mod porosity;
@@ -37,6 +38,8 @@ pub const BENCHMARKS: &[&str] = &[
     "plate-flow",
     "porosity",
     "couple",
+    "macroseg",
+    "chill",
 ];
 
 /// Options of `castfmu bench`.
@@ -68,6 +71,8 @@ pub fn bench_with(name: &str, options: BenchOptions) -> anyhow::Result<BenchTabl
         "plate-flow" => plate_flow::plate_flow(options.accurate),
         "porosity" => porosity::porosity(options.accurate),
         "couple" => couple::couple_bench(),
+        "macroseg" => macroseg::macroseg(),
+        "chill" => macroseg::chill(),
         _ => bail!(
             "unknown benchmark `{name}`; known: {}",
             BENCHMARKS.join(", ")
