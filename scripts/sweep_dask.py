@@ -240,6 +240,8 @@ def run_point(digest, guid, values, stop, interval, outputs, stop_when_solid):
             messages.append(text)
 
     md = read_model_description(unzipdir)
+    if md.guid != guid:
+        raise RuntimeError(f"worker {worker.name}: the FMU in {unzipdir} is {md.guid}, the sweep's is {guid}")
     solid_vr = next((v.valueReference for v in md.modelVariables if v.name == "casting.fully_solid"), None)
     stop_when_solid = stop_when_solid and solid_vr is not None
 
