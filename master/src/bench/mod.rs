@@ -12,6 +12,7 @@ pub mod couple;
 pub mod cylinder;
 pub mod disk;
 pub mod fmu_overhead;
+pub mod macroseg;
 pub mod plate;
 pub mod plate_flow;
 pub mod porosity;
@@ -40,6 +41,8 @@ pub const BENCHMARKS: &[&str] = &[
     "couple",
     "cylinder",
     "shedding",
+    "macroseg",
+    "chill",
 ];
 
 /// Options of `castfmu bench`.
@@ -73,6 +76,8 @@ pub fn bench_with(name: &str, options: BenchOptions) -> anyhow::Result<BenchTabl
         "couple" => couple::couple_bench(),
         "cylinder" => cylinder::cylinder(),
         "shedding" => cylinder::shedding(),
+        "macroseg" => macroseg::macroseg(),
+        "chill" => macroseg::chill(),
         _ => bail!(
             "unknown benchmark `{name}`; known: {}",
             BENCHMARKS.join(", ")
