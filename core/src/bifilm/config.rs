@@ -348,9 +348,136 @@ impl Default for RunConfig {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, Default)]
 #[serde(default, deny_unknown_fields)]
 pub struct FarFieldConfig {
-    /// Use the `farfield.u[i,j]`, `farfield.v[i,j]` inputs as the wall velocities.
+    /// Use the `farfield.u[i,j]`, `farfield.v[i,j]` inputs as the wall velocities
+    /// (and `farfield.T[i,j]` on the thermal walls of kind `farfield`).
     /// Off: closed no-slip box.
     pub enabled: bool,
+}
+
+/// Which physics the scene models beyond the isothermal fluid–solid interaction.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, Default)]
+#[serde(default, deny_unknown_fields)]
+pub struct BifilmPhysicsConfig {
+    /// Heat: the energy equation on the fluid mesh and its Boussinesq buoyancy
+    /// (PHYSICS.md part B (3.4), thesis ch. IV). Off: no temperature is computed
+    /// (bit-identical to the isothermal model, no extra cost).
+    pub thermal: bool,
+}
+
+/// Thermal condition of one wall of the bifilm domain.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum ThermalWallKind {
+    /// Zero heat flux.
+    #[default]
+    Insulated,
+    /// T = `temperature`.
+    Fixed,
+    /// Heat flux h (T∞ − T) with `htc` and `ambient`.
+    Convective,
+    /// Prescribed heat flux `heat_flux` into the liquid.
+    Flux,
+    /// T from the far-field inputs `farfield.T[i,j]` at the wall nodes (Bifilm.fmu,
+    /// the chain).
+    Farfield,
+}
+
+impl ThermalWallKind {
+    /// FMU integer code: 0 insulated, 1 fixed, 2 convective, 3 flux, 4 farfield.
+    pub fn code(self) -> i32 {
+        match self {
+            ThermalWallKind::Insulated => 0,
+            ThermalWallKind::Fixed => 1,
+            ThermalWallKind::Convective => 2,
+            ThermalWallKind::Flux => 3,
+            ThermalWallKind::Farfield => 4,
+        }
+    }
+    /// Inverse of [`Self::code`].
+    pub fn from_code(c: i32) -> Option<Self> {
+        match c {
+            0 => Some(ThermalWallKind::Insulated),
+            1 => Some(ThermalWallKind::Fixed),
+            2 => Some(ThermalWallKind::Convective),
+            3 => Some(ThermalWallKind::Flux),
+            4 => Some(ThermalWallKind::Farfield),
+            _ => None,
+        }
+    }
+}
+
+/// `[thermal.left]`, … : one wall's thermal condition.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ThermalWallConfig {
+    /// Kind of condition.
+    pub kind: ThermalWallKind,
+    /// Wall temperature for `fixed` (K).
+    pub temperature: f64,
+    /// Heat-transfer coefficient for `convective` (W/(m² K)).
+    pub htc: f64,
+    /// Ambient temperature for `convective` (K).
+    pub ambient: f64,
+    /// Heat flux into the liquid for `flux` (W/m²).
+    pub heat_flux: f64,
+}
+
+impl Default for ThermalWallConfig {
+    fn default() -> Self {
+        Self {
+            kind: ThermalWallKind::Insulated,
+            temperature: 550.0,
+            htc: 0.0,
+            ambient: 550.0,
+            heat_flux: 0.0,
+        }
+    }
+}
+
+/// `[thermal]`: the liquid's thermal properties (PHYSICS.md part B, "Cases": κ, c,
+/// β_T are the thesis's unstated values, the defaults given there), the initial
+/// and reference temperatures, the pre-heat and the walls. Used with
+/// `physics.thermal`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct BifilmThermalConfig {
+    /// Thermal conductivity κ (W/(m K)).
+    pub conductivity: f64,
+    /// Specific heat c (J/(kg K)).
+    pub specific_heat: f64,
+    /// Thermal expansion coefficient β_T (1/K).
+    pub expansion: f64,
+    /// Initial temperature T0 of the liquid (K).
+    pub initial_temperature: f64,
+    /// T_ref of the buoyancy −ρf β_T (T − T_ref) g (K).
+    pub reference_temperature: f64,
+    /// Pre-heat (s): the liquid convects this long before the solid is placed.
+    pub preheat: f64,
+    /// x = 0.
+    pub left: ThermalWallConfig,
+    /// x = width.
+    pub right: ThermalWallConfig,
+    /// y = 0.
+    pub bottom: ThermalWallConfig,
+    /// y = height.
+    pub top: ThermalWallConfig,
+}
+
+impl Default for BifilmThermalConfig {
+    fn default() -> Self {
+        Self {
+            conductivity: 20.0,
+            specific_heat: 180.0,
+            expansion: 1.2e-4,
+            initial_temperature: 550.0,
+            reference_temperature: 550.0,
+            preheat: 0.0,
+            left: ThermalWallConfig::default(),
+            right: ThermalWallConfig::default(),
+            bottom: ThermalWallConfig::default(),
+            top: ThermalWallConfig::default(),
+        }
+    }
 }
 
 /// `[output]` of a native run (not FMU parameters: a master samples the outputs).
@@ -399,6 +526,10 @@ pub struct BifilmConfig {
     pub run: RunConfig,
     /// `[farfield]`.
     pub farfield: FarFieldConfig,
+    /// `[physics]`.
+    pub physics: BifilmPhysicsConfig,
+    /// `[thermal]`.
+    pub thermal: BifilmThermalConfig,
     /// `[output]`.
     pub output: BifilmOutputConfig,
 }
@@ -416,6 +547,8 @@ impl Default for BifilmConfig {
             numerics: NumericsConfig::default(),
             run: RunConfig::default(),
             farfield: FarFieldConfig::default(),
+            physics: BifilmPhysicsConfig::default(),
+            thermal: BifilmThermalConfig::default(),
             output: BifilmOutputConfig::default(),
         }
     }

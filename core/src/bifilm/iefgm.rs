@@ -16,8 +16,10 @@
 
 pub mod coupling;
 pub mod rigid;
+pub mod thermal;
 
 use crate::bifilm::solid::{ElasticSolid, SolidError, SolidState};
+use crate::flow::heat::HeatError;
 use crate::flow::{
     FluidError, FluidNumerics, FluidProperties, FluidSolver, SolveReport, WallBc, WallConditions,
 };
@@ -27,6 +29,7 @@ use crate::numerics::node_mesh::NodeMesh;
 use coupling::{CouplingMap, Footprint, MovedParticles, RigidMotion};
 use rigid::{BodyPose, FluidNodes, RigidBody, RigidConstraint};
 use serde::{Deserialize, Serialize};
+use thermal::{Thermal, ThermalBalance, ThermalSetup, ThermalState};
 use thiserror::Error;
 
 /// Rigidity penalty factor κ of the rigid mode (dimensionless): the
@@ -38,6 +41,11 @@ pub const RIGID_PENALTY: f64 = 1e3;
 /// Node rings added around the footprint of the augmentation block (the
 /// block's pattern then survives a displacement of about one fluid spacing).
 pub const FOOTPRINT_PAD: usize = 1;
+
+/// Fewest steps of a pre-heat ([`IefgmSimulation`]'s thermal start): the
+/// heat penetrates √(α t) ≈ 3.5 mm in the 1 s of ch. IV, resolved in time by
+/// 50 backward-Euler steps to a few per cent of the penetration.
+pub const PREHEAT_MIN_STEPS: f64 = 50.0;
 
 /// Factor on the energy budget before a step is refused as unstable.
 pub const ENERGY_MARGIN: f64 = 1.5;
@@ -92,6 +100,9 @@ pub struct IefgmSetup {
     pub safety: f64,
     /// MLS support size d_max over the fluid nodes (support d_max·h_f).
     pub fluid_support: f64,
+    /// The energy equation and its buoyancy ([`thermal`]); `None`: isothermal (no
+    /// temperature is computed, the step is the isothermal one bit for bit).
+    pub thermal: Option<ThermalSetup>,
 }
 
 /// Why a coupled step failed.
@@ -164,6 +175,9 @@ pub enum IefgmError {
     /// The solid failed.
     #[error("solid: {0}")]
     Solid(#[from] SolidError),
+    /// The energy equation failed.
+    #[error("heat: {0}")]
+    Heat(#[from] HeatError),
     /// A setup parameter is out of range.
     #[error("IEFGM parameter {name} = {value} {unit} out of range: {allowed}")]
     InvalidParameter {
@@ -263,6 +277,20 @@ pub struct Diagnostics {
     pub substeps: u64,
     /// Action–reaction residual of the last step (relative).
     pub action_reaction_residual: f64,
+    /// The thermal outputs (`None` when isothermal).
+    pub thermal: Option<ThermalDiagnostics>,
+}
+
+/// The thermal outputs of the coupled model.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ThermalDiagnostics {
+    /// Temperature (K) of the fluid at the solid's centroid: the solid's
+    /// ([`thermal`], "The solid's heat").
+    pub solid_temperature: f64,
+    /// ∫ ρc T dA (J/m) over the domain.
+    pub heat_content: f64,
+    /// The last step's balance (wall heat flows in [`crate::flow::Wall::ALL`] order).
+    pub balance: ThermalBalance,
 }
 
 /// Serialisable dynamic state (FMU get/set state), versioned. The solid's own
@@ -299,6 +327,9 @@ pub struct IefgmState {
     /// Whether a wall has driven the flow so far (energy check off).
     #[serde(default)]
     pub walls_driven: bool,
+    /// The temperature (thermal simulations only).
+    #[serde(default)]
+    pub thermal: Option<ThermalState>,
 }
 
 /// The coupled fluid + solid model. Clone is a deep copy.
@@ -344,6 +375,8 @@ pub struct IefgmSimulation {
     mls: MlsScratch,
     /// Rigid mode: the body (reference geometry, excess mass and moment).
     body: Option<RigidBody>,
+    /// The energy equation and its buoyancy (`None`: isothermal).
+    thermal: Option<Thermal>,
 }
 
 fn invalid(
@@ -509,9 +542,14 @@ impl IefgmSimulation {
             max_step,
             safety,
             fluid_support,
+            thermal,
         } = setup;
         let driven_walls = walls_driven(&walls);
         let fluid_solver = FluidSolver::new(fluid_mesh, fluid, fluid_numerics, walls)?;
+        let preheat = thermal.as_ref().map_or(0.0, |t| t.preheat);
+        let thermal = thermal
+            .map(|t| Thermal::new(t, &fluid_solver))
+            .transpose()?;
         let mesh = fluid_solver.mesh();
         let node_xy: Vec<[f64; 2]> = (0..mesh.n_nodes()).map(|k| mesh.node_xy(k)).collect();
         let node_cells = fluid_node_cells(mesh, &node_xy, fluid_support)?;
@@ -560,8 +598,45 @@ impl IefgmSimulation {
             neighbours: Vec::new(),
             mls: MlsScratch::default(),
             body,
+            thermal,
         };
-        sim.start()
+        sim.preheat(preheat)?.start()
+    }
+
+    /// Thesis ch. IV's pre-heat: the liquid alone (fluid and heat, the solid not
+    /// yet placed) convects for `duration` (s) in staggered backward-Euler steps
+    /// of at most `duration`/[`PREHEAT_MIN_STEPS`] and `safety` fluid spacings per
+    /// step (the advective limit of [`Self::stable_step`]; no coupling limit
+    /// applies without the solid); then both clocks return to 0. Nothing when
+    /// `duration` is 0 or the simulation isothermal.
+    fn preheat(mut self, duration: f64) -> Result<Self, IefgmError> {
+        if !(duration.is_finite() && duration >= 0.0) {
+            return Err(invalid("preheat", duration, "s", "finite, >= 0"));
+        }
+        let Some(thermal) = self.thermal.as_mut() else {
+            return Ok(self);
+        };
+        let mesh = self.fluid.mesh();
+        let spacing = |c: &[f64]| c.windows(2).map(|w| w[1] - w[0]).fold(f64::INFINITY, f64::min);
+        let h = spacing(mesh.xs()).min(spacing(mesh.ys()));
+        let mut t = 0.0;
+        while duration - t > 1e-12 * duration {
+            let v = self.fluid.velocity();
+            let vmax = (0..v.len() / 2)
+                .map(|k| v[2 * k].hypot(v[2 * k + 1]))
+                .fold(0.0, f64::max);
+            let mut dt = (duration / PREHEAT_MIN_STEPS).min(duration - t);
+            if vmax > 0.0 {
+                dt = dt.min(self.safety * h / vmax);
+            }
+            thermal.advance(dt, &self.fluid)?;
+            thermal.apply_buoyancy(&mut self.fluid, self.gravity);
+            self.fluid.step(dt)?;
+            t += dt;
+        }
+        self.fluid.set_time(0.0);
+        thermal.heat_mut().set_time(0.0);
+        Ok(self)
     }
 
     /// The start: particles inside the domain with a regular MLS map (3.17),
@@ -736,6 +811,10 @@ impl IefgmSimulation {
         let t_new = self.time + dt;
         let backup_velocity = self.fluid.velocity().to_vec();
         let backup_time = self.fluid.time();
+        let backup_heat = self.thermal.as_ref().map(|th| {
+            let heat = th.heat();
+            (heat.temperature().to_vec(), heat.time(), th.balance())
+        });
         let result = self.try_step(dt, t_new);
         if result.is_err() {
             // The fluid keeps its velocity on its own errors; restore it after
@@ -744,6 +823,9 @@ impl IefgmSimulation {
                 .set_velocity(&backup_velocity)
                 .expect("same length, finite: it was the fluid's own state");
             self.fluid.set_time(backup_time);
+            if let (Some(th), Some((t, time, balance))) = (self.thermal.as_mut(), backup_heat) {
+                th.reset(&t, time, balance);
+            }
         }
         result
     }
@@ -751,6 +833,11 @@ impl IefgmSimulation {
     /// One coupled step (b)–(f) (PHYSICS.md part B, (3.17)–(3.22)) as its
     /// stages; the caller restores the fluid on error.
     fn try_step(&mut self, dt: f64, t_new: f64) -> Result<IefgmStepReport, IefgmError> {
+        // (3.4) energy first: T^{n+1} advected by vⁿ, its buoyancy on the fluid.
+        if let Some(th) = self.thermal.as_mut() {
+            th.advance(dt, &self.fluid)?;
+            th.apply_buoyancy(&mut self.fluid, self.gravity);
+        }
         let x = self.x.clone();
         // The rigid body couples through its constraint, not through Φ.
         let map = if self.mode == CouplingMode::Rigid {
@@ -1150,7 +1237,11 @@ impl IefgmSimulation {
         }
         // Energy of the new state (its excess kinetic part uses v^{n+1}).
         let old_v = std::mem::replace(&mut self.v, moved.velocities);
-        let work = self.work(&self.v, dt);
+        let work = self.work(&self.v, dt)
+            + self
+                .thermal
+                .as_ref()
+                .map_or(0.0, |th| th.buoyancy_work(&self.fluid, &self.node_area, dt));
         let energy = self.energy();
         let budget = self.energy0 + (self.gravity_work + work).max(0.0);
         if let Err(e) = self.energy_check(energy, budget, dt, t_new) {
@@ -1176,7 +1267,8 @@ impl IefgmSimulation {
         report
     }
 
-    /// Work of the buoyancy-corrected weight over a step, Δt Σ m̃ g·v (J/m).
+    /// Work of the buoyancy-corrected weight over a step, Δt Σ m̃ g·v (J/m) (the
+    /// thermal buoyancy's is added by [`Thermal::buoyancy_work`]).
     fn work(&self, v: &[[f64; 2]], dt: f64) -> f64 {
         dt * self
             .excess_mass
@@ -1358,7 +1450,22 @@ impl IefgmSimulation {
             reynolds: props.density * v[0].hypot(v[1]) * self.width0 / props.viscosity,
             substeps: self.substeps,
             action_reaction_residual: self.residual,
+            thermal: self.thermal.as_ref().map(|th| ThermalDiagnostics {
+                solid_temperature: th.heat().temperature_at(c[0], c[1]),
+                heat_content: th.heat().heat_content(),
+                balance: th.balance(),
+            }),
         }
+    }
+
+    /// The energy equation (`None` when isothermal).
+    pub fn thermal(&self) -> Option<&Thermal> {
+        self.thermal.as_ref()
+    }
+
+    /// The energy equation, for wall changes between steps (the far field).
+    pub fn thermal_mut(&mut self) -> Option<&mut Thermal> {
+        self.thermal.as_mut()
     }
 
     /// The dynamic state (serde).
@@ -1377,6 +1484,7 @@ impl IefgmSimulation {
             residual: self.residual,
             solid: (self.mode == CouplingMode::Elastic).then(|| self.solid.state()),
             walls_driven: self.driven_walls,
+            thermal: self.thermal.as_ref().map(Thermal::state),
         }
     }
 
@@ -1408,6 +1516,30 @@ impl IefgmSimulation {
             return Err(invalid("state time", state.time, "s", "finite"));
         }
         self.check_domain(&state.particles, state.time)?;
+        let thermal = match (&self.thermal, &state.thermal) {
+            (None, None) => None,
+            (Some(th), Some(st)) => {
+                let mut th = th.clone();
+                th.restore(st)?;
+                Some(th)
+            }
+            (Some(_), None) => {
+                return Err(invalid(
+                    "state temperature",
+                    0.0,
+                    "1",
+                    "a thermal simulation restores only a state with a temperature field",
+                ))
+            }
+            (None, Some(_)) => {
+                return Err(invalid(
+                    "state temperature",
+                    1.0,
+                    "1",
+                    "an isothermal simulation restores only a state without a temperature field",
+                ))
+            }
+        };
         let mut fluid = self.fluid.clone();
         fluid.set_velocity(&state.fluid_velocity)?;
         fluid.set_time(state.time);
@@ -1420,6 +1552,9 @@ impl IefgmSimulation {
             self.solid = solid;
         }
         self.fluid = fluid;
+        if thermal.is_some() {
+            self.thermal = thermal;
+        }
         self.time = state.time;
         self.x = state.particles.clone();
         self.v = state.particle_velocities.clone();

@@ -18,9 +18,9 @@ pub mod solid;
 
 pub use config::{
     terminal_speed_estimate, BifilmConfig, BifilmDomainConfig, BifilmMeshConfig, BifilmNumerics,
-    BifilmOutputConfig, CouplingConfig, FarFieldConfig, FluidConfig, GravityConfig, MaterialKind,
-    ModeKind, NonlinearKind, NumericsConfig, RunConfig, SchemeKind, ShapeKind, SolidConfig,
-    MODEL_NAME,
+    BifilmOutputConfig, BifilmPhysicsConfig, BifilmThermalConfig, CouplingConfig, FarFieldConfig,
+    FluidConfig, GravityConfig, MaterialKind, ModeKind, NonlinearKind, NumericsConfig, RunConfig,
+    SchemeKind, ShapeKind, SolidConfig, ThermalWallConfig, ThermalWallKind, MODEL_NAME,
 };
 pub use farfield::FarField;
 pub use params::{bifilm_params, find_bifilm_param, BifilmParam};

@@ -8,12 +8,14 @@
 //! 0 = "from preset".
 
 use crate::config::registry::{
-    integer, optional_real_param, positive, real, real_or_preset, real_param, ParamKind, ParamSpec,
-    ParamValue, PRESETS,
+    bool_param, integer, optional_real_param, positive, real, real_or_preset, real_param,
+    ParamKind, ParamSpec, ParamValue, PRESETS,
 };
 use crate::config::{ConfigError, Preset};
 
-use super::config::{BifilmConfig, MaterialKind, ModeKind, NonlinearKind, SchemeKind, ShapeKind};
+use super::config::{
+    BifilmConfig, MaterialKind, ModeKind, NonlinearKind, SchemeKind, ShapeKind, ThermalWallKind,
+};
 
 /// One scalar of [`BifilmConfig`]: the shared [`ParamSpec`] (key, unit, meaning,
 /// kind, getter/setter; `range_text`, `check`, `apply`).
@@ -25,6 +27,9 @@ type Spec = BifilmParam;
 /// Densities from a light gas (0.1 kg/m³) to 1e5 kg/m³: the IEFGM extremes reach
 /// 1e3 × ρf with a dense fluid, and a body lighter than the liquid is allowed.
 const DENSITY: ParamKind = real(0.1, 1e5, false, false);
+
+/// Temperatures (K): above 0 K, below 1e4 K.
+const TEMPERATURE: ParamKind = positive(1e4);
 
 /// Looks a bifilm parameter up by key.
 pub fn find_bifilm_param(key: &str) -> Result<&'static BifilmParam, ConfigError> {
@@ -39,6 +44,13 @@ const MATERIALS: &[(i32, &str)] = &[(0, "hooke"), (1, "neo_hooke")];
 const MODES: &[(i32, &str)] = &[(0, "tracer"), (1, "rigid"), (2, "elastic")];
 const SCHEMES: &[(i32, &str)] = &[(0, "explicit"), (1, "implicit")];
 const NONLINEAR: &[(i32, &str)] = &[(0, "from preset"), (1, "picard"), (2, "linearised")];
+const THERMAL_WALLS: &[(i32, &str)] = &[
+    (0, "insulated"),
+    (1, "fixed"),
+    (2, "convective"),
+    (3, "flux"),
+    (4, "farfield"),
+];
 const FROM_PRESET: &[(i32, &str)] = &[(0, "from preset")];
 
 /// An optional count: 0 = from preset.
@@ -100,6 +112,8 @@ fn build_params() -> Vec<BifilmParam> {
         numerics_params(),
         run_params(),
         farfield_params(),
+        physics_params(),
+        thermal_params(),
     ]
     .into_iter()
     .flatten()
@@ -409,4 +423,110 @@ fn farfield_params() -> Vec<BifilmParam> {
             },
         },
     ]
+}
+
+/// `[physics]`: which physics beyond the isothermal interaction.
+fn physics_params() -> Vec<BifilmParam> {
+    vec![bool_param!(
+        "physics.thermal",
+        "Heat: the energy equation on the fluid mesh with its Boussinesq buoyancy (3.4) (off: isothermal, no temperature computed)",
+        physics.thermal
+    )]
+}
+
+/// `[thermal.<wall>]`: one wall's thermal condition.
+macro_rules! thermal_wall_params {
+    ($w:ident) => {
+        [
+            enum_param!(
+                concat!("thermal.", stringify!($w), ".kind"),
+                "Thermal condition of the wall",
+                THERMAL_WALLS,
+                ThermalWallKind,
+                thermal.$w.kind
+            ),
+            real_param!(
+                concat!("thermal.", stringify!($w), ".temperature"),
+                "K",
+                "Wall temperature (kind = fixed)",
+                TEMPERATURE,
+                thermal.$w.temperature
+            ),
+            real_param!(
+                concat!("thermal.", stringify!($w), ".htc"),
+                "W/(m2.K)",
+                "Heat-transfer coefficient to the ambient (kind = convective)",
+                real(0.0, 1e8, false, false),
+                thermal.$w.htc
+            ),
+            real_param!(
+                concat!("thermal.", stringify!($w), ".ambient"),
+                "K",
+                "Ambient temperature (kind = convective)",
+                TEMPERATURE,
+                thermal.$w.ambient
+            ),
+            real_param!(
+                concat!("thermal.", stringify!($w), ".heat_flux"),
+                "W/m2",
+                "Heat flux into the liquid (kind = flux)",
+                real(-1e9, 1e9, false, false),
+                thermal.$w.heat_flux
+            ),
+        ]
+    };
+}
+
+/// `[thermal]`: the liquid's thermal properties (PHYSICS.md part B defaults), the
+/// temperatures, the pre-heat and the walls.
+fn thermal_params() -> Vec<BifilmParam> {
+    let mut params = vec![
+        real_param!(
+            "thermal.conductivity",
+            "W/(m.K)",
+            "Thermal conductivity kappa of the liquid",
+            real(0.1, 2000.0, false, false),
+            thermal.conductivity
+        ),
+        real_param!(
+            "thermal.specific_heat",
+            "J/(kg.K)",
+            "Specific heat c of the liquid",
+            real(50.0, 1e4, false, false),
+            thermal.specific_heat
+        ),
+        real_param!(
+            "thermal.expansion",
+            "1/K",
+            "Thermal expansion coefficient beta_T of the buoyancy -rho_f beta_T (T - T_ref) g",
+            real(0.0, 1e-2, false, false),
+            thermal.expansion
+        ),
+        real_param!(
+            "thermal.initial_temperature",
+            "K",
+            "Initial temperature T0 of the liquid",
+            TEMPERATURE,
+            thermal.initial_temperature
+        ),
+        real_param!(
+            "thermal.reference_temperature",
+            "K",
+            "Reference temperature T_ref at which the buoyancy vanishes",
+            TEMPERATURE,
+            thermal.reference_temperature
+        ),
+        real_param!(
+            "thermal.preheat",
+            "s",
+            "Pre-heat: the liquid convects this long before the solid is placed (thesis ch. IV: 1 s)",
+            real(0.0, 1e3, false, false),
+            thermal.preheat
+        ),
+    ];
+    params.extend(thermal_wall_params!(left));
+    params.extend(thermal_wall_params!(right));
+    params.extend(thermal_wall_params!(bottom));
+    params.extend(thermal_wall_params!(top));
+    params
 }

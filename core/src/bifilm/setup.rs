@@ -3,15 +3,19 @@
 //! positions; and the far-field grid applied to a running simulation.
 
 use crate::bifilm::efg::{Disk, EfgOptions, Integration, SolidShape, Square};
+use crate::bifilm::iefgm::thermal::ThermalSetup;
 use crate::bifilm::iefgm::{CouplingMode, CouplingScheme, IefgmSetup, IefgmSimulation};
 use crate::bifilm::solid::{ElasticSolid, Material, MaterialModel};
 use crate::config::format_number;
 use crate::config::ConfigError;
+use crate::flow::heat::{HeatError, ThermalProperties};
 use crate::flow::{FluidError, FluidNumerics, FluidProperties, Nonlinear, Wall, WallConditions};
 use crate::numerics::node_mesh::{Grading, NodeMesh};
 
-use super::config::{BifilmConfig, MaterialKind, ModeKind, NonlinearKind, SchemeKind, ShapeKind};
-use super::farfield::FarField;
+use super::config::{
+    BifilmConfig, MaterialKind, ModeKind, NonlinearKind, SchemeKind, ShapeKind, ThermalWallKind,
+};
+use super::farfield::{wall_config, wall_key, FarField};
 
 /// Geometric grading with last/first element ratio `ratio` over `n` elements:
 /// consecutive elements differ by `ratio^(1/(n−1))`.
@@ -149,7 +153,38 @@ impl BifilmConfig {
             max_step: n.max_step,
             safety: n.safety,
             fluid_support: n.fluid_support,
+            thermal: self.thermal_setup(farfield)?,
         })
+    }
+
+    /// The energy equation's setup with `physics.thermal` (`None` otherwise); the
+    /// walls of kind `farfield` from `farfield`'s temperature.
+    pub fn thermal_setup(&self, farfield: &FarField) -> Result<Option<ThermalSetup>, ConfigError> {
+        if !self.physics.thermal {
+            return Ok(None);
+        }
+        let t = &self.thermal;
+        let mesh = self.fluid_mesh()?;
+        let walls =
+            farfield
+                .thermal_walls(&mesh, t)
+                .map_err(|reason| ConfigError::Inconsistent {
+                    key: "farfield.T".into(),
+                    value: "absent".into(),
+                    reason,
+                })?;
+        Ok(Some(ThermalSetup {
+            properties: ThermalProperties {
+                density: self.fluid.density,
+                specific_heat: t.specific_heat,
+                conductivity: t.conductivity,
+            },
+            walls,
+            initial: t.initial_temperature,
+            expansion: t.expansion,
+            reference_temperature: t.reference_temperature,
+            preheat: t.preheat,
+        }))
     }
 }
 
@@ -161,6 +196,32 @@ impl FarField {
         let walls = self.wall_conditions(sim.fluid().mesh());
         for wall in Wall::ALL {
             sim.fluid_mut().set_wall(wall, walls.get(wall).clone())?;
+        }
+        Ok(())
+    }
+
+    /// Sets the thermal walls of kind `farfield` of a thermal `sim` to this far field's
+    /// temperatures (the fixed values are imposed at once, `HeatSolver::set_wall`);
+    /// nothing for an isothermal simulation or walls of other kinds.
+    pub fn apply_thermal(
+        &self,
+        sim: &mut IefgmSimulation,
+        config: &BifilmConfig,
+    ) -> Result<(), String> {
+        let Some(thermal) = sim.thermal_mut() else {
+            return Ok(());
+        };
+        let mesh = thermal.heat().mesh().clone();
+        for wall in Wall::ALL {
+            let c = wall_config(&config.thermal, wall);
+            if c.kind != ThermalWallKind::Farfield {
+                continue;
+            }
+            let bc = self.thermal_wall(&mesh, wall, c)?;
+            thermal
+                .heat_mut()
+                .set_wall(wall, bc)
+                .map_err(|e: HeatError| format!("thermal.{}: {e}", wall_key(wall)))?;
         }
         Ok(())
     }

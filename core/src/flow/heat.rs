@@ -199,7 +199,8 @@ fn check_positive(name: &'static str, value: f64, unit: &'static str) -> Result<
 type EdgeTerm = ([usize; 2], [[f64; 2]; 2], [f64; 2]);
 
 /// The energy equation on the fluid's node mesh: state, walls, sparse system.
-#[derive(Debug)]
+/// Clone is a deep copy (the sparse system's pattern and LU workspace included).
+#[derive(Debug, Clone)]
 pub struct HeatSolver {
     mesh: NodeMesh,
     props: ThermalProperties,
@@ -374,6 +375,51 @@ impl HeatSolver {
                 let (_, _, hx, hy) = self.mesh.element_box(e);
                 let nodes = self.mesh.element_nodes(e);
                 0.25 * hx * hy * rho_c * nodes.iter().map(|&k| self.temperature[k]).sum::<f64>()
+            })
+            .sum()
+    }
+
+    /// Heat carried in by the flow, −∫ ρ c v·∇T dA (W per metre of depth), for the
+    /// velocity `velocity` (m/s, interleaved) and the current temperature, with the
+    /// 2 × 2 Gauss rule of the assembly. The balance of a step: summed over every
+    /// node the discrete equations give
+    ///
+    ///   (H^{n+1} − Hⁿ)/Δt = Σ_walls [`Self::wall_heat_flow`] + ∫ s + this,
+    ///
+    /// (the SUPG weights sum to one over an element, Σ_a ∇N_a = 0), to the LU's
+    /// round-off; with no-slip walls it is ∫ ρ c T ∇·v, the penalty fluid's
+    /// compressibility.
+    pub fn advected_heat(&self, velocity: &[f64]) -> f64 {
+        let rho_c = self.props.density * self.props.specific_heat;
+        let mut total = 0.0;
+        for e in 0..self.mesh.n_elements() {
+            let nodes = self.mesh.element_nodes(e);
+            let (_, _, hx, hy) = self.mesh.element_box(e);
+            let w = 0.25 * hx * hy;
+            for &[xi, eta] in &GAUSS {
+                let (n, dx, dy) = shape(xi, eta, hx, hy);
+                let (mut adv, mut grad) = ([0.0; 2], [0.0; 2]);
+                for a in 0..4 {
+                    let k = nodes[a];
+                    adv[0] += n[a] * velocity[2 * k];
+                    adv[1] += n[a] * velocity[2 * k + 1];
+                    grad[0] += dx[a] * self.temperature[k];
+                    grad[1] += dy[a] * self.temperature[k];
+                }
+                total -= rho_c * (adv[0] * grad[0] + adv[1] * grad[1]) * w;
+            }
+        }
+        total
+    }
+
+    /// ∫ s dA (W per metre of depth): the volumetric source integrated with the
+    /// shape functions, as the assembly does.
+    pub fn source_heat(&self) -> f64 {
+        (0..self.mesh.n_elements())
+            .map(|e| {
+                let (_, _, hx, hy) = self.mesh.element_box(e);
+                let nodes = self.mesh.element_nodes(e);
+                0.25 * hx * hy * nodes.iter().map(|&k| self.source[k]).sum::<f64>()
             })
             .sum()
     }

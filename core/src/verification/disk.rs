@@ -259,6 +259,7 @@ impl DiskCase {
             max_step: self.max_step,
             safety: self.safety,
             fluid_support: self.fluid_support,
+            thermal: None,
         })
     }
 }

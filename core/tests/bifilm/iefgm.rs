@@ -61,6 +61,7 @@ fn falling_disk(
         max_step: 1e-3,
         safety: 0.5,
         fluid_support: 2.0,
+        thermal: None,
     }
 }
 
@@ -146,6 +147,7 @@ fn poiseuille_tracers(ny: usize) -> f64 {
         max_step: 5e-3,
         safety: 1.0,
         fluid_support: 2.0,
+        thermal: None,
     })
     .unwrap();
     sim.fluid_mut().set_body_force_with(|_, _, _| [g, 0.0]);
@@ -284,6 +286,7 @@ fn particle_leaving_the_domain_is_reported() {
         max_step: 5e-3,
         safety: 0.5,
         fluid_support: 2.0,
+        thermal: None,
     })
     .unwrap();
     let err = sim.advance(0.2).unwrap_err();
@@ -332,6 +335,7 @@ fn singular_fluid_mls_is_reported() {
         max_step: 1e-3,
         safety: 0.5,
         fluid_support: 2.0,
+        thermal: None,
     })
     .unwrap_err();
     eprintln!("{err}");
@@ -523,6 +527,7 @@ fn body_in_rigid_flow(
         max_step: dt,
         safety: 1.0,
         fluid_support: 2.0,
+        thermal: None,
     })
     .unwrap();
     let v: Vec<f64> = (0..mesh.n_nodes())

@@ -9,5 +9,6 @@ mod iefgm_disk;
 mod iefgm_extremes;
 mod iefgm_rigid;
 mod iefgm_soft;
+mod iefgm_thermal;
 mod scene_mutations;
 mod solid;

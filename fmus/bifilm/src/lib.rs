@@ -10,7 +10,7 @@
 pub mod outputs;
 
 use castfmu_core::bifilm::iefgm::{IefgmSimulation, IefgmState};
-use castfmu_core::bifilm::{bifilm_params, BifilmConfig, BifilmParam, FarField};
+use castfmu_core::bifilm::{bifilm_params, BifilmConfig, BifilmParam, FarField, ThermalWallKind};
 use castfmu_core::config::ParamValue;
 use castfmu_fmi2::model::{
     Fmi2Model, Log, LogLevel, SetPhase, StepOutcome, ValueReference, VariableError,
@@ -111,6 +111,17 @@ impl<'de> Deserialize<'de> for BifilmModel {
     }
 }
 
+/// Whether the simulation reads the far-field inputs: the velocities with
+/// `farfield.enabled`, the temperatures with a thermal wall of kind `farfield`.
+fn uses_farfield(config: &BifilmConfig) -> bool {
+    let t = &config.thermal;
+    config.farfield.enabled
+        || (config.physics.thermal
+            && [&t.left, &t.right, &t.bottom, &t.top]
+                .iter()
+                .any(|w| w.kind == ThermalWallKind::Farfield))
+}
+
 /// The simulation of a configuration (validated by `setup`), its walls from
 /// `farfield` when the far field is enabled.
 fn build_simulation(
@@ -147,17 +158,24 @@ impl BifilmModel {
             .unwrap_or_else(|| o.initial_value(&self.config, self.start_time))
     }
 
-    /// Applies the far-field inputs to the walls if enabled and changed.
+    /// Applies the far-field inputs to the walls when they changed: the velocities
+    /// with `farfield.enabled`, the temperatures to the thermal walls of kind
+    /// `farfield`.
     fn apply_farfield(&mut self) -> Result<(), String> {
         let Some(sim) = self.simulation.as_mut() else {
             return Ok(());
         };
-        if !self.config.farfield.enabled || self.applied.as_ref() == Some(&self.farfield) {
+        if !uses_farfield(&self.config) || self.applied.as_ref() == Some(&self.farfield) {
             return Ok(());
         }
+        if self.config.farfield.enabled {
+            self.farfield.apply(sim).map_err(|e| {
+                format!("the far-field inputs cannot be applied as wall data: {e}")
+            })?;
+        }
         self.farfield
-            .apply(sim)
-            .map_err(|e| format!("the far-field inputs cannot be applied as wall data: {e}"))?;
+            .apply_thermal(sim, &self.config)
+            .map_err(|e| format!("the far-field temperatures cannot be applied: {e}"))?;
         self.applied = Some(self.farfield.clone());
         Ok(())
     }
@@ -176,8 +194,9 @@ fn param_description(spec: &BifilmParam) -> String {
 }
 
 /// The units of the variables, in the order of the UnitDefinitions.
-const UNITS: [&str; 11] = [
-    "1", "m", "m2", "s", "m/s", "m/s2", "kg/m3", "Pa", "Pa.s", "rad", "rad/s",
+const UNITS: [&str; 19] = [
+    "1", "m", "m2", "s", "m/s", "m/s2", "kg/m3", "Pa", "Pa.s", "rad", "rad/s", "K", "J/m", "W/m",
+    "W/m2", "W/(m.K)", "W/(m2.K)", "J/(kg.K)", "1/K",
 ];
 
 fn build_model_info() -> ModelInfo {
@@ -235,10 +254,10 @@ impl Fmi2Model for BifilmModel {
             return value;
         }
         if let Some(p) = FARFIELD.from_vr(vr) {
-            let values = if p.field == 0 {
-                &self.farfield.u
-            } else {
-                &self.farfield.v
+            let values = match p.field {
+                0 => &self.farfield.u,
+                1 => &self.farfield.v,
+                _ => &self.farfield.temperature,
             };
             return Ok(values[p.index()]);
         }
@@ -256,17 +275,28 @@ impl Fmi2Model for BifilmModel {
         phase: SetPhase,
     ) -> Result<(), VariableError> {
         if let Some(p) = FARFIELD.from_vr(vr) {
-            if !value.is_finite() {
-                return Err(VariableError::Invalid(format!(
-                    "{} = {value} m/s is not allowed: must be a finite velocity",
-                    FARFIELD.name(p)
-                )));
-            }
-            let values = if p.field == 0 {
-                &mut self.farfield.u
-            } else {
-                &mut self.farfield.v
+            let points = self.farfield.u.len();
+            let values = match p.field {
+                0 | 1 if !value.is_finite() => {
+                    return Err(VariableError::Invalid(format!(
+                        "{} = {value} m/s is not allowed: must be a finite velocity",
+                        FARFIELD.name(p)
+                    )))
+                }
+                0 => &mut self.farfield.u,
+                1 => &mut self.farfield.v,
+                _ if !(value.is_finite() && value > 0.0 && value <= 1e4) => {
+                    return Err(VariableError::Invalid(format!(
+                        "{} = {value} K is not allowed: must be a temperature in (0, 1e4] K",
+                        FARFIELD.name(p)
+                    )))
+                }
+                _ => &mut self.farfield.temperature,
             };
+            if values.len() != points {
+                // A state written before the thermal far field: start from T0.
+                *values = vec![self.config.thermal.initial_temperature; points];
+            }
             values[p.index()] = value;
             return Ok(());
         }
@@ -336,7 +366,7 @@ impl Fmi2Model for BifilmModel {
         self.farfield.height = self.config.domain.height;
         // The solver starts with the inputs set so far as its walls (`setup`
         // validates every parameter together: ranges and cross-field rules).
-        let enabled = self.config.farfield.enabled;
+        let enabled = uses_farfield(&self.config);
         let sim = build_simulation(&self.config, enabled.then_some(&self.farfield))?;
         self.applied = enabled.then(|| self.farfield.clone());
         self.start_time = start_time;

@@ -1,8 +1,8 @@
-//! The outputs of Bifilm.fmu (the solid's motion and shape, the flow, the solver) and
-//! its far-field inputs `farfield.u[i,j]`, `farfield.v[i,j]` (DESIGN.md "Exchanging
-//! fields").
+//! The outputs of Bifilm.fmu (the solid's motion and shape, the flow, the heat, the
+//! solver) and its far-field inputs `farfield.u[i,j]`, `farfield.v[i,j]`,
+//! `farfield.T[i,j]` (DESIGN.md "Exchanging fields").
 
-use castfmu_core::bifilm::iefgm::IefgmSimulation;
+use castfmu_core::bifilm::iefgm::{IefgmSimulation, ThermalDiagnostics};
 use castfmu_core::bifilm::{BifilmConfig, ShapeKind};
 use castfmu_fmi2::grid::{Grid, GridField};
 use castfmu_fmi2::model::ValueReference;
@@ -28,10 +28,18 @@ pub enum Output {
     Time,
     /// Integer: internal coupled steps since the start.
     Substeps,
+    SolidTemperature,
+    HeatContent,
+    HeatFlowBottom,
+    HeatFlowTop,
+    HeatFlowLeft,
+    HeatFlowRight,
+    AdvectedHeat,
+    ThermalBalance,
 }
 
 /// (output, value reference, name, unit, description).
-pub const OUTPUTS: [(Output, ValueReference, &str, &str, &str); 16] = [
+pub const OUTPUTS: [(Output, ValueReference, &str, &str, &str); 24] = [
     (
         Output::CentroidX,
         1,
@@ -144,6 +152,62 @@ pub const OUTPUTS: [(Output, ValueReference, &str, &str, &str); 16] = [
         "",
         "Internal coupled steps taken since the start",
     ),
+    (
+        Output::SolidTemperature,
+        40,
+        "solid.temperature",
+        "K",
+        "Temperature of the liquid at the solid's centroid, the solid's own (physics.thermal; 0 when off)",
+    ),
+    (
+        Output::HeatContent,
+        41,
+        "thermal.heat_content",
+        "J/m",
+        "Heat content of the domain, integral of rho c T (physics.thermal; 0 when off)",
+    ),
+    (
+        Output::HeatFlowBottom,
+        42,
+        "thermal.wall_heat_flow_bottom",
+        "W/m",
+        "Heat entering the liquid through the bottom wall in the last internal step",
+    ),
+    (
+        Output::HeatFlowTop,
+        43,
+        "thermal.wall_heat_flow_top",
+        "W/m",
+        "Heat entering the liquid through the top wall in the last internal step",
+    ),
+    (
+        Output::HeatFlowLeft,
+        44,
+        "thermal.wall_heat_flow_left",
+        "W/m",
+        "Heat entering the liquid through the left wall in the last internal step",
+    ),
+    (
+        Output::HeatFlowRight,
+        45,
+        "thermal.wall_heat_flow_right",
+        "W/m",
+        "Heat entering the liquid through the right wall in the last internal step",
+    ),
+    (
+        Output::AdvectedHeat,
+        46,
+        "thermal.advected_heat",
+        "W/m",
+        "Heat carried in by the flow in the last internal step, -integral of rho c v.grad T",
+    ),
+    (
+        Output::ThermalBalance,
+        47,
+        "thermal.balance_residual",
+        "1",
+        "Relative residual of the last internal step's heat balance (dH against dt times the wall and advected heat)",
+    ),
 ];
 
 /// The far-field inputs `farfield.u[i,j]`, `farfield.v[i,j]` (m/s) on the exchange grid
@@ -162,12 +226,18 @@ pub const FARFIELD: Grid = Grid {
             unit: "m/s",
             what: "Far-field fluid velocity, y component, at",
         },
+        GridField {
+            name: "farfield.T",
+            base: 40_000,
+            unit: "K",
+            what: "Far-field temperature (the thermal walls of kind farfield; start 550 K) at",
+        },
     ],
     causality: Causality::Input,
     initial: None,
     start: Some(0.0),
     span: "spanning [0, domain.width] × [0, domain.height]; the wall velocities when \
-           farfield.enabled",
+           farfield.enabled, the wall temperatures of the thermal walls of kind farfield",
 };
 
 impl Output {
@@ -257,6 +327,16 @@ impl Output {
             },
             Output::FrontalWidth => s.size,
             Output::Time => start_time,
+            Output::SolidTemperature if config.physics.thermal => {
+                config.thermal.initial_temperature
+            }
+            Output::HeatContent if config.physics.thermal => {
+                config.fluid.density
+                    * config.thermal.specific_heat
+                    * config.thermal.initial_temperature
+                    * config.domain.width
+                    * config.domain.height
+            }
             _ => 0.0,
         }
     }
@@ -284,8 +364,29 @@ pub fn output_values(sim: &IefgmSimulation, start_time: f64) -> Vec<f64> {
             Output::StableStep => sim.stable_step(),
             Output::Time => start_time + sim.time(),
             Output::Substeps => d.substeps as f64,
+            o => thermal_output(o, d.thermal.as_ref()),
         })
         .collect()
+}
+
+/// A thermal output (0 for an isothermal simulation).
+fn thermal_output(o: Output, t: Option<&ThermalDiagnostics>) -> f64 {
+    let Some(t) = t else {
+        return 0.0;
+    };
+    // Wall::ALL order: bottom, top, left, right.
+    let q = t.balance.wall_heat_flow;
+    match o {
+        Output::SolidTemperature => t.solid_temperature,
+        Output::HeatContent => t.heat_content,
+        Output::HeatFlowBottom => q[0],
+        Output::HeatFlowTop => q[1],
+        Output::HeatFlowLeft => q[2],
+        Output::HeatFlowRight => q[3],
+        Output::AdvectedHeat => t.balance.advected,
+        Output::ThermalBalance => t.balance.residual,
+        _ => 0.0,
+    }
 }
 
 #[cfg(test)]
@@ -306,6 +407,6 @@ mod tests {
             let vr = FARFIELD.value_reference(p);
             assert!(seen.insert(vr), "{p:?} reuses vr {vr}");
         }
-        assert_eq!(seen.len(), OUTPUTS.len() + 2 * GRID_NX * GRID_NY);
+        assert_eq!(seen.len(), OUTPUTS.len() + 3 * GRID_NX * GRID_NY);
     }
 }

@@ -8,7 +8,10 @@ use std::path::Path;
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
-use super::png::{draw_err, ensure_font_registered, number_label, PngError, FAMILY};
+use super::png::{
+    draw_color_bar, draw_err, ensure_font_registered, finite_range, normalize, number_label,
+    viridis, PngError, FAMILY,
+};
 
 /// What one frame shows (SI units; the picture is in mm).
 #[derive(Debug, Clone, Copy)]
@@ -23,6 +26,9 @@ pub struct FsiFrame<'a> {
     pub particles: &'a [[f64; 2]],
     /// Gauss points of the solid's background cells (m).
     pub gauss_points: &'a [[f64; 2]],
+    /// Nodal temperatures (K), node `i + nx' j`, drawn as the background colour with
+    /// its colour bar (`None`: isothermal, a white background).
+    pub temperature: Option<&'a [f64]>,
     /// Simulated time (s).
     pub time: f64,
     /// Title before the time.
@@ -54,6 +60,15 @@ pub fn write_fsi_frame(path: &Path, frame: &FsiFrame) -> Result<(u32, u32), PngE
     let [x0, x1, y0, y1] = extent_mm(frame);
     let (map_w, map_h) = map_size(x1 - x0, y1 - y0);
     let vmax = max_speed(frame);
+    if let Some(t) = frame.temperature {
+        if t.len() != nxn * nyn {
+            return Err(PngError::NoData {
+                path: path.to_path_buf(),
+                reason: format!("{} temperatures for a {nxn} × {nyn} node mesh", t.len()),
+            });
+        }
+    }
+    let t_range = frame.temperature.and_then(finite_range);
     let title = format!(
         "{} at t = {} s, max |v| = {} m/s",
         frame.title,
@@ -66,9 +81,11 @@ pub fn write_fsi_frame(path: &Path, frame: &FsiFrame) -> Result<(u32, u32), PngE
     const X_LABELS: u32 = 40;
     const Y_LABELS: u32 = 55;
     const TITLE: u32 = 40;
+    const BAR: u32 = 140;
     let chart_w = map_w + Y_LABELS + 2 * MARGIN;
     let chart_h = map_h + X_LABELS + 2 * MARGIN;
-    let width = chart_w.max(11 * title.chars().count() as u32 + 30);
+    let bar_w = if t_range.is_some() { BAR } else { 0 };
+    let width = (chart_w + bar_w).max(11 * title.chars().count() as u32 + 30);
     let height = TITLE + chart_h;
     let root = BitMapBackend::new(path, (width, height)).into_drawing_area();
     root.fill(&WHITE).map_err(&e)?;
@@ -79,7 +96,7 @@ pub fn write_fsi_frame(path: &Path, frame: &FsiFrame) -> Result<(u32, u32), PngE
         TextStyle::from((FAMILY, 20).into_font()).color(&BLACK),
     ))
     .map_err(&e)?;
-    let (body, _) = rest.split_horizontally(chart_w);
+    let (body, bar_area) = rest.split_horizontally(chart_w);
     let mut chart = ChartBuilder::on(&body)
         .margin(MARGIN)
         .x_label_area_size(X_LABELS)
@@ -97,6 +114,11 @@ pub fn write_fsi_frame(path: &Path, frame: &FsiFrame) -> Result<(u32, u32), PngE
         .axis_desc_style((FAMILY, 15))
         .draw()
         .map_err(&e)?;
+    if let (Some(t), Some((lo, hi))) = (frame.temperature, t_range) {
+        draw_temperature(&mut chart, frame, t, (lo, hi), path)?;
+        let rows = chart.plotting_area().get_pixel_range().1;
+        draw_color_bar(&bar_area, rows, lo, hi, "T (K)", path)?;
+    }
     draw_fluid_mesh(&mut chart, frame, path)?;
     draw_velocity_arrows(&mut chart, frame, vmax, path)?;
     draw_solid_and_legend(&mut chart, frame, path)?;
@@ -139,6 +161,35 @@ fn max_speed(frame: &FsiFrame) -> f64 {
     let nodes = frame.xs.len() * frame.ys.len();
     let speed = |k: usize| frame.velocity[2 * k].hypot(frame.velocity[2 * k + 1]);
     (0..nodes).map(speed).fold(0.0, f64::max)
+}
+
+/// The temperature as each element's mean on the viridis scale over `[lo, hi]` (K).
+fn draw_temperature<'a, DB: DrawingBackend + 'a>(
+    chart: &mut MmChart<'a, DB>,
+    frame: &FsiFrame,
+    t: &[f64],
+    (lo, hi): (f64, f64),
+    path: &Path,
+) -> Result<(), PngError> {
+    let e = draw_err(path);
+    let nxn = frame.xs.len();
+    let mut cells = Vec::with_capacity((nxn - 1) * (frame.ys.len() - 1));
+    for j in 0..frame.ys.len() - 1 {
+        for i in 0..nxn - 1 {
+            let k = i + nxn * j;
+            let mean = 0.25 * (t[k] + t[k + 1] + t[k + nxn] + t[k + nxn + 1]);
+            let colour = viridis(normalize(mean, lo, hi)).mix(0.55).filled();
+            cells.push(Rectangle::new(
+                [
+                    (frame.xs[i] * MM, frame.ys[j] * MM),
+                    (frame.xs[i + 1] * MM, frame.ys[j + 1] * MM),
+                ],
+                colour,
+            ));
+        }
+    }
+    chart.draw_series(cells).map_err(&e)?;
+    Ok(())
 }
 
 /// The fluid mesh in light grey.

@@ -401,13 +401,13 @@ fn map_pixels(lx: f64, ly: f64, longer: u32) -> (u32, u32) {
     )
 }
 
-fn finite_range(values: &[f64]) -> Option<(f64, f64)> {
+pub(crate) fn finite_range(values: &[f64]) -> Option<(f64, f64)> {
     let mut it = values.iter().copied().filter(|v| v.is_finite());
     let first = it.next()?;
     Some(it.fold((first, first), |(a, b), v| (a.min(v), b.max(v))))
 }
 
-fn normalize(v: f64, lo: f64, hi: f64) -> f64 {
+pub(crate) fn normalize(v: f64, lo: f64, hi: f64) -> f64 {
     if hi > lo {
         (v - lo) / (hi - lo)
     } else {
@@ -450,7 +450,7 @@ fn color_bar_ticks(lo: f64, hi: f64) -> Vec<f64> {
 
 /// A vertical colour bar spanning backend rows `rows`, with the min/max values
 /// written at its ends, round values between them and the unit.
-fn draw_color_bar(
+pub(crate) fn draw_color_bar(
     area: &DrawingArea<BitMapBackend, Shift>,
     rows: Range<i32>,
     lo: f64,

@@ -52,6 +52,8 @@ pub(super) fn run_bifilm(opts: &RunOptions, scene_toml: &str) -> anyhow::Result<
             .apply(&mut sim)
             .map_err(|e| anyhow!("scene `{scene}`: {e}"))?;
     }
+    // Thermal walls of kind `farfield` take the FMU's start values (550 K) in a native
+    // run, as `setup` gave them.
     let mut writer = BifilmWriter::create(&out_dir, &config, &sim)?;
     let progress = Progress::start("bifilm", config.run.end);
     let end = config.run.end;
@@ -157,6 +159,11 @@ impl BifilmWriter {
             .point_data
             .push(("velocity", 2, fluid.velocity().to_vec()));
         piece.cell_data.push(("pressure", fluid.element_pressure()));
+        if let Some(th) = sim.thermal() {
+            piece
+                .point_data
+                .push(("temperature", 1, th.heat().temperature().to_vec()));
+        }
         self.fluid_vtk.write_piece_step(sim.time(), &piece)?;
         let mut particles = UnstructuredPiece::point_set(sim.particles());
         let velocities: Vec<f64> = sim
@@ -185,8 +192,13 @@ impl BifilmWriter {
                 velocity: fluid.velocity(),
                 particles: sim.particles(),
                 gauss_points: &gauss,
+                temperature: sim.thermal().map(|th| th.heat().temperature()),
                 time: sim.time(),
-                title: "Fluid velocity and solid",
+                title: if sim.thermal().is_some() {
+                    "Temperature, fluid velocity and solid"
+                } else {
+                    "Fluid velocity and solid"
+                },
             },
         )?;
         self.files.push(path);
@@ -384,6 +396,26 @@ impl BifilmWriter {
             "1",
             "largest relative force-balance residual seen at a communication point",
         );
+        if let Some(t) = d.thermal {
+            summary.metric(
+                "solid_temperature",
+                t.solid_temperature,
+                "K",
+                "temperature at the solid's centroid at the end",
+            );
+            summary.metric(
+                "max_thermal_balance_residual",
+                self.max_abs(Output::ThermalBalance),
+                "1",
+                "largest relative heat-balance residual of a step seen at a communication point",
+            );
+            summary.metric(
+                "max_fluid_speed",
+                self.max_abs(Output::FluidMaxSpeed),
+                "m/s",
+                "largest nodal fluid speed seen (the convection's strength)",
+            );
+        }
         summary
     }
 }
