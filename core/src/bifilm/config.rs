@@ -449,6 +449,10 @@ pub struct BifilmThermalConfig {
     pub expansion: f64,
     /// Initial temperature T0 of the liquid (K).
     pub initial_temperature: f64,
+    /// Start the liquid at the far field's temperature (the grid's bilinear
+    /// interpolation at every node) instead of the uniform T0: a bifilm immersed in a
+    /// casting's temperature field (`castfmu couple` sets it).
+    pub initial_from_farfield: bool,
     /// T_ref of the buoyancy −ρf β_T (T − T_ref) g (K).
     pub reference_temperature: f64,
     /// Pre-heat (s): the liquid convects this long before the solid is placed.
@@ -470,6 +474,7 @@ impl Default for BifilmThermalConfig {
             specific_heat: 180.0,
             expansion: 1.2e-4,
             initial_temperature: 550.0,
+            initial_from_farfield: false,
             reference_temperature: 550.0,
             preheat: 0.0,
             left: ThermalWallConfig::default(),

@@ -509,6 +509,11 @@ fn thermal_params() -> Vec<BifilmParam> {
             TEMPERATURE,
             thermal.initial_temperature
         ),
+        bool_param!(
+            "thermal.initial_from_farfield",
+            "Start the liquid at the far field's temperature farfield.T (bilinear over the grid) instead of the uniform initial_temperature",
+            thermal.initial_from_farfield
+        ),
         real_param!(
             "thermal.reference_temperature",
             "K",

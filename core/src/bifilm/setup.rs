@@ -181,6 +181,22 @@ impl BifilmConfig {
             },
             walls,
             initial: t.initial_temperature,
+            initial_field: t
+                .initial_from_farfield
+                .then(|| {
+                    (0..mesh.n_nodes())
+                        .map(|k| {
+                            let [x, y] = mesh.node_xy(k);
+                            farfield.temperature_at(x, y)
+                        })
+                        .collect::<Option<Vec<f64>>>()
+                        .ok_or_else(|| ConfigError::Inconsistent {
+                            key: "thermal.initial_from_farfield".into(),
+                            value: "true".into(),
+                            reason: "the far field carries no temperature".into(),
+                        })
+                })
+                .transpose()?,
             expansion: t.expansion,
             reference_temperature: t.reference_temperature,
             preheat: t.preheat,

@@ -74,6 +74,7 @@ fn cavity_with_tracer(rayleigh: f64, n: usize) -> IefgmSetup {
                 ..ThermalWalls::insulated()
             },
             initial: 0.5,
+            initial_field: None,
             expansion: 1.0,
             reference_temperature: 0.5,
             preheat: 0.0,

@@ -62,7 +62,7 @@ pub struct BifilmRun {
     pub spec: BifilmSpec,
     pub phase: Phase,
     unit: Option<Box<dyn Unit>>,
-    /// farfield.u[...] then farfield.v[...].
+    /// farfield.u[...] then farfield.v[...] (then farfield.T[...] for a thermal bifilm).
     farfield: Vec<u32>,
     outputs: Vec<u32>,
     /// The last outputs read, in [`real_outputs`] order.
@@ -70,7 +70,8 @@ pub struct BifilmRun {
     /// Position in the casting (m) and the liquid fraction there, at the last step.
     pub position: [f64; 2],
     pub liquid_fraction: f64,
-    /// The far field last sent (interstitial velocity), `[u..., v...]`.
+    /// The far field last sent (interstitial velocity, then the temperature for a
+    /// thermal bifilm), `[u..., v...(, T...)]`.
     pub sent: Vec<f64>,
     /// Pore origins (1/m³) it sent back, and whether the casting has them.
     pub origins: f64,
@@ -141,8 +142,8 @@ impl BifilmRun {
     ) -> anyhow::Result<()> {
         set_parameters(unit.as_mut(), bifilm_params(), &self.spec.config)?;
         let grid = ExchangeGrid::fmu(1.0, 1.0);
-        let mut farfield = Vec::with_capacity(2 * GRID_POINTS);
-        for field in ["farfield.u", "farfield.v"] {
+        let mut farfield = Vec::with_capacity(3 * GRID_POINTS);
+        for field in self.farfield_names() {
             for j in 0..grid.ny {
                 for i in 0..grid.nx {
                     farfield.push(unit.vr(&format!("{field}[{},{}]", i + 1, j + 1))?);
@@ -152,7 +153,7 @@ impl BifilmRun {
         self.outputs = real_outputs()
             .map(|name| unit.vr(name))
             .collect::<anyhow::Result<_>>()?;
-        self.sent = window.interstitial();
+        self.sent = self.far_field(window);
         unit.initialize(time, (&farfield, &self.sent))?;
         self.farfield = farfield;
         self.unit = Some(unit);
@@ -165,9 +166,28 @@ impl BifilmRun {
         Ok(())
     }
 
+    /// The far-field inputs it takes: velocities, and the temperature with heat.
+    fn farfield_names(&self) -> &'static [&'static str] {
+        if self.spec.config.physics.thermal {
+            &["farfield.u", "farfield.v", "farfield.T"]
+        } else {
+            &["farfield.u", "farfield.v"]
+        }
+    }
+
+    /// Its far field from `window`: the interstitial velocity (window.rs), then
+    /// `window.T` for a thermal bifilm.
+    fn far_field(&self, window: &WindowSample) -> Vec<f64> {
+        let mut sent = window.interstitial();
+        if self.spec.config.physics.thermal {
+            sent.extend_from_slice(&window.temperature);
+        }
+        sent
+    }
+
     /// Sends the far field of `window` for the coming step.
     pub fn send(&mut self, window: &WindowSample) -> Result<(), UnitError> {
-        self.sent = window.interstitial();
+        self.sent = self.far_field(window);
         match self.unit.as_deref_mut() {
             Some(unit) => unit.set_reals(&self.farfield, &self.sent),
             None => Ok(()),

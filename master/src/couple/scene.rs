@@ -6,7 +6,7 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::{anyhow, bail, Context as _};
-use castfmu_core::bifilm::BifilmConfig;
+use castfmu_core::bifilm::{BifilmConfig, ThermalWallKind};
 use castfmu_core::casting::CastingConfig;
 use castfmu_core::config::error::parse_toml;
 use castfmu_core::config::COUPLE_MODEL_NAME;
@@ -383,8 +383,17 @@ fn resolve_bifilm(
     if let Some(name) = preset.or(part.preset.as_deref()) {
         config.numerics.preset = parse_preset(name)?;
     }
-    // The far field is the chain's point: the casting's window drives the walls.
+    // The far field is the chain's point: the casting's window drives the walls —
+    // with heat, their temperatures too, and the liquid starts at the casting's
+    // temperature over the box (buoyancy relative to the scene's T_ref).
     config.farfield.enabled = true;
+    if config.physics.thermal {
+        let t = &mut config.thermal;
+        for wall in [&mut t.left, &mut t.right, &mut t.bottom, &mut t.top] {
+            wall.kind = ThermalWallKind::Farfield;
+        }
+        t.initial_from_farfield = true;
+    }
     Ok(BifilmSpec {
         fmu: part
             .fmu

@@ -119,7 +119,10 @@ pub fn write_fsi_frame(path: &Path, frame: &FsiFrame) -> Result<(u32, u32), PngE
         let rows = chart.plotting_area().get_pixel_range().1;
         draw_color_bar(&bar_area, rows, lo, hi, "T (K)", path)?;
     }
-    draw_fluid_mesh(&mut chart, frame, path)?;
+    if t_range.is_none() {
+        // Over a temperature map the element colours show the mesh already.
+        draw_fluid_mesh(&mut chart, frame, path)?;
+    }
     draw_velocity_arrows(&mut chart, frame, vmax, path)?;
     draw_solid_and_legend(&mut chart, frame, path)?;
     root.present().map_err(&e)?;

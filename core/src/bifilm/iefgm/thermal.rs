@@ -33,6 +33,9 @@ pub struct ThermalSetup {
     pub walls: ThermalWalls,
     /// Uniform initial temperature T0 (K).
     pub initial: f64,
+    /// Initial nodal temperatures (K) instead of the uniform T0 (the far field's,
+    /// interpolated: a bifilm immersed in a casting's temperature field).
+    pub initial_field: Option<Vec<f64>>,
     /// Thermal expansion coefficient β_T (1/K) of the buoyancy.
     pub expansion: f64,
     /// T_ref (K): the buoyancy vanishes there; the solid's excess density ρs − ρf
@@ -94,13 +97,16 @@ impl Thermal {
                 });
             }
         }
-        let heat = HeatSolver::new(
+        let mut heat = HeatSolver::new(
             fluid.mesh().clone(),
             setup.properties,
             HeatNumerics { supg: true },
             setup.walls,
             setup.initial,
         )?;
+        if let Some(field) = &setup.initial_field {
+            heat.set_temperature(field)?;
+        }
         Ok(Self {
             heat,
             expansion: setup.expansion,
