@@ -162,20 +162,14 @@ fn moving_the_window_and_sending_no_origins_leaves_the_casting_bit_for_bit() {
     assert_eq!(with, without, "moving the window changed the casting");
 }
 
-#[test]
-fn the_far_field_is_the_window_over_the_liquid_fraction_unchanged() {
-    let dir = tempfile::tempdir().unwrap();
+/// A chain scene with one bifilm of `bifilm_scene` low in the plate, the casting
+/// stepped through Casting.fmu to 34 s (into the mush), its window sampled over the
+/// bifilm's box (checked against the native model's), and the bifilm immersed there.
+fn immersed_at_34_s(dir: &Path, bifilm_scene: &str) -> (BifilmRun, window::WindowSample) {
     let path = write_scene(
-        dir.path(),
+        dir,
         "",
-        &tracer(
-            "low",
-            &scene_path("bifilm-tracer-melt.toml"),
-            0.02,
-            34.0,
-            1.0,
-            "",
-        ),
+        &tracer("low", &scene_path(bifilm_scene), 0.02, 34.0, 1.0, ""),
     );
     let scene = CoupleScene::load(&path, None, &fmu_dir()).unwrap();
     let casting_fmu = load_fmu("Casting");
@@ -199,23 +193,21 @@ fn the_far_field_is_the_window_over_the_liquid_fraction_unchanged() {
     native.set_window(&placed).unwrap();
     assert_eq!(sample.temperature, native.window_temperature());
     assert_eq!(sample.liquid_fraction, native.window_liquid_fraction());
-    let mushy = sample
-        .liquid_fraction
-        .iter()
-        .filter(|&&g| g > 0.0 && g < 1.0)
-        .count();
-    assert!(mushy > 0, "the window should reach into the mush at 34 s");
     bifilm
         .immerse(
             Box::new(FmiUnit::instantiate(&bifilm_fmu, "exchange-bifilm").unwrap()),
             34.0,
             &sample,
-            dir.path(),
+            dir,
         )
         .unwrap();
-    let unit = bifilm.unit_mut().unwrap();
+    (bifilm, sample)
+}
+
+/// The values of the grid inputs `fields` of `unit`, field after field.
+fn grid_inputs(unit: &mut dyn Unit, fields: &[&str]) -> Vec<f64> {
     let mut names = Vec::new();
-    for field in ["farfield.u", "farfield.v"] {
+    for field in fields {
         for j in 1..=GRID_NY {
             for i in 1..=GRID_NX {
                 names.push(format!("{field}[{i},{j}]"));
@@ -225,6 +217,21 @@ fn the_far_field_is_the_window_over_the_liquid_fraction_unchanged() {
     let vrs: Vec<u32> = names.iter().map(|n| unit.vr(n).unwrap()).collect();
     let mut received = vec![0.0; vrs.len()];
     unit.get_reals(&vrs, &mut received).unwrap();
+    received
+}
+
+#[test]
+fn the_far_field_is_the_window_over_the_liquid_fraction_unchanged() {
+    let dir = tempfile::tempdir().unwrap();
+    let (mut bifilm, sample) = immersed_at_34_s(dir.path(), "bifilm-tracer-melt.toml");
+    let grid = bifilm.grid();
+    let mushy = sample
+        .liquid_fraction
+        .iter()
+        .filter(|&&g| g > 0.0 && g < 1.0)
+        .count();
+    assert!(mushy > 0, "the window should reach into the mush at 34 s");
+    let received = grid_inputs(bifilm.unit_mut().unwrap(), &["farfield.u", "farfield.v"]);
     // Exact: the division is the only arithmetic between the two FMUs.
     for k in 0..GRID_POINTS {
         let g = sample.liquid_fraction[k];
@@ -247,6 +254,39 @@ fn the_far_field_is_the_window_over_the_liquid_fraction_unchanged() {
             nx: GRID_NX,
             ny: GRID_NY
         }
+    );
+}
+
+/// A thermal bifilm gets the casting's temperature: `window.T` arrives as
+/// `farfield.T` unchanged (exact: nothing between the two FMUs), and the liquid in
+/// the box starts at it — the solid's temperature is the window's at its centroid to
+/// 1 % of the window's temperature range (the box's Q4 field interpolates the grid's
+/// bilinear samples at its nodes: equal at the grid points, within the grid's
+/// curvature between them).
+#[test]
+fn a_thermal_bifilm_gets_window_t_as_its_far_field_and_starts_at_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let (mut bifilm, sample) = immersed_at_34_s(dir.path(), "bifilm-tracer-melt-thermal.toml");
+    let received = grid_inputs(bifilm.unit_mut().unwrap(), &["farfield.T"]);
+    assert_eq!(received, sample.temperature);
+    let (lo, hi) = sample
+        .temperature
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &t| {
+            (l.min(t), h.max(t))
+        });
+    assert!(hi - lo > 0.1, "the window should span a temperature gradient at 34 s");
+    let index = |name: &str| {
+        castfmu::couple::bifilm::real_outputs()
+            .position(|o| o == name)
+            .unwrap()
+    };
+    let solid_t = bifilm.last[index("solid.temperature")];
+    let [x, y] = bifilm.position;
+    let want = sample.at(&sample.temperature, x, y);
+    assert!(
+        (solid_t - want).abs() <= 0.01 * (hi - lo),
+        "solid.temperature {solid_t} K, the window's {want} K there (range {lo}..{hi} K)"
     );
 }
 
