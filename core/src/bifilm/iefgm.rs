@@ -1241,7 +1241,7 @@ impl IefgmSimulation {
             + self
                 .thermal
                 .as_ref()
-                .map_or(0.0, |th| th.buoyancy_work(&self.fluid, &self.node_area, dt));
+                .map_or(0.0, |th| th.buoyancy_work(&self.fluid, dt));
         let energy = self.energy();
         let budget = self.energy0 + (self.gravity_work + work).max(0.0);
         if let Err(e) = self.energy_check(energy, budget, dt, t_new) {

@@ -342,11 +342,11 @@ const G: f64 = 0.577_350_269_189_625_8;
 /// Reference coordinates of the four element nodes (counter-clockwise).
 const CORNERS: [[f64; 2]; 4] = [[-1.0, -1.0], [1.0, -1.0], [1.0, 1.0], [-1.0, 1.0]];
 /// The 2 × 2 Gauss points (also the heat solve's, [`heat`]).
-const GAUSS: [[f64; 2]; 4] = [[-G, -G], [G, -G], [G, G], [-G, G]];
+pub(crate) const GAUSS: [[f64; 2]; 4] = [[-G, -G], [G, -G], [G, G], [-G, G]];
 
 /// Bilinear shape functions and their x, y derivatives on a rectangle of sides
 /// (hx, hy) at reference point (ξ, η): N_a = (1 + ξ_a ξ)(1 + η_a η)/4.
-fn shape(xi: f64, eta: f64, hx: f64, hy: f64) -> ([f64; 4], [f64; 4], [f64; 4]) {
+pub(crate) fn shape(xi: f64, eta: f64, hx: f64, hy: f64) -> ([f64; 4], [f64; 4], [f64; 4]) {
     let mut n = [0.0; 4];
     let mut dx = [0.0; 4];
     let mut dy = [0.0; 4];

@@ -323,3 +323,66 @@ fn a_thermal_state_restores_and_continues() {
     let err = cold.restore(&back).unwrap_err().to_string();
     assert!(err.contains("temperature"), "{err}");
 }
+
+/// Stability at the extremes: the hot wall 0 to 1000 K above the liquid, β_T from 0
+/// to 10× the nominal 1.2e-4 1/K, the elastic disk of ch. IV's stiffness in the
+/// implicit scheme: every run either completes with finite fields and its heat
+/// balance to round-off (1e-9, as above), or stops with an error that names the
+/// step's time — never a NaN, never a hang (each run is 0.05 s of simulated time).
+#[test]
+fn heat_at_the_extremes_gives_a_valid_run_or_a_clear_error() {
+    for delta_t in [0.0, 50.0, 1000.0] {
+        for expansion in [0.0, 1.2e-4, 1.2e-3] {
+            let mut c = heated_box();
+            c.coupling.mode = ModeKind::Elastic;
+            c.solid.youngs_modulus = 3e3;
+            c.thermal.right.temperature = c.thermal.initial_temperature + delta_t;
+            c.thermal.expansion = expansion;
+            let mut sim = IefgmSimulation::new(c.setup().unwrap()).unwrap();
+            match sim.advance(0.05) {
+                Ok(_) => {
+                    let d = sim.diagnostics();
+                    let t = d.thermal.unwrap();
+                    assert!(d.fluid_max_speed.is_finite() && t.solid_temperature.is_finite());
+                    // The balance in absolute terms: 1e-9 of the heat exchanged
+                    // plus 1e-15 of the heat content (its sum's round-off) — with
+                    // ΔT = 0 nothing is exchanged and only round-off is left.
+                    let b = t.balance;
+                    let inflow = b.wall_heat_flow.iter().sum::<f64>() + b.advected;
+                    let exchanged = b.heat_change.abs().max(
+                        b.step * (b.wall_heat_flow.iter().map(|q| q.abs()).sum::<f64>() + b.advected.abs()),
+                    );
+                    let error = (b.heat_change - b.step * inflow).abs();
+                    assert!(
+                        error <= 1e-9 * exchanged + 1e-15 * b.heat_before,
+                        "ΔT {delta_t} K, β {expansion}: heat balance off by {error:e} J/m \
+                         ({exchanged:e} J/m exchanged)"
+                    );
+                    let heat = sim.thermal().unwrap().heat();
+                    let (lo, hi) = heat
+                        .temperature()
+                        .iter()
+                        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &x| {
+                            (l.min(x), h.max(x))
+                        });
+                    // Backward Euler with SUPG: no overshoot beyond the data's range
+                    // by more than a few per cent of ΔT.
+                    let slack = 0.05 * delta_t + 1e-9;
+                    assert!(
+                        lo >= 550.0 - slack && hi <= 550.0 + delta_t + slack,
+                        "ΔT {delta_t} K, β {expansion}: T in [{lo}, {hi}] K"
+                    );
+                    println!(
+                        "ΔT {delta_t:6} K, β {expansion:.1e}: ok, max |v| {:.3e} m/s, T in [{lo:.2}, {hi:.2}] K",
+                        d.fluid_max_speed
+                    );
+                }
+                Err(e) => {
+                    let text = e.to_string();
+                    println!("ΔT {delta_t} K, β {expansion}: {text}");
+                    assert!(text.contains("t = "), "the error names the time: {text}");
+                }
+            }
+        }
+    }
+}

@@ -22,7 +22,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::flow::heat::{HeatError, HeatNumerics, HeatSolver, ThermalProperties, ThermalWalls};
-use crate::flow::{FluidSolver, Wall};
+use crate::flow::{shape, FluidSolver, Wall, GAUSS};
 
 /// Everything the energy equation of a coupled simulation needs.
 #[derive(Debug, Clone, PartialEq)]
@@ -55,8 +55,12 @@ pub struct ThermalBalance {
     pub advected: f64,
     /// H^{n+1} − Hⁿ (J/m).
     pub heat_change: f64,
-    /// |ΔH − Δt (Σ Q_wall + advected)| / max(|ΔH|, Δt Σ|Q_wall|, Δt |advected|):
-    /// round-off when the step conserves heat.
+    /// Hⁿ, the heat content before the step (J/m).
+    pub heat_before: f64,
+    /// The step Δt (s).
+    pub step: f64,
+    /// |ΔH − Δt (Σ Q_wall + advected)| / max(|ΔH|, Δt Σ|Q_wall|, Δt |advected|,
+    /// 1e-12 H): round-off when the step conserves heat.
     pub residual: f64,
 }
 
@@ -150,10 +154,13 @@ impl Thermal {
         let advected = self.heat.advected_heat(velocity);
         let heat_change = self.heat.heat_content() - before;
         let inflow: f64 = wall_heat_flow.iter().sum::<f64>() + advected;
+        // The floor 1e-12 H: the round-off of the heat content's own sum, so that a
+        // step that exchanges no heat at all reads 0-ish, not round-off/round-off.
         let scale = heat_change
             .abs()
             .max(dt * wall_heat_flow.iter().map(|q| q.abs()).sum::<f64>())
-            .max(dt * advected.abs());
+            .max(dt * advected.abs())
+            .max(1e-12 * before.abs());
         let residual = if scale > 0.0 {
             (heat_change - dt * inflow).abs() / scale
         } else {
@@ -163,6 +170,8 @@ impl Thermal {
             wall_heat_flow,
             advected,
             heat_change,
+            heat_before: before,
+            step: dt,
             residual,
         };
         Ok(self.last)
@@ -180,17 +189,33 @@ impl Thermal {
         });
     }
 
-    /// Work of the buoyancy on the fluid velocity `v` (interleaved) over `dt` (J/m),
-    /// lumped with the nodal areas `node_area` as the fluid's kinetic energy is.
-    pub fn buoyancy_work(&self, fluid: &FluidSolver, node_area: &[f64], dt: f64) -> f64 {
-        let v = fluid.velocity();
-        dt * fluid
-            .body_force
-            .iter()
-            .zip(node_area)
-            .enumerate()
-            .map(|(k, (f, a))| a * (f[0] * v[2 * k] + f[1] * v[2 * k + 1]))
-            .sum::<f64>()
+    /// Work of the buoyancy on the fluid's velocity over `dt` (J/m): Δt ∫ f·v dA with
+    /// both interpolated by the Q4 shape functions and the assembly's 2 × 2 Gauss rule
+    /// — the work the discrete load does. (A lumped Σ_k A_k f_k·v_k misses the thin
+    /// hot layer of a wall whose nodes do not move, and the energy check would then
+    /// take the convection it drives for an instability.)
+    pub fn buoyancy_work(&self, fluid: &FluidSolver, dt: f64) -> f64 {
+        let mesh = fluid.mesh();
+        let (v, f) = (fluid.velocity(), &fluid.body_force);
+        let mut work = 0.0;
+        for e in 0..mesh.n_elements() {
+            let nodes = mesh.element_nodes(e);
+            let (_, _, hx, hy) = mesh.element_box(e);
+            let w = 0.25 * hx * hy;
+            for &[xi, eta] in &GAUSS {
+                let (n, _, _) = shape(xi, eta, hx, hy);
+                let (mut fg, mut vg) = ([0.0; 2], [0.0; 2]);
+                for a in 0..4 {
+                    let k = nodes[a];
+                    for c in 0..2 {
+                        fg[c] += n[a] * f[k][c];
+                        vg[c] += n[a] * v[2 * k + c];
+                    }
+                }
+                work += (fg[0] * vg[0] + fg[1] * vg[1]) * w;
+            }
+        }
+        dt * work
     }
 
     /// The state ([`ThermalState`]).
