@@ -8,6 +8,7 @@
 
 pub mod bifilm;
 pub mod cavity;
+pub mod convection;
 pub mod couple;
 pub mod disk;
 pub mod fmu_overhead;
@@ -37,6 +38,7 @@ pub const BENCHMARKS: &[&str] = &[
     "plate-flow",
     "porosity",
     "couple",
+    "convection",
 ];
 
 /// Options of `castfmu bench`.
@@ -68,6 +70,7 @@ pub fn bench_with(name: &str, options: BenchOptions) -> anyhow::Result<BenchTabl
         "plate-flow" => plate_flow::plate_flow(options.accurate),
         "porosity" => porosity::porosity(options.accurate),
         "couple" => couple::couple_bench(),
+        "convection" => convection::convection(),
         _ => bail!(
             "unknown benchmark `{name}`; known: {}",
             BENCHMARKS.join(", ")
