@@ -6,6 +6,7 @@
 //! (parse, validate, resolve the preset), [`farfield`] the exchange-grid input;
 //! `BifilmConfig::setup` builds the IEFGM problem.
 
+pub mod channel;
 pub mod config;
 pub mod efg;
 pub mod farfield;
@@ -18,9 +19,10 @@ pub mod solid;
 
 pub use config::{
     terminal_speed_estimate, BifilmConfig, BifilmDomainConfig, BifilmMeshConfig, BifilmNumerics,
-    BifilmOutputConfig, BifilmPhysicsConfig, BifilmThermalConfig, CouplingConfig, FarFieldConfig,
-    FluidConfig, GravityConfig, MaterialKind, ModeKind, NonlinearKind, NumericsConfig, RunConfig,
-    SchemeKind, ShapeKind, SolidConfig, ThermalWallConfig, ThermalWallKind, MODEL_NAME,
+    BifilmOutputConfig, BifilmPhysicsConfig, BifilmThermalConfig, ChannelConfig, CouplingConfig,
+    FarFieldConfig, FluidConfig, GravityConfig, MaterialKind, ModeKind, NonlinearKind,
+    NumericsConfig, OutflowKind, ReferenceConfig, RunConfig, SchemeKind, ShapeKind, SolidConfig,
+    ThermalWallConfig, ThermalWallKind, MODEL_NAME,
 };
 pub use farfield::FarField;
 pub use params::{bifilm_params, find_bifilm_param, BifilmParam};

@@ -194,9 +194,9 @@ fn param_description(spec: &BifilmParam) -> String {
 }
 
 /// The units of the variables, in the order of the UnitDefinitions.
-const UNITS: [&str; 19] = [
-    "1", "m", "m2", "s", "m/s", "m/s2", "kg/m3", "Pa", "Pa.s", "rad", "rad/s", "K", "J/m", "W/m",
-    "W/m2", "W/(m.K)", "W/(m2.K)", "J/(kg.K)", "1/K",
+const UNITS: [&str; 21] = [
+    "1", "m", "m2", "s", "m/s", "m/s2", "kg/m3", "Pa", "Pa.s", "rad", "rad/s", "N/m", "N", "K", "J/m",
+    "W/m", "W/m2", "W/(m.K)", "W/(m2.K)", "J/(kg.K)", "1/K",
 ];
 
 fn build_model_info() -> ModelInfo {
@@ -392,7 +392,8 @@ impl Fmi2Model for BifilmModel {
         self.simulation = Some(sim);
         self.apply_farfield()?;
         if let Some(sim) = &self.simulation {
-            self.outputs = outputs::output_values(sim, start_time);
+            self.outputs =
+                outputs::output_values(sim, self.config.coefficient_scales(), start_time);
         }
         Ok(())
     }
@@ -408,6 +409,7 @@ impl Fmi2Model for BifilmModel {
             return StepOutcome::Failed { reason };
         }
         let start_time = self.start_time;
+        let scales = self.config.coefficient_scales();
         let Some(sim) = self.simulation.as_mut() else {
             unreachable!("checked above");
         };
@@ -430,7 +432,7 @@ impl Fmi2Model for BifilmModel {
         let before = sim.diagnostics().substeps;
         match sim.advance(h) {
             Ok(_) => {
-                self.outputs = outputs::output_values(sim, start_time);
+                self.outputs = outputs::output_values(sim, scales, start_time);
                 let taken = sim.diagnostics().substeps - before;
                 if taken > 1 {
                     log.log(
@@ -446,7 +448,7 @@ impl Fmi2Model for BifilmModel {
             }
             Err(error) => {
                 // The outputs show the consistent state the step stopped at.
-                self.outputs = outputs::output_values(sim, start_time);
+                self.outputs = outputs::output_values(sim, scales, start_time);
                 let reached = (start_time + error.reached_time).clamp(current, current + h);
                 StepOutcome::Discarded {
                     reached_time: reached,

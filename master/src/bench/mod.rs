@@ -10,6 +10,7 @@ pub mod bifilm;
 pub mod cavity;
 pub mod convection;
 pub mod couple;
+pub mod cylinder;
 pub mod disk;
 pub mod fmu_overhead;
 pub mod plate;
@@ -39,6 +40,8 @@ pub const BENCHMARKS: &[&str] = &[
     "porosity",
     "couple",
     "convection",
+    "cylinder",
+    "shedding",
 ];
 
 /// Options of `castfmu bench`.
@@ -71,6 +74,8 @@ pub fn bench_with(name: &str, options: BenchOptions) -> anyhow::Result<BenchTabl
         "porosity" => porosity::porosity(options.accurate),
         "couple" => couple::couple_bench(),
         "convection" => convection::convection(),
+        "cylinder" => cylinder::cylinder(),
+        "shedding" => cylinder::shedding(),
         _ => bail!(
             "unknown benchmark `{name}`; known: {}",
             BENCHMARKS.join(", ")
