@@ -20,9 +20,9 @@ def test_description_is_cosimulation_bifilm_with_the_far_field_grid(bifilm_fmu):
     assert md.coSimulation.canGetAndSetFMUstate
     assert md.coSimulation.canHandleVariableCommunicationStepSize
     inputs = [v for v in md.modelVariables if v.causality == "input"]
-    # farfield.u and farfield.v on 11 x 21 points
-    assert len(inputs) == 2 * 11 * 21
-    assert {v.name for v in inputs} >= {"farfield.u[1,1]", "farfield.v[11,21]"}
+    # farfield.u, farfield.v and farfield.T on 11 x 21 points
+    assert len(inputs) == 3 * 11 * 21
+    assert {v.name for v in inputs} >= {"farfield.u[1,1]", "farfield.v[11,21]", "farfield.T[6,11]"}
     names = {v.name for v in md.modelVariables if v.causality == "output"}
     assert {"solid.centroid_y", "solid.velocity_y", "solid.area_change", "solver.substeps"} <= names
 

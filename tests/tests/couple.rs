@@ -275,7 +275,10 @@ fn a_thermal_bifilm_gets_window_t_as_its_far_field_and_starts_at_it() {
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &t| {
             (l.min(t), h.max(t))
         });
-    assert!(hi - lo > 0.1, "the window should span a temperature gradient at 34 s");
+    assert!(
+        hi - lo > 0.1,
+        "the window should span a temperature gradient at 34 s"
+    );
     let index = |name: &str| {
         castfmu::couple::bifilm::real_outputs()
             .position(|o| o == name)

@@ -647,7 +647,11 @@ impl IefgmSimulation {
             return Ok(self);
         };
         let mesh = self.fluid.mesh();
-        let spacing = |c: &[f64]| c.windows(2).map(|w| w[1] - w[0]).fold(f64::INFINITY, f64::min);
+        let spacing = |c: &[f64]| {
+            c.windows(2)
+                .map(|w| w[1] - w[0])
+                .fold(f64::INFINITY, f64::min)
+        };
         let h = spacing(mesh.xs()).min(spacing(mesh.ys()));
         let mut t = 0.0;
         while duration - t > 1e-12 * duration {
@@ -1576,30 +1580,29 @@ impl IefgmSimulation {
             return Err(invalid("state time", state.time, "s", "finite"));
         }
         self.check_domain(&state.particles, state.time)?;
-        let thermal = match (&self.thermal, &state.thermal) {
-            (None, None) => None,
-            (Some(th), Some(st)) => {
-                let mut th = th.clone();
-                th.restore(st)?;
-                Some(th)
-            }
-            (Some(_), None) => {
-                return Err(invalid(
-                    "state temperature",
-                    0.0,
-                    "1",
-                    "a thermal simulation restores only a state with a temperature field",
-                ))
-            }
-            (None, Some(_)) => {
-                return Err(invalid(
+        let thermal =
+            match (&self.thermal, &state.thermal) {
+                (None, None) => None,
+                (Some(th), Some(st)) => {
+                    let mut th = th.clone();
+                    th.restore(st)?;
+                    Some(th)
+                }
+                (Some(_), None) => {
+                    return Err(invalid(
+                        "state temperature",
+                        0.0,
+                        "1",
+                        "a thermal simulation restores only a state with a temperature field",
+                    ))
+                }
+                (None, Some(_)) => return Err(invalid(
                     "state temperature",
                     1.0,
                     "1",
                     "an isothermal simulation restores only a state without a temperature field",
-                ))
-            }
-        };
+                )),
+            };
         let mut fluid = self.fluid.clone();
         fluid.set_velocity(&state.fluid_velocity)?;
         fluid.set_time(state.time);

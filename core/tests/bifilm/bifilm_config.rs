@@ -266,7 +266,8 @@ fn enum_codes_are_the_scene_words() {
         }
     }
     // preset 3 + shape 2 + material 2 + mode 4 + scheme 2 + nonlinear 2 + outflow 2
-    assert_eq!(checked, 17);
+    // + the four thermal walls' kind 4 × 5
+    assert_eq!(checked, 37);
     // an unknown code is refused, not ignored
     let spec = find_bifilm_param("coupling.mode").unwrap();
     let err = spec

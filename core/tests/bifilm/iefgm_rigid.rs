@@ -4,7 +4,7 @@
 //! (creeping, and beside the body at Re ≈ 16), and the momentum balances of
 //! the constrained step.
 
-use castfmu_core::bifilm::iefgm::{IefgmSetup, IefgmSimulation};
+use castfmu_core::bifilm::iefgm::{CouplingMode, IefgmSetup, IefgmSimulation};
 use castfmu_core::flow::{WallBc, WallConditions};
 use castfmu_core::verification::disk::{added_mass_in_box, initial_acceleration, DiskCase};
 
@@ -272,4 +272,61 @@ fn fluid_momenta(sim: &IefgmSimulation, o: [f64; 2], rho: f64) -> ([f64; 2], f64
         }
     }
     (p, l)
+}
+
+/// Issue 20's question asked of the elastic mode: does an elastic body's MLS
+/// footprint drag the fluid outside it along? The Table 3.1 disk at Re ≈ 16 as in
+/// [`fluid_outside_never_outruns_the_body`], elastic (Hooke, E = 1e5 Pa: nearly
+/// rigid at this load, implicit), beside the rigid constraint. Measured (t = 0.15 s,
+/// 41 × 81, outside the rear 90°), mean |v|/U by (r − R)/h_f:
+///
+/// | mode | (0, ½] | (½, 1] | (1, 1.5] | (1.5, 2] | Re |
+/// |---|---|---|---|---|---|
+/// | rigid (ring constraint) | 0.68 | 0.71 | 0.45 | 0.49 | 16.0 |
+/// | elastic | 1.006 | 1.004 | 0.89 | 0.78 | 12.3 |
+///
+/// Yes: the elastic body still moves a ring of fluid 1.5 h_f thick with it — its
+/// particles' f_int and implicit operator act through Φ, whose support reaches
+/// R + 2 h_f, the over-constraint issue 20 removed from the rigid mode — and settles
+/// 23 % slower than the rigid body. Not fixed: this test pins the finding (the
+/// elastic ring within 2 % of the body's speed, Re at most 85 % of the rigid one),
+/// so that a fix of the elastic coupling fails it and its doc is rewritten.
+#[test]
+fn the_elastic_footprint_drags_fluid_the_rigid_constraint_does_not() {
+    let mut case = DiskCase::table_3_1();
+    case.settling.mu = 0.06;
+    case.max_step = 2e-3;
+    case.safety = 1.0;
+    case.scheme = castfmu_core::bifilm::iefgm::CouplingScheme::Implicit;
+    let h = case.domain[0] / case.elements[0] as f64;
+    let mut measured = Vec::new();
+    for mode in [CouplingMode::Rigid, CouplingMode::Elastic] {
+        let setup = IefgmSetup {
+            mode,
+            ..case.setup().unwrap()
+        };
+        let mut sim = IefgmSimulation::new(setup).unwrap();
+        sim.advance(0.15).unwrap();
+        let profile = speed_profile(&sim, 0.5 * case.settling.diameter, h, 45.0);
+        eprintln!(
+            "{mode:?} Re {:.1}: (r − R)/h_f ≤ edge: mean, max |v|/U",
+            sim.diagnostics().reynolds
+        );
+        for (edge, mean, max) in &profile {
+            eprintln!("  {edge:>5.1}: {mean:.3} {max:.3}");
+        }
+        measured.push((sim.diagnostics().reynolds, profile[2].1, profile[3].1));
+    }
+    let (rigid, elastic) = (measured[0], measured[1]);
+    assert!(rigid.1 < 0.9 && rigid.2 < 0.9, "rigid: {rigid:?}");
+    assert!(
+        (elastic.1 - 1.0).abs() < 0.02 && (elastic.2 - 1.0).abs() < 0.02,
+        "elastic: {elastic:?}"
+    );
+    assert!(
+        elastic.0 < 0.85 * rigid.0,
+        "Re elastic {} rigid {}",
+        elastic.0,
+        rigid.0
+    );
 }

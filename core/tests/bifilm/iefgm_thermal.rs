@@ -140,8 +140,16 @@ fn thermal_fluid_with_a_tracer_reproduces_de_vahl_davis_ra1e4() {
         ("v_max", v_max, r.v_max),
     ] {
         let err = (got - want) / want;
-        println!("Ra 1e4, {n}^2, t = {}: {what} {got:.4} vs {want} ({:+.3} %)", sim.time(), 100.0 * err);
-        assert!(err.abs() < 0.01, "{what} = {got} against {want} ({:+.3} %)", 100.0 * err);
+        println!(
+            "Ra 1e4, {n}^2, t = {}: {what} {got:.4} vs {want} ({:+.3} %)",
+            sim.time(),
+            100.0 * err
+        );
+        assert!(
+            err.abs() < 0.01,
+            "{what} = {got} against {want} ({:+.3} %)",
+            100.0 * err
+        );
     }
     assert!(steps < 150, "not steady by t = {} s", sim.time());
 }
@@ -176,11 +184,17 @@ fn every_step_balances_the_heat_to_round_off() {
         for _ in 0..20 {
             sim.step(2e-3).unwrap();
             let b = sim.thermal().unwrap().balance();
-            assert!(b.wall_heat_flow[3] > 0.0, "the hot right wall heats the liquid");
+            assert!(
+                b.wall_heat_flow[3] > 0.0,
+                "the hot right wall heats the liquid"
+            );
             largest = largest.max(b.residual);
         }
         println!("{mode:?}: largest heat-balance residual {largest:.2e}");
-        assert!(largest < 1e-9, "{mode:?}: heat balance residual {largest:e}");
+        assert!(
+            largest < 1e-9,
+            "{mode:?}: heat balance residual {largest:e}"
+        );
         // The heat went in: the liquid is warmer than T0 on average.
         let d = sim.diagnostics().thermal.unwrap();
         let mean = d.heat_content / (8800.0 * 180.0 * 0.010 * 0.020);
@@ -235,7 +249,10 @@ fn a_uniform_far_field_at_the_initial_temperature_gives_no_flow() {
     sim.advance(0.02).unwrap();
     let t = sim.thermal().unwrap().heat().temperature();
     let spread = t.iter().fold(0.0f64, |m, &x| m.max((x - 550.0).abs()));
-    assert!(spread <= 1e-12 * 550.0, "temperature off 550 K by {spread} K");
+    assert!(
+        spread <= 1e-12 * 550.0,
+        "temperature off 550 K by {spread} K"
+    );
     let speed = sim.diagnostics().fluid_max_speed;
     assert!(speed < 1e-12, "fluid speed {speed} m/s");
 }
@@ -350,7 +367,9 @@ fn heat_at_the_extremes_gives_a_valid_run_or_a_clear_error() {
                     let b = t.balance;
                     let inflow = b.wall_heat_flow.iter().sum::<f64>() + b.advected;
                     let exchanged = b.heat_change.abs().max(
-                        b.step * (b.wall_heat_flow.iter().map(|q| q.abs()).sum::<f64>() + b.advected.abs()),
+                        b.step
+                            * (b.wall_heat_flow.iter().map(|q| q.abs()).sum::<f64>()
+                                + b.advected.abs()),
                     );
                     let error = (b.heat_change - b.step * inflow).abs();
                     assert!(

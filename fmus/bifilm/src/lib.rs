@@ -169,9 +169,9 @@ impl BifilmModel {
             return Ok(());
         }
         if self.config.farfield.enabled {
-            self.farfield.apply(sim).map_err(|e| {
-                format!("the far-field inputs cannot be applied as wall data: {e}")
-            })?;
+            self.farfield
+                .apply(sim)
+                .map_err(|e| format!("the far-field inputs cannot be applied as wall data: {e}"))?;
         }
         self.farfield
             .apply_thermal(sim, &self.config)
@@ -195,8 +195,8 @@ fn param_description(spec: &BifilmParam) -> String {
 
 /// The units of the variables, in the order of the UnitDefinitions.
 const UNITS: [&str; 21] = [
-    "1", "m", "m2", "s", "m/s", "m/s2", "kg/m3", "Pa", "Pa.s", "rad", "rad/s", "N/m", "N", "K", "J/m",
-    "W/m", "W/m2", "W/(m.K)", "W/(m2.K)", "J/(kg.K)", "1/K",
+    "1", "m", "m2", "s", "m/s", "m/s2", "kg/m3", "Pa", "Pa.s", "rad", "rad/s", "N/m", "N", "K",
+    "J/m", "W/m", "W/m2", "W/(m.K)", "W/(m2.K)", "J/(kg.K)", "1/K",
 ];
 
 fn build_model_info() -> ModelInfo {

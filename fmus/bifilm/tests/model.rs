@@ -85,7 +85,8 @@ fn the_variable_table_is_valid_fmi() {
         .expect("variable table breaks an FMI 2.0 rule");
     let count = |c: Causality| info.variables.iter().filter(|v| v.causality == c).count();
     assert_eq!(count(Causality::Output), OUTPUTS.len());
-    assert_eq!(count(Causality::Input), 2 * GRID_NX * GRID_NY);
+    // farfield.u, farfield.v and farfield.T.
+    assert_eq!(count(Causality::Input), 3 * GRID_NX * GRID_NY);
     assert_eq!(count(Causality::Parameter), parameters().specs().len());
     assert_eq!(
         info.variables
