@@ -8,6 +8,7 @@
 
 pub mod bifilm;
 pub mod cavity;
+pub mod convection;
 pub mod couple;
 pub mod cylinder;
 pub mod disk;
@@ -39,6 +40,7 @@ pub const BENCHMARKS: &[&str] = &[
     "plate-flow",
     "porosity",
     "couple",
+    "convection",
     "cylinder",
     "shedding",
     "macroseg",
@@ -74,6 +76,7 @@ pub fn bench_with(name: &str, options: BenchOptions) -> anyhow::Result<BenchTabl
         "plate-flow" => plate_flow::plate_flow(options.accurate),
         "porosity" => porosity::porosity(options.accurate),
         "couple" => couple::couple_bench(),
+        "convection" => convection::convection(),
         "cylinder" => cylinder::cylinder(),
         "shedding" => cylinder::shedding(),
         "macroseg" => macroseg::macroseg(),
