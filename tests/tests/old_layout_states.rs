@@ -3,16 +3,18 @@
 //! tolerance (its LU cache is not part of the state, so a restored instance
 //! refactorises: the importer_bifilm bound, 1e-6 relative).
 //!
-//! The continued outputs (`<model>_continued.txt`) are those of the build before the
-//! core's reorganisation (`tests/fixtures/make_old_layout_states.py` made them). A state
-//! carries the GUID it was written for, so the states themselves are rewritten when
-//! the model description changes on purpose — last when the chain made Casting.fmu's
-//! window tunable and Bifilm.fmu got `numerics.max_substeps` — and the rewritten states
-//! still continue to the old build's outputs. Casting's still does; Bifilm's
-//! continuation was rewritten (`make_old_layout_states.py DIR --continue Bifilm`) when
-//! the rigid constraint changed on purpose (issue 20: the default bifilm is rigid, so
-//! its motion is not the old build's): the state of the old layout still loads and
-//! continues, now as today's rigid body does.
+//! Casting: the continued outputs (`casting_continued.txt`) are those of the build
+//! before the core's reorganisation (`tests/fixtures/make_old_layout_states.py` made
+//! them); its state carries the GUID it was written for, rewritten in place when the
+//! model description changes on purpose (last for `porosity.origin`), and it still
+//! continues to the old build's outputs bit for bit.
+//!
+//! Bifilm: its physics changed on purpose (issue 20's rigid constraint: the default
+//! bifilm is rigid) and so did its description (the force outputs, the thermal model),
+//! so its state and continuation are today's build's (`make_old_layout_states.py DIR`
+//! for the pair, `--continue Bifilm` for the continuation alone): what this test holds
+//! for it is that a state serialized to disk by an earlier process loads into a fresh
+//! FMU and continues as recorded.
 
 use castfmu::fmu::Fmu;
 use castfmu_tests::{load_fmu, vr, workspace_root};
