@@ -8,7 +8,9 @@
 //!   thesis reports a field whose strength grows with E;
 //! * the **cost of heat**: the same disk as a tracer and as an elastic body, thermal
 //!   on, and the elastic body isothermal, 0.01 s after immersion (medians of 3):
-//!   what the energy equation adds, and how much a tracer saves.
+//!   what the energy equation and the convection it drives add (isothermal, the
+//!   neutrally buoyant disk of case I leaves the liquid at rest), and what a tracer
+//!   saves.
 
 use std::time::Instant;
 
@@ -124,7 +126,8 @@ fn cost(rows: &mut Vec<BenchRow>, notes: &mut Vec<String>) -> anyhow::Result<()>
     notes.push(format!(
         "cost, 0.01 s after immersion (median of 3, pre-heat excluded): tracer {:.3} s ({} steps), \
          elastic {:.3} s ({} steps), elastic isothermal {:.3} s ({} steps); elastic/tracer = {:.1}; \
-         heat adds {:.0} % to the elastic step ({:.3} vs {:.3} s per step)",
+         heat and the convection it drives add {:.0} % to the elastic step ({:.3} vs {:.3} s per \
+         step: isothermal, the neutrally buoyant disk's liquid stays at rest)",
         t.1,
         t.2,
         e.1,

@@ -5,7 +5,9 @@
 //! the body is what changes the momentum of the fluid inside it less what the solid
 //! puts on that fluid (Uhlmann 2005, eq. (25)):
 //!
-//!     F_h = d/dt ∫_body ρf v dA − Σ_k F_k^FSI,   T_h = d/dt ∫_body r × ρf v dA − Σ_k r_k × F_k^FSI,
+//! ```text
+//! F_h = d/dt ∫_body ρf v dA − Σ_k F_k^FSI,   T_h = d/dt ∫_body r × ρf v dA − Σ_k r_k × F_k^FSI,
+//! ```
 //!
 //! with Σ_k F_k^FSI = −Σ_I f^FSI,s_I the total force on the fluid (action–reaction,
 //! checked every step) and r about the body's centroid. The fluid carries no
@@ -17,7 +19,9 @@
 //! lines [`ControlVolume`], a few fluid spacings outside every node the coupling
 //! touches): the fluid's momentum equation (3.4) over the box,
 //!
-//!     F_h = ∮_S (σ·n − ρf v (v·n)) ds − d/dt ∫_CV ρf v dA + d/dt ∫_body ρf v dA,
+//! ```text
+//! F_h = ∮_S (σ·n − ρf v (v·n)) ds − d/dt ∫_CV ρf v dA + d/dt ∫_body ρf v dA,
+//! ```
 //!
 //! with σ = −p I + μ(∇v + ∇vᵀ), p the element pressure −λ∇·v; the two neighbouring
 //! elements' tractions averaged on each edge, 2-point Gauss, v^{n+1} (the backward-Euler
