@@ -6,7 +6,8 @@
 //! - SSP has no moving window, so every bifilm gets a Casting component of its own,
 //!   its window parameters set over that bifilm's domain (the casting is
 //!   deterministic: the copies are the same casting, at N times its cost);
-//! - every `window.u/v[i,j]` → `farfield.u/v[i,j]` is a connection. SSP 1.0
+//! - every `window.u/v[i,j]` → `farfield.u/v[i,j]` is a connection (and
+//!   `window.T[i,j]` → `farfield.T[i,j]` for a thermal bifilm, exact). SSP 1.0
 //!   connections transform linearly only (factor, offset), and the liquid's own
 //!   velocity is the window's divided by another signal, the liquid fraction: an SSP
 //!   master sends the superficial velocity, equal to ours above the liquidus;
@@ -210,9 +211,9 @@ fn parameters<C>(specs: &[&ParamSpec<C>], config: &C) -> Vec<Parameter> {
 }
 
 /// The window's (output) or the far field's (input) velocity connectors.
-fn velocity_connectors(prefix: &str, kind: &'static str) -> Vec<Connector> {
-    let mut out = Vec::with_capacity(2 * GRID_NX * GRID_NY);
-    for field in ["u", "v"] {
+fn grid_connectors(prefix: &str, kind: &'static str, fields: &[&str]) -> Vec<Connector> {
+    let mut out = Vec::with_capacity(fields.len() * GRID_NX * GRID_NY);
+    for field in fields {
         for j in 1..=GRID_NY {
             for i in 1..=GRID_NX {
                 out.push(Connector {
@@ -231,6 +232,13 @@ fn system_structure(scene: &CoupleScene, name: &str) -> Ssd {
     let mut components = Vec::new();
     let mut connections = Vec::new();
     for b in &scene.bifilms {
+        // A thermal bifilm also takes the casting's temperature (exact: window.T is
+        // farfield.T, no transform).
+        let fields: &[&str] = if b.config.physics.thermal {
+            &["u", "v", "T"]
+        } else {
+            &["u", "v"]
+        };
         let casting_name = format!("casting-{}", b.name);
         let mut casting = scene.casting.clone();
         let (w, h) = b.size();
@@ -241,7 +249,7 @@ fn system_structure(scene: &CoupleScene, name: &str) -> Ssd {
             kind: FMU_TYPE,
             source: "resources/Casting.fmu".into(),
             connectors: Connectors {
-                connectors: velocity_connectors("window", "output"),
+                connectors: grid_connectors("window", "output", fields),
             },
             bindings: binding(
                 &casting_name,
@@ -253,13 +261,13 @@ fn system_structure(scene: &CoupleScene, name: &str) -> Ssd {
             kind: FMU_TYPE,
             source: "resources/Bifilm.fmu".into(),
             connectors: Connectors {
-                connectors: velocity_connectors("farfield", "input"),
+                connectors: grid_connectors("farfield", "input", fields),
             },
             bindings: binding(&b.name, parameters(bifilm::parameters().specs(), &b.config)),
         });
-        for (from, to) in velocity_connectors("window", "output")
+        for (from, to) in grid_connectors("window", "output", fields)
             .into_iter()
-            .zip(velocity_connectors("farfield", "input"))
+            .zip(grid_connectors("farfield", "input", fields))
         {
             connections.push(Connection {
                 start_element: casting_name.clone(),
@@ -409,6 +417,30 @@ mod tests {
         assert_eq!(x0.parse::<f64>().unwrap(), scene.bifilms[0].x0);
         let stop = named("DefaultExperiment")[0].attribute("stopTime").unwrap();
         assert_eq!(stop.parse::<f64>().unwrap(), scene.master.end);
+    }
+
+    /// A thermal bifilm's component takes the temperature too: window.T → farfield.T
+    /// at every point, beside the velocities.
+    #[test]
+    fn a_thermal_bifilm_gets_the_temperature_connections() {
+        let root = crate::pack::workspace_root().unwrap();
+        let path = root.join("scenes/coupled-plate-thermal.toml");
+        let scene = CoupleScene::load(&path, None, &root.join("target/fmu")).unwrap();
+        let text = ssd_text(&scene, "chain").unwrap();
+        let doc = roxmltree::Document::parse(&text).unwrap();
+        let connections: Vec<_> = doc
+            .descendants()
+            .filter(|n| n.tag_name().name() == "Connection")
+            .collect();
+        assert_eq!(
+            connections.len(),
+            scene.bifilms.len() * 3 * GRID_NX * GRID_NY
+        );
+        let temperature = connections
+            .iter()
+            .filter(|c| c.attribute("endConnector").unwrap().starts_with("farfield.T["))
+            .count();
+        assert_eq!(temperature, scene.bifilms.len() * GRID_NX * GRID_NY);
     }
 
     #[test]
