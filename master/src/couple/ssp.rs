@@ -438,7 +438,11 @@ mod tests {
         );
         let temperature = connections
             .iter()
-            .filter(|c| c.attribute("endConnector").unwrap().starts_with("farfield.T["))
+            .filter(|c| {
+                c.attribute("endConnector")
+                    .unwrap()
+                    .starts_with("farfield.T[")
+            })
             .count();
         assert_eq!(temperature, scene.bifilms.len() * GRID_NX * GRID_NY);
     }
