@@ -405,3 +405,29 @@ fn heat_at_the_extremes_gives_a_valid_run_or_a_clear_error() {
         }
     }
 }
+
+/// Under heat the two force estimates (issue 18's interaction and control-volume
+/// balances) still agree: the CV balance counts the buoyancy of the fluid in its box,
+/// and the buoyancy the fluid inside the body carries is the body's own, off both.
+/// The rigid disk in a liquid 10 K above T_ref (and beside the 100 K hotter wall),
+/// β_T 10× nominal: the buoyancy in the control volume (≈ 6 × 6 mm) is ≈ 0.037 N/m
+/// against the disk's ≈ 0.056 N/m of force, so an estimate that missed it would be off
+/// by 60 %. Agreement within 2 % of the force (the isothermal bound of
+/// core/tests/bifilm/cylinder.rs is 1 %; the buoyancy's interpolation at the particles
+/// against its Q4 integral adds the rest).
+#[test]
+fn under_heat_the_two_force_estimates_agree() {
+    let mut c = heated_box();
+    c.thermal.expansion = 1.2e-3;
+    c.thermal.initial_temperature = 560.0;
+    let mut sim = IefgmSimulation::new(c.setup().unwrap()).unwrap();
+    sim.advance(0.02).unwrap();
+    let f = sim.diagnostics().body_force;
+    let (a, b) = (f.force[1], f.cv_force[1]);
+    println!("force_y {a:e}, control volume {b:e}");
+    assert!(a.abs() > 0.0);
+    assert!(
+        (a - b).abs() <= 0.02 * a.abs(),
+        "force_y {a} against the control volume's {b}"
+    );
+}

@@ -208,6 +208,19 @@ impl ControlVolume {
                     f[0] -= w * dv[0];
                     f[1] -= w * dv[1];
                     t -= w * cross(r, dv);
+                    // + ∫_CV f_b: the fluid's own body force (the Boussinesq buoyancy
+                    // under heat; 0 isothermal), the body's share taken off by the
+                    // caller with the interaction estimate's.
+                    let mut fb = [0.0; 2];
+                    for a in 0..4 {
+                        for c in 0..2 {
+                            fb[c] += n[a] * fluid.body_force[nodes[a]][c];
+                        }
+                    }
+                    let wb = 0.25 * hx * hy;
+                    f[0] += wb * fb[0];
+                    f[1] += wb * fb[1];
+                    t += wb * cross(r, fb);
                 }
             }
         }
@@ -466,7 +479,20 @@ impl IefgmSimulation {
         let h = coupling::local_spacing(mesh, about);
         let margin = (self.fluid_support + CV_MARGIN) * h;
         let cv = ControlVolume::around(mesh, lo, hi, margin);
-        let (cv_force, cv_torque) = cv.force(&self.fluid, v_old, dt, about, &inner);
+        let (mut cv_force, mut cv_torque) = cv.force(&self.fluid, v_old, dt, about, &inner);
+        // Under heat the fluid inside the body carries its buoyancy too: the part of
+        // (3.4)'s body force that acts on the body's region is the body's own, not the
+        // outer fluid's (thermal.rs, "The solid's heat"); off both estimates.
+        if let Some(th) = &self.thermal {
+            let (fb, tb) =
+                th.buoyancy_on(&self.x, self.solid.particle_areas(), about, self.gravity);
+            for c in 0..2 {
+                report.body_force.force[c] -= fb[c];
+                cv_force[c] -= fb[c];
+            }
+            report.body_force.torque -= tb;
+            cv_torque -= tb;
+        }
         let centroid = [0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])];
         let pressure_difference = self.pressure_difference(centroid, h);
         report.body_force.cv_force = cv_force;

@@ -218,6 +218,31 @@ impl Thermal {
         dt * work
     }
 
+    /// The buoyancy −ρf β_T (T − T_ref) g on particles of areas `areas` at `x` (N/m)
+    /// and its moment about `about` (N m/m): Σ_I V_I f_b(x_I), T interpolated from the
+    /// nodes — the buoyancy the fluid inside a body carries.
+    pub fn buoyancy_on(
+        &self,
+        x: &[[f64; 2]],
+        areas: &[f64],
+        about: [f64; 2],
+        gravity: [f64; 2],
+    ) -> ([f64; 2], f64) {
+        let rho = self.heat.properties().density;
+        let (mut f, mut t) = ([0.0; 2], 0.0);
+        for (p, a) in x.iter().zip(areas) {
+            let s = -rho
+                * self.expansion
+                * (self.heat.temperature_at(p[0], p[1]) - self.reference_temperature)
+                * a;
+            let fb = [s * gravity[0], s * gravity[1]];
+            f[0] += fb[0];
+            f[1] += fb[1];
+            t += (p[0] - about[0]) * fb[1] - (p[1] - about[1]) * fb[0];
+        }
+        (f, t)
+    }
+
     /// The state ([`ThermalState`]).
     pub fn state(&self) -> ThermalState {
         ThermalState {
