@@ -643,7 +643,8 @@ impl IefgmSimulation {
         if !(duration.is_finite() && duration >= 0.0) {
             return Err(invalid("preheat", duration, "s", "finite, >= 0"));
         }
-        let Some(thermal) = self.thermal.as_mut() else {
+        // Out of `self` while it runs (a failure drops the whole simulation anyway).
+        let Some(mut thermal) = self.thermal.take() else {
             return Ok(self);
         };
         let mesh = self.fluid.mesh();
@@ -655,10 +656,7 @@ impl IefgmSimulation {
         let h = spacing(mesh.xs()).min(spacing(mesh.ys()));
         let mut t = 0.0;
         while duration - t > 1e-12 * duration {
-            let v = self.fluid.velocity();
-            let vmax = (0..v.len() / 2)
-                .map(|k| v[2 * k].hypot(v[2 * k + 1]))
-                .fold(0.0, f64::max);
+            let vmax = self.fluid_max_speed();
             let mut dt = (duration / PREHEAT_MIN_STEPS).min(duration - t);
             if vmax > 0.0 {
                 dt = dt.min(self.safety * h / vmax);
@@ -670,6 +668,7 @@ impl IefgmSimulation {
         }
         self.fluid.set_time(0.0);
         thermal.heat_mut().set_time(0.0);
+        self.thermal = Some(thermal);
         Ok(self)
     }
 
@@ -847,10 +846,7 @@ impl IefgmSimulation {
         let t_new = self.time + dt;
         let backup_velocity = self.fluid.velocity().to_vec();
         let backup_time = self.fluid.time();
-        let backup_heat = self.thermal.as_ref().map(|th| {
-            let heat = th.heat();
-            (heat.temperature().to_vec(), heat.time(), th.balance())
-        });
+        let backup_heat = self.thermal.as_ref().map(Thermal::state);
         let mut result = self.try_step(dt, t_new);
         if let Ok(report) = result.as_mut() {
             self.record_force(report, &backup_velocity, dt);
@@ -862,8 +858,9 @@ impl IefgmSimulation {
                 .set_velocity(&backup_velocity)
                 .expect("same length, finite: it was the fluid's own state");
             self.fluid.set_time(backup_time);
-            if let (Some(th), Some((t, time, balance))) = (self.thermal.as_mut(), backup_heat) {
-                th.reset(&t, time, balance);
+            if let (Some(th), Some(state)) = (self.thermal.as_mut(), backup_heat) {
+                th.restore(&state)
+                    .expect("the solver's own field: same length, finite");
             }
         }
         result

@@ -412,18 +412,6 @@ impl HeatSolver {
         total
     }
 
-    /// ∫ s dA (W per metre of depth): the volumetric source integrated with the
-    /// shape functions, as the assembly does.
-    pub fn source_heat(&self) -> f64 {
-        (0..self.mesh.n_elements())
-            .map(|e| {
-                let (_, _, hx, hy) = self.mesh.element_box(e);
-                let nodes = self.mesh.element_nodes(e);
-                0.25 * hx * hy * nodes.iter().map(|&k| self.source[k]).sum::<f64>()
-            })
-            .sum()
-    }
-
     /// One backward-Euler step of length `dt` (s) with the fluid velocity
     /// `velocity` (m/s, interleaved `[vx0, vy0, …]` as in
     /// [`super::FluidSolver::velocity`]).

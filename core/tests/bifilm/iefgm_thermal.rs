@@ -168,6 +168,14 @@ fn heated_box() -> BifilmConfig {
     c
 }
 
+/// Every thermal wall of `c` takes `farfield.T`.
+fn all_walls_from_the_far_field(c: &mut BifilmConfig) {
+    let t = &mut c.thermal;
+    for w in [&mut t.left, &mut t.right, &mut t.bottom, &mut t.top] {
+        w.kind = ThermalWallKind::Farfield;
+    }
+}
+
 /// The step's heat balance: ΔH = Δt (Σ wall heat flows + heat advected), every
 /// step, to round-off. Bound 1e-9 relative: the discrete equations summed over the
 /// nodes give it exactly (the SUPG weights sum to one, Σ ∇N_a = 0), so only the LU's
@@ -235,14 +243,7 @@ fn a_uniform_far_field_at_the_initial_temperature_gives_no_flow() {
     let mut c = heated_box();
     c.solid.density = c.fluid.density;
     c.farfield.enabled = true;
-    for w in [
-        &mut c.thermal.left,
-        &mut c.thermal.right,
-        &mut c.thermal.bottom,
-        &mut c.thermal.top,
-    ] {
-        w.kind = ThermalWallKind::Farfield;
-    }
+    all_walls_from_the_far_field(&mut c);
     let mut field = FarField::at_rest(c.domain.width, c.domain.height);
     field.temperature = vec![c.thermal.initial_temperature; GRID_POINTS];
     let mut sim = IefgmSimulation::new(c.setup_with_farfield(&field).unwrap()).unwrap();
@@ -263,14 +264,7 @@ fn a_uniform_far_field_at_the_initial_temperature_gives_no_flow() {
 #[test]
 fn a_linear_far_field_temperature_is_reproduced_exactly_on_the_walls() {
     let mut c = heated_box();
-    for w in [
-        &mut c.thermal.left,
-        &mut c.thermal.right,
-        &mut c.thermal.bottom,
-        &mut c.thermal.top,
-    ] {
-        w.kind = ThermalWallKind::Farfield;
-    }
+    all_walls_from_the_far_field(&mut c);
     let linear = |a: f64, b: f64| move |x: f64, y: f64| 600.0 + a * x + b * y;
     let sample = |f: &dyn Fn(f64, f64) -> f64| {
         let mut field = FarField::at_rest(c.domain.width, c.domain.height);

@@ -181,12 +181,14 @@ impl Thermal {
     /// every node (replacing what was there).
     pub fn apply_buoyancy(&self, fluid: &mut FluidSolver, gravity: [f64; 2]) {
         let rho = fluid.properties().density;
-        let (beta, t_ref) = (self.expansion, self.reference_temperature);
         let t = self.heat.temperature();
-        fluid.set_body_force_with(|k, _, _| {
-            let s = -rho * beta * (t[k] - t_ref);
-            [s * gravity[0], s * gravity[1]]
-        });
+        fluid.set_body_force_with(|k, _, _| self.buoyancy(rho, t[k], gravity));
+    }
+
+    /// (3.4) −ρ β_T (T − T_ref) g (N/m³) at temperature `t` (K), density `rho`.
+    fn buoyancy(&self, rho: f64, t: f64, gravity: [f64; 2]) -> [f64; 2] {
+        let s = -rho * self.expansion * (t - self.reference_temperature);
+        [s * gravity[0], s * gravity[1]]
     }
 
     /// Work of the buoyancy on the fluid's velocity over `dt` (J/m): Δt ∫ f·v dA with
@@ -231,11 +233,9 @@ impl Thermal {
         let rho = self.heat.properties().density;
         let (mut f, mut t) = ([0.0; 2], 0.0);
         for (p, a) in x.iter().zip(areas) {
-            let s = -rho
-                * self.expansion
-                * (self.heat.temperature_at(p[0], p[1]) - self.reference_temperature)
-                * a;
-            let fb = [s * gravity[0], s * gravity[1]];
+            let fb = self
+                .buoyancy(rho, self.heat.temperature_at(p[0], p[1]), gravity)
+                .map(|f| f * a);
             f[0] += fb[0];
             f[1] += fb[1];
             t += (p[0] - about[0]) * fb[1] - (p[1] - about[1]) * fb[0];
@@ -258,14 +258,5 @@ impl Thermal {
         self.heat.set_time(state.time);
         self.last = state.balance;
         Ok(())
-    }
-
-    /// Puts back a temperature field saved before a failed step (same mesh, finite).
-    pub(super) fn reset(&mut self, temperature: &[f64], time: f64, balance: ThermalBalance) {
-        self.heat
-            .set_temperature(temperature)
-            .expect("the solver's own field: same length, finite");
-        self.heat.set_time(time);
-        self.last = balance;
     }
 }
