@@ -492,6 +492,18 @@ impl Default for BifilmThermalConfig {
     }
 }
 
+/// `[refinement]`: local refinement of the fluid mesh that follows the solid
+/// ([`crate::bifilm::iefgm::refinement`]).
+#[derive(Clone, Debug, PartialEq, Default, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct RefinementConfig {
+    /// Halvings of the base spacing over the patch around the solid (0: none).
+    pub levels: u32,
+    /// Base cells between the solid's bounding box and the patch's edge; `None` ⇒
+    /// from the preset.
+    pub margin: Option<f64>,
+}
+
 /// `[output]` of a native run (not FMU parameters: a master samples the outputs).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -548,6 +560,8 @@ pub struct BifilmConfig {
     pub channel: ChannelConfig,
     /// `[reference]`: the speed and length of the force coefficients.
     pub reference: ReferenceConfig,
+    /// `[refinement]`: the fluid mesh refined around the solid.
+    pub refinement: RefinementConfig,
 }
 
 impl Default for BifilmConfig {
@@ -568,6 +582,7 @@ impl Default for BifilmConfig {
             output: BifilmOutputConfig::default(),
             channel: ChannelConfig::default(),
             reference: ReferenceConfig::default(),
+            refinement: RefinementConfig::default(),
         }
     }
 }
@@ -605,6 +620,8 @@ pub struct BifilmNumerics {
     pub fluid_tolerance: f64,
     /// Picard cap.
     pub fluid_max_iterations: usize,
+    /// Base cells between the solid and the refined patch's edge.
+    pub refinement_margin: f64,
 }
 
 /// Terminal speed (m/s) of a rigid cylinder with constant C_D = 1 (PHYSICS.md part B,

@@ -18,6 +18,7 @@
 
 pub mod coupling;
 pub mod force;
+pub mod refinement;
 pub mod rigid;
 pub mod thermal;
 
@@ -29,8 +30,10 @@ use crate::flow::{
 use crate::numerics::mls::{MlsError, MlsScratch};
 use crate::numerics::neighbours::CellList;
 use crate::numerics::node_mesh::NodeMesh;
+use crate::numerics::refine::Patch;
 use coupling::{CouplingMap, Footprint, MovedParticles, RigidMotion};
 use force::{BodyForce, InnerRate};
+use refinement::{node_tables, FollowingPatch};
 use rigid::{BodyPose, FluidNodes, RigidBody, RigidConstraint};
 use serde::{Deserialize, Serialize};
 use thermal::{Thermal, ThermalBalance, ThermalSetup, ThermalState};
@@ -117,6 +120,9 @@ pub struct IefgmSetup {
     /// The energy equation and its buoyancy ([`thermal`]); `None`: isothermal (no
     /// temperature is computed, the step is the isothermal one bit for bit).
     pub thermal: Option<ThermalSetup>,
+    /// Local refinement that follows the solid ([`refinement`]); `fluid_mesh` is then
+    /// its current mesh. `None`: the fluid mesh stays as given.
+    pub refinement: Option<FollowingPatch>,
 }
 
 /// Why a coupled step failed.
@@ -353,6 +359,12 @@ pub struct IefgmState {
     /// The force on the solid in the last step (an output, restored with the state).
     #[serde(default)]
     pub body_force: BodyForce,
+    /// The refined patch of the fluid mesh (refined simulations only).
+    #[serde(default)]
+    pub patch: Option<Patch>,
+    /// Times the patch has moved.
+    #[serde(default)]
+    pub remeshes: u64,
 }
 
 /// The coupled fluid + solid model. Clone is a deep copy.
@@ -405,6 +417,10 @@ pub struct IefgmSimulation {
     /// The step's rate of change of the momentum inside the body and the centroid
     /// (between the stage that measures it and [`Self::step`]'s control volume).
     pending_force: (InnerRate, [f64; 2]),
+    /// Local refinement that follows the solid (`None`: a fixed mesh).
+    refinement: Option<FollowingPatch>,
+    /// Times the refined patch has moved.
+    remeshes: u64,
 }
 
 fn invalid(
@@ -571,7 +587,18 @@ impl IefgmSimulation {
             safety,
             fluid_support,
             thermal,
+            refinement,
         } = setup;
+        if let Some(r) = &refinement {
+            if r.mesh() != fluid_mesh {
+                return Err(invalid(
+                    "fluid mesh",
+                    fluid_mesh.n_nodes() as f64,
+                    "nodes",
+                    "the refinement's mesh (its base refined over its patch)",
+                ));
+            }
+        }
         let driven_walls = walls_driven(&walls);
         let fluid_solver = FluidSolver::new(fluid_mesh, fluid, fluid_numerics, walls)?;
         let preheat = thermal.as_ref().map_or(0.0, |t| t.preheat);
@@ -579,9 +606,7 @@ impl IefgmSimulation {
             .map(|t| Thermal::new(t, &fluid_solver))
             .transpose()?;
         let mesh = fluid_solver.mesh();
-        let node_xy: Vec<[f64; 2]> = (0..mesh.n_nodes()).map(|k| mesh.node_xy(k)).collect();
-        let node_cells = fluid_node_cells(mesh, &node_xy, fluid_support)?;
-        let node_area = nodal_areas(mesh);
+        let (node_xy, node_cells, node_area) = node_tables(mesh, fluid_support)?;
         let (xs, ys) = (mesh.xs(), mesh.ys());
         let domain = ([xs[0], ys[0]], [xs[xs.len() - 1], ys[ys.len() - 1]]);
         let x = solid.positions().to_vec();
@@ -629,6 +654,8 @@ impl IefgmSimulation {
             thermal,
             body_force: BodyForce::default(),
             pending_force: Default::default(),
+            refinement,
+            remeshes: 0,
         };
         sim.preheat(preheat)?.start()
     }
@@ -843,6 +870,7 @@ impl IefgmSimulation {
         }
         // Walls may be changed between steps (the far field, `fluid_mut`).
         self.driven_walls |= walls_driven(self.fluid.walls());
+        let old_mesh = self.follow_solid()?;
         let t_new = self.time + dt;
         let backup_velocity = self.fluid.velocity().to_vec();
         let backup_time = self.fluid.time();
@@ -861,6 +889,9 @@ impl IefgmSimulation {
             if let (Some(th), Some(state)) = (self.thermal.as_mut(), backup_heat) {
                 th.restore(&state)
                     .expect("the solver's own field: same length, finite");
+            }
+            if let Some(old) = old_mesh {
+                self.put_back(old);
             }
         }
         result
@@ -1546,6 +1577,8 @@ impl IefgmSimulation {
             walls_driven: self.driven_walls,
             thermal: self.thermal.as_ref().map(Thermal::state),
             body_force: self.body_force,
+            patch: self.refinement.as_ref().map(|r| r.patch),
+            remeshes: self.remeshes,
         }
     }
 
@@ -1553,6 +1586,54 @@ impl IefgmSimulation {
     /// setup. Elastic: the solid's state when present, else the solid
     /// re-committed at the stored positions.
     pub fn restore(&mut self, state: &IefgmState) -> Result<(), IefgmError> {
+        let old_mesh = self.restore_patch(state)?;
+        let result = self.restore_on_mesh(state);
+        match (&result, old_mesh) {
+            (Err(_), Some(old)) => self.put_back(old),
+            (Err(_), None) => {}
+            (Ok(()), _) => self.remeshes = state.remeshes,
+        }
+        result
+    }
+
+    /// The mesh of the state's refined patch (moved to when it differs; what the old
+    /// mesh held is returned for a failure later in the restore).
+    fn restore_patch(
+        &mut self,
+        state: &IefgmState,
+    ) -> Result<Option<refinement::MeshBound>, IefgmError> {
+        match (&self.refinement, state.patch) {
+            (None, None) => Ok(None),
+            (Some(r), Some(p)) if p == r.patch => Ok(None),
+            (Some(r), Some(p)) => {
+                let fits = |(s, e): (usize, usize), n: usize| s < e && e <= n;
+                if !(fits(p.x, r.base.nx()) && fits(p.y, r.base.ny())) {
+                    return Err(invalid(
+                        "state patch",
+                        p.x.1.max(p.y.1) as f64,
+                        "base cells",
+                        "a patch of base cells inside the base mesh",
+                    ));
+                }
+                self.move_to(p).map(Some)
+            }
+            (None, Some(_)) => Err(invalid(
+                "state patch",
+                1.0,
+                "1",
+                "an unrefined simulation restores only a state without a refined patch",
+            )),
+            (Some(_), None) => Err(invalid(
+                "state patch",
+                0.0,
+                "1",
+                "a refined simulation restores only a state with its refined patch",
+            )),
+        }
+    }
+
+    /// [`Self::restore`] once the mesh is the state's.
+    fn restore_on_mesh(&mut self, state: &IefgmState) -> Result<(), IefgmError> {
         let n = self.x.len();
         if state.version != IEFGM_STATE_VERSION {
             return Err(invalid(

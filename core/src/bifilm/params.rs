@@ -117,6 +117,7 @@ fn build_params() -> Vec<BifilmParam> {
         physics_params(),
         thermal_params(),
         channel_params(),
+        refinement_params(),
     ]
     .into_iter()
     .flatten()
@@ -575,6 +576,37 @@ fn channel_params() -> Vec<BifilmParam> {
             "Reference length L of the force coefficients (0 = solid.size)",
             real_or_preset(1e-9, 1e3),
             reference.length
+        ),
+    ]
+}
+
+const NO_REFINEMENT: &[(i32, &str)] = &[(0, "no refinement")];
+
+/// `[refinement]`: the fluid mesh refined around the solid, following it.
+fn refinement_params() -> Vec<BifilmParam> {
+    vec![
+        Spec {
+            key: "refinement.levels",
+            unit: "",
+            description: "Halvings of the fluid spacing over a patch that follows the solid (0 = no refinement)",
+            kind: ParamKind::Integer {
+                min: 0,
+                max: crate::bifilm::iefgm::refinement::MAX_LEVELS as i32,
+                meanings: NO_REFINEMENT,
+            },
+            get: |c| ParamValue::Integer(c.refinement.levels as i32),
+            set: |c, v| {
+                if let Some(i) = v.as_integer() {
+                    c.refinement.levels = i.max(0) as u32;
+                }
+            },
+        },
+        optional_real_param!(
+            "refinement.margin",
+            "",
+            "Base cells between the solid's bounding box and the refined patch's edge (0 = from preset)",
+            real_or_preset(1.0, 50.0),
+            refinement.margin
         ),
     ]
 }

@@ -6,6 +6,11 @@
 //! | balanced | 81  | 41 × 81 (Table 3.1) | 7 (169) | 11 (121) | 2.5 / 2.0 | 4 | 1e-3 s | 0.5 | linearised |
 //! | accurate | 161 | 81 × 161 | 10 (331) | 16 | 2.5 / 2.0 | 4 | 2.5e-4 s| 0.5 | Picard to 1e-8     |
 //!
+//! With `refinement.levels` > 0 the refined patch reaches `refinement_margin` base cells
+//! beyond the solid's box: 1.5 (fast), 2 (balanced), 3 (accurate) — the MLS support of
+//! the coupling (2 fine spacings) and the near field of the body inside the fine cells;
+//! the levels themselves are the scene's (they follow from the solid's size).
+//!
 //! The longer side gets `cells_long` elements, the shorter side in proportion (the
 //! thesis box is 41 × 81 at balanced); the internal step is the smallest of `max_step`
 //! and `safety` × the scheme's stability limit; the fluid is solved once per step
@@ -42,6 +47,9 @@ pub struct BifilmPresetRule {
     pub fluid_tolerance: f64,
     /// Picard cap.
     pub fluid_max_iterations: usize,
+    /// Base cells between the solid's box and the refined patch's edge (scenes with
+    /// `refinement.levels` > 0).
+    pub refinement_margin: f64,
 }
 
 /// The rule of `preset`.
@@ -59,6 +67,7 @@ pub fn rule(preset: Preset) -> BifilmPresetRule {
             nonlinear: NonlinearKind::Linearised,
             fluid_tolerance: 1e-6,
             fluid_max_iterations: 30,
+            refinement_margin: 1.5,
         },
         Preset::Balanced => BifilmPresetRule {
             cells_long: 81,
@@ -72,6 +81,7 @@ pub fn rule(preset: Preset) -> BifilmPresetRule {
             nonlinear: NonlinearKind::Linearised,
             fluid_tolerance: 1e-7,
             fluid_max_iterations: 50,
+            refinement_margin: 2.0,
         },
         Preset::Accurate => BifilmPresetRule {
             cells_long: 161,
@@ -85,6 +95,7 @@ pub fn rule(preset: Preset) -> BifilmPresetRule {
             nonlinear: NonlinearKind::Picard,
             fluid_tolerance: 1e-8,
             fluid_max_iterations: 100,
+            refinement_margin: 3.0,
         },
     }
 }

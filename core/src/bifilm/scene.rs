@@ -194,6 +194,7 @@ impl BifilmConfig {
                 .numerics
                 .fluid_max_iterations
                 .map_or(r.fluid_max_iterations, |v| v as usize),
+            refinement_margin: self.refinement.margin.unwrap_or(r.refinement_margin),
         }
     }
 

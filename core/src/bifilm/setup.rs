@@ -3,6 +3,7 @@
 //! positions; and the far-field grid applied to a running simulation.
 
 use crate::bifilm::efg::{Disk, EfgOptions, Integration, SolidShape, Square};
+use crate::bifilm::iefgm::refinement::FollowingPatch;
 use crate::bifilm::iefgm::thermal::ThermalSetup;
 use crate::bifilm::iefgm::{CouplingMode, CouplingScheme, IefgmSetup, IefgmSimulation};
 use crate::bifilm::solid::{ElasticSolid, Material, MaterialModel};
@@ -50,8 +51,34 @@ impl BifilmConfig {
         }
     }
 
-    /// The fluid node mesh over the domain.
+    /// The fluid node mesh over the domain: the base mesh refined around the solid
+    /// when `refinement.levels` > 0.
     pub fn fluid_mesh(&self) -> Result<NodeMesh, ConfigError> {
+        Ok(match self.refinement()? {
+            Some(r) => r.mesh(),
+            None => self.base_mesh()?,
+        })
+    }
+
+    /// The refinement that follows the solid, placed around its initial position
+    /// (`None` when `refinement.levels` is 0).
+    pub fn refinement(&self) -> Result<Option<FollowingPatch>, ConfigError> {
+        if self.refinement.levels == 0 {
+            return Ok(None);
+        }
+        let (lo, hi) = self.shape().bounding_box();
+        let margin = self.numerics().refinement_margin;
+        FollowingPatch::around(self.base_mesh()?, self.refinement.levels, margin, lo, hi)
+            .map(Some)
+            .map_err(|e| ConfigError::Inconsistent {
+                key: "refinement.levels".into(),
+                value: self.refinement.levels.to_string(),
+                reason: e.to_string(),
+            })
+    }
+
+    /// The unrefined fluid mesh of `[mesh]` (or the preset).
+    pub fn base_mesh(&self) -> Result<NodeMesh, ConfigError> {
         let n = self.numerics();
         NodeMesh::graded(
             self.domain.width,
@@ -157,6 +184,7 @@ impl BifilmConfig {
             safety: n.safety,
             fluid_support: n.fluid_support,
             thermal: self.thermal_setup(farfield)?,
+            refinement: self.refinement()?,
         })
     }
 

@@ -278,6 +278,16 @@ impl HeatSolver {
         &self.walls
     }
 
+    /// Numerical options.
+    pub fn numerics(&self) -> HeatNumerics {
+        self.numerics
+    }
+
+    /// The temperature each node's wall prescribes (K), `None` where free.
+    pub fn prescribed(&self) -> Vec<Option<f64>> {
+        self.dirichlet.iter().map(|d| d.map(|(t, _)| t)).collect()
+    }
+
     /// Current time (s), advanced by [`HeatSolver::step`].
     pub fn time(&self) -> f64 {
         self.time

@@ -14,6 +14,7 @@
 
 pub mod convection;
 pub mod heat;
+mod remesh;
 pub mod sparse;
 
 pub use crate::numerics::node_mesh::Wall;

@@ -260,6 +260,7 @@ impl DiskCase {
             safety: self.safety,
             fluid_support: self.fluid_support,
             thermal: None,
+            refinement: None,
         })
     }
 }

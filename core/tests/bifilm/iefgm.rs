@@ -62,6 +62,7 @@ fn falling_disk(
         safety: 0.5,
         fluid_support: 2.0,
         thermal: None,
+        refinement: None,
     }
 }
 
@@ -148,6 +149,7 @@ fn poiseuille_tracers(ny: usize) -> f64 {
         safety: 1.0,
         fluid_support: 2.0,
         thermal: None,
+        refinement: None,
     })
     .unwrap();
     sim.fluid_mut().set_body_force_with(|_, _, _| [g, 0.0]);
@@ -287,6 +289,7 @@ fn particle_leaving_the_domain_is_reported() {
         safety: 0.5,
         fluid_support: 2.0,
         thermal: None,
+        refinement: None,
     })
     .unwrap();
     let err = sim.advance(0.2).unwrap_err();
@@ -336,6 +339,7 @@ fn singular_fluid_mls_is_reported() {
         safety: 0.5,
         fluid_support: 2.0,
         thermal: None,
+        refinement: None,
     })
     .unwrap_err();
     eprintln!("{err}");
@@ -528,6 +532,7 @@ fn body_in_rigid_flow(
         safety: 1.0,
         fluid_support: 2.0,
         thermal: None,
+        refinement: None,
     })
     .unwrap();
     let v: Vec<f64> = (0..mesh.n_nodes())

@@ -79,6 +79,7 @@ fn cavity_with_tracer(rayleigh: f64, n: usize) -> IefgmSetup {
             reference_temperature: 0.5,
             preheat: 0.0,
         }),
+        refinement: None,
     }
 }
 

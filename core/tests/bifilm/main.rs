@@ -11,5 +11,6 @@ mod iefgm_extremes;
 mod iefgm_rigid;
 mod iefgm_soft;
 mod iefgm_thermal;
+mod refinement;
 mod scene_mutations;
 mod solid;

@@ -23,6 +23,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::flow::heat::{HeatError, HeatNumerics, HeatSolver, ThermalProperties, ThermalWalls};
 use crate::flow::{shape, FluidSolver, Wall, GAUSS};
+use crate::numerics::node_mesh::NodeMesh;
 
 /// Everything the energy equation of a coupled simulation needs.
 #[derive(Debug, Clone, PartialEq)]
@@ -137,6 +138,17 @@ impl Thermal {
     /// T_ref (K).
     pub fn reference_temperature(&self) -> f64 {
         self.reference_temperature
+    }
+
+    /// This energy equation on `mesh` (the fluid's after a refinement moved): the
+    /// temperature transferred conservatively ([`HeatSolver::remeshed`]).
+    pub fn remeshed(&self, mesh: NodeMesh) -> Result<Self, HeatError> {
+        Ok(Self {
+            heat: self.heat.remeshed(mesh)?,
+            expansion: self.expansion,
+            reference_temperature: self.reference_temperature,
+            last: self.last,
+        })
     }
 
     /// The balance of the last step.
