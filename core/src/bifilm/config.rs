@@ -82,14 +82,19 @@ pub enum ShapeKind {
     Disk,
     /// An axis-aligned square of side `size`, `per_side²` particles.
     Square,
+    /// The ring bifilm of ch. V ([`crate::bifilm::ring::Ring`]): a stadium annulus
+    /// `size` long and `width` wide outside, a wall `wall` thick, `layers` particle
+    /// rows across it.
+    Ring,
 }
 
 impl ShapeKind {
-    /// FMU integer code: 0 disk, 1 square.
+    /// FMU integer code: 0 disk, 1 square, 2 ring.
     pub fn code(self) -> i32 {
         match self {
             ShapeKind::Disk => 0,
             ShapeKind::Square => 1,
+            ShapeKind::Ring => 2,
         }
     }
     /// Inverse of [`Self::code`].
@@ -97,6 +102,7 @@ impl ShapeKind {
         match c {
             0 => Some(ShapeKind::Disk),
             1 => Some(ShapeKind::Square),
+            2 => Some(ShapeKind::Ring),
             _ => None,
         }
     }
@@ -137,8 +143,14 @@ impl MaterialKind {
 pub struct SolidConfig {
     /// Shape.
     pub shape: ShapeKind,
-    /// Diameter (disk) or side (square) (m).
+    /// Diameter (disk), side (square) or outer length (ring) (m).
     pub size: f64,
+    /// Outer width of a ring (m).
+    pub width: f64,
+    /// Wall thickness of a ring (m).
+    pub wall: f64,
+    /// Particle rows across a ring's wall; `None` ⇒ preset.
+    pub layers: Option<u32>,
     /// Initial centre x (m).
     pub centre_x: f64,
     /// Initial centre y (m).
@@ -164,6 +176,9 @@ impl Default for SolidConfig {
         Self {
             shape: ShapeKind::Disk,
             size: 2.0e-3,
+            width: 0.2e-3,
+            wall: 20e-6,
+            layers: None,
             centre_x: 5.0e-3,
             centre_y: 15.0e-3,
             rings: None,
@@ -602,6 +617,8 @@ pub struct BifilmNumerics {
     pub rings: usize,
     /// Square particles per side.
     pub per_side: usize,
+    /// Ring particle rows across the wall.
+    pub layers: usize,
     /// Solid MLS support factor d_max.
     pub solid_support: f64,
     /// Gauss points per background cell direction.

@@ -22,6 +22,7 @@ pub mod refinement;
 pub mod rigid;
 pub mod thermal;
 
+use crate::bifilm::ring::{RingGauge, RingMetrics};
 use crate::bifilm::solid::{ElasticSolid, SolidError, SolidState};
 use crate::flow::heat::HeatError;
 use crate::flow::{
@@ -123,6 +124,9 @@ pub struct IefgmSetup {
     /// Local refinement that follows the solid ([`refinement`]); `fluid_mesh` is then
     /// its current mesh. `None`: the fluid mesh stays as given.
     pub refinement: Option<FollowingPatch>,
+    /// The ring bifilm's gauge ([`crate::bifilm::ring`]): wall thickness and enclosed
+    /// area in the diagnostics (`None`: not a ring).
+    pub ring: Option<RingGauge>,
 }
 
 /// Why a coupled step failed.
@@ -305,6 +309,10 @@ pub struct Diagnostics {
     pub body_force: BodyForce,
     /// The thermal outputs (`None` when isothermal).
     pub thermal: Option<ThermalDiagnostics>,
+    /// The ring's wall and opening (`None`: not a ring).
+    pub ring: Option<RingMetrics>,
+    /// ρf |v|max H/μ with H the domain height (the thesis's Reynolds number of ch. V).
+    pub reynolds_height: f64,
 }
 
 /// The thermal outputs of the coupled model.
@@ -421,6 +429,8 @@ pub struct IefgmSimulation {
     refinement: Option<FollowingPatch>,
     /// Times the refined patch has moved.
     remeshes: u64,
+    /// The ring's gauge (`None`: not a ring).
+    ring: Option<RingGauge>,
 }
 
 fn invalid(
@@ -588,6 +598,7 @@ impl IefgmSimulation {
             fluid_support,
             thermal,
             refinement,
+            ring,
         } = setup;
         if let Some(r) = &refinement {
             if r.mesh() != fluid_mesh {
@@ -656,6 +667,7 @@ impl IefgmSimulation {
             pending_force: Default::default(),
             refinement,
             remeshes: 0,
+            ring,
         };
         sim.preheat(preheat)?.start()
     }
@@ -828,7 +840,10 @@ impl IefgmSimulation {
     ///
     /// * advective: a particle moves at most `safety` local fluid spacings per
     ///   step (3.22 is explicit; the MLS map and the footprint follow it);
-    ///   |v|max over the fluid nodes and the particles;
+    ///   |v|max over the particles and the fluid nodes within the coupling's
+    ///   reach of them (the particles' box grown by `fluid_support` spacings, the
+    ///   nodes their velocity is interpolated from) — the fluid and the heat are
+    ///   backward Euler, so a fast wall layer far from the solid limits neither;
     /// * elastic ([`Self::elastic_limit`]): only for the explicit elastic
     ///   scheme; the implicit scheme takes f_int into the fluid matrix;
     /// * viscous ρf h_f²/μ: does not apply, viscosity is backward Euler in the
@@ -842,7 +857,7 @@ impl IefgmSimulation {
             .map(|&p| coupling::local_spacing(mesh, p))
             .fold(f64::INFINITY, f64::min);
         let vmax = self
-            .fluid_max_speed()
+            .fluid_speed_near_solid()
             .max(self.v.iter().map(|u| u[0].hypot(u[1])).fold(0.0, f64::max));
         let mut dt = self.max_step;
         // A held body does not move: only the step bound applies (backward Euler).
@@ -853,6 +868,28 @@ impl IefgmSimulation {
             dt = dt.min(self.safety * self.elastic_limit);
         }
         dt
+    }
+
+    /// Largest nodal fluid speed over the nodes of the particles' bounding box grown
+    /// by `fluid_support` local spacings on each side (m/s).
+    fn fluid_speed_near_solid(&self) -> f64 {
+        let mesh = self.fluid.mesh();
+        let (lo, hi) = bounding_box(&self.x);
+        let reach = |p: [f64; 2]| self.fluid_support * coupling::local_spacing(mesh, p);
+        let (r_lo, r_hi) = (reach(lo), reach(hi));
+        let range = |lines: &[f64], a: f64, b: f64| {
+            let start = lines.partition_point(|&l| l < a).saturating_sub(1);
+            let end = lines.partition_point(|&l| l <= b).min(lines.len() - 1);
+            start..=end
+        };
+        let mut vmax: f64 = 0.0;
+        for j in range(mesh.ys(), lo[1] - r_lo, hi[1] + r_hi) {
+            for i in range(mesh.xs(), lo[0] - r_lo, hi[0] + r_hi) {
+                let v = self.fluid.node_velocity(mesh.node(i, j));
+                vmax = vmax.max(v[0].hypot(v[1]));
+            }
+        }
+        vmax
     }
 
     fn fluid_max_speed(&self) -> f64 {
@@ -1546,6 +1583,11 @@ impl IefgmSimulation {
                 balance: th.balance(),
             }),
             body_force: self.body_force,
+            ring: self.ring.as_ref().map(|g| g.read(&self.x)),
+            reynolds_height: props.density
+                * self.fluid_max_speed()
+                * (self.domain.1[1] - self.domain.0[1])
+                / props.viscosity,
         }
     }
 

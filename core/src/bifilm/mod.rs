@@ -13,6 +13,7 @@ pub mod farfield;
 pub mod iefgm;
 pub mod params;
 pub mod preset;
+pub mod ring;
 pub mod scene;
 pub mod setup;
 pub mod solid;

@@ -40,7 +40,7 @@ pub fn find_bifilm_param(key: &str) -> Result<&'static BifilmParam, ConfigError>
         .ok_or_else(|| ConfigError::UnknownKey(key.to_string()))
 }
 
-const SHAPES: &[(i32, &str)] = &[(0, "disk"), (1, "square")];
+const SHAPES: &[(i32, &str)] = &[(0, "disk"), (1, "square"), (2, "ring")];
 const MATERIALS: &[(i32, &str)] = &[(0, "hooke"), (1, "neo_hooke")];
 const MODES: &[(i32, &str)] = &[(0, "tracer"), (1, "rigid"), (2, "elastic"), (3, "fixed")];
 const OUTFLOWS: &[(i32, &str)] = &[(0, "do_nothing"), (1, "parallel")];
@@ -118,6 +118,7 @@ fn build_params() -> Vec<BifilmParam> {
         thermal_params(),
         channel_params(),
         refinement_params(),
+        ring_params(),
     ]
     .into_iter()
     .flatten()
@@ -210,7 +211,7 @@ fn solid_params() -> Vec<BifilmParam> {
         real_param!(
             "solid.size",
             "m",
-            "Disk diameter or square side",
+            "Disk diameter, square side or ring outer length",
             positive(1.0),
             solid.size
         ),
@@ -607,6 +608,33 @@ fn refinement_params() -> Vec<BifilmParam> {
             "Base cells between the solid's bounding box and the refined patch's edge (0 = from preset)",
             real_or_preset(1.0, 50.0),
             refinement.margin
+        ),
+    ]
+}
+
+/// The ring's own data (`solid.shape = "ring"`), after the older keys so that their
+/// value references stay.
+fn ring_params() -> Vec<BifilmParam> {
+    vec![
+        real_param!(
+            "solid.width",
+            "m",
+            "Outer width of a ring (shape ring; thesis ch. V: 0.2 mm)",
+            positive(1.0),
+            solid.width
+        ),
+        real_param!(
+            "solid.wall",
+            "m",
+            "Wall thickness of a ring (shape ring; thesis ch. V: 20 um)",
+            positive(1.0),
+            solid.wall
+        ),
+        optional_count_param!(
+            "solid.layers",
+            "Particle rows across a ring's wall (0 = from preset)",
+            40,
+            solid.layers
         ),
     ]
 }

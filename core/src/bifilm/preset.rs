@@ -6,6 +6,9 @@
 //! | balanced | 81  | 41 × 81 (Table 3.1) | 7 (169) | 11 (121) | 2.5 / 2.0 | 4 | 1e-3 s | 0.5 | linearised |
 //! | accurate | 161 | 81 × 161 | 10 (331) | 16 | 2.5 / 2.0 | 4 | 2.5e-4 s| 0.5 | Picard to 1e-8     |
 //!
+//! A ring (ch. V) has 2 / 3 / 4 particle rows across its wall (fast / balanced /
+//! accurate), each row at the wall's thickness over the rows as spacing.
+//!
 //! With `refinement.levels` > 0 the refined patch reaches `refinement_margin` base cells
 //! beyond the solid's box: 1.5 (fast), 2 (balanced), 3 (accurate) — the MLS support of
 //! the coupling (2 fine spacings) and the near field of the body inside the fine cells;
@@ -31,6 +34,8 @@ pub struct BifilmPresetRule {
     pub rings: usize,
     /// Square particles per side.
     pub per_side: usize,
+    /// Ring particle rows across the wall.
+    pub layers: usize,
     /// Solid MLS support factor d_max.
     pub solid_support: f64,
     /// Gauss points per background-cell direction.
@@ -59,6 +64,7 @@ pub fn rule(preset: Preset) -> BifilmPresetRule {
             cells_long: 41,
             rings: 5,
             per_side: 8,
+            layers: 2,
             solid_support: 2.0,
             gauss_order: 2,
             fluid_support: 2.0,
@@ -73,6 +79,7 @@ pub fn rule(preset: Preset) -> BifilmPresetRule {
             cells_long: 81,
             rings: 7,
             per_side: 11,
+            layers: 3,
             solid_support: 2.5,
             gauss_order: 4,
             fluid_support: 2.0,
@@ -87,6 +94,7 @@ pub fn rule(preset: Preset) -> BifilmPresetRule {
             cells_long: 161,
             rings: 10,
             per_side: 16,
+            layers: 4,
             solid_support: 2.5,
             gauss_order: 4,
             fluid_support: 2.0,

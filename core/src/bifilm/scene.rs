@@ -101,10 +101,16 @@ impl BifilmConfig {
                 "a square needs at least 2 particles per side".into(),
             ));
         }
+        if self.solid.shape == ShapeKind::Ring {
+            self.ring()
+                .check()
+                .map_err(|reason| inconsistent("solid.wall", format_number(s.wall), reason))?;
+        }
         // The solid must span a few fluid elements, or the MLS coupling sees it as a
-        // point: at least 2 elements across its size.
-        let hx = w / n.nx as f64;
-        let hy = h / n.ny as f64;
+        // point: at least 2 (refined) elements across its size.
+        let fine = f64::from(1u32 << self.refinement.levels.min(8));
+        let hx = w / n.nx as f64 / fine;
+        let hy = h / n.ny as f64 / fine;
         if s.size < 2.0 * hx.min(hy) {
             return Err(inconsistent(
                 "solid.size",
@@ -177,6 +183,7 @@ impl BifilmConfig {
             grading_y: self.mesh.grading_y.unwrap_or(1.0),
             rings: self.solid.rings.map_or(r.rings, |v| v as usize),
             per_side: self.solid.per_side.map_or(r.per_side, |v| v as usize),
+            layers: self.solid.layers.map_or(r.layers, |v| v as usize),
             solid_support: self.solid.support.unwrap_or(r.solid_support),
             gauss_order: r.gauss_order,
             fluid_support: self.coupling.fluid_support.unwrap_or(r.fluid_support),
@@ -204,6 +211,10 @@ impl BifilmConfig {
         match self.solid.shape {
             ShapeKind::Disk => 1 + 3 * n.rings * (n.rings + 1),
             ShapeKind::Square => n.per_side * n.per_side,
+            ShapeKind::Ring => {
+                let ring = self.ring();
+                (0..ring.layers).map(|k| ring.row_count(k)).sum()
+            }
         }
     }
 }

@@ -6,6 +6,7 @@ use crate::bifilm::efg::{Disk, EfgOptions, Integration, SolidShape, Square};
 use crate::bifilm::iefgm::refinement::FollowingPatch;
 use crate::bifilm::iefgm::thermal::ThermalSetup;
 use crate::bifilm::iefgm::{CouplingMode, CouplingScheme, IefgmSetup, IefgmSimulation};
+use crate::bifilm::ring::{Ring, RingGauge};
 use crate::bifilm::solid::{ElasticSolid, Material, MaterialModel};
 use crate::config::format_number;
 use crate::config::ConfigError;
@@ -48,6 +49,19 @@ impl BifilmConfig {
                 side: s.size,
                 per_side: n.per_side,
             }),
+            ShapeKind::Ring => Box::new(self.ring()),
+        }
+    }
+
+    /// The ring of a `shape = "ring"` scene (its data whatever the shape).
+    pub fn ring(&self) -> Ring {
+        let s = &self.solid;
+        Ring {
+            centre: [s.centre_x, s.centre_y],
+            length: s.size,
+            width: s.width,
+            wall: s.wall,
+            layers: self.numerics().layers,
         }
     }
 
@@ -148,6 +162,7 @@ impl BifilmConfig {
             poisson: self.solid.poisson,
         };
         let shape = self.shape();
+        let s_shape = self.solid.shape;
         let solid = ElasticSolid::new(shape.as_ref(), &options, material).map_err(|e| {
             ConfigError::Inconsistent {
                 key: "solid.support".into(),
@@ -185,6 +200,7 @@ impl BifilmConfig {
             fluid_support: n.fluid_support,
             thermal: self.thermal_setup(farfield)?,
             refinement: self.refinement()?,
+            ring: (s_shape == ShapeKind::Ring).then(|| RingGauge::new(&self.ring())),
         })
     }
 

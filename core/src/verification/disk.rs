@@ -261,6 +261,7 @@ impl DiskCase {
             fluid_support: self.fluid_support,
             thermal: None,
             refinement: None,
+            ring: None,
         })
     }
 }

@@ -250,7 +250,7 @@ fn enum_codes_are_the_scene_words() {
         };
         for &(code, word) in meanings {
             // Codes that mean "no value" rather than a scene word.
-            if word == "from preset" || word == "unlimited" {
+            if word == "from preset" || word == "unlimited" || word == "no refinement" {
                 continue;
             }
             let mut cfg = BifilmConfig::default();
@@ -265,9 +265,9 @@ fn enum_codes_are_the_scene_words() {
             checked += 1;
         }
     }
-    // preset 3 + shape 2 + material 2 + mode 4 + scheme 2 + nonlinear 2 + outflow 2
+    // preset 3 + shape 3 + material 2 + mode 4 + scheme 2 + nonlinear 2 + outflow 2
     // + the four thermal walls' kind 4 × 5
-    assert_eq!(checked, 37);
+    assert_eq!(checked, 38);
     // an unknown code is refused, not ignored
     let spec = find_bifilm_param("coupling.mode").unwrap();
     let err = spec

@@ -63,6 +63,7 @@ fn falling_disk(
         fluid_support: 2.0,
         thermal: None,
         refinement: None,
+        ring: None,
     }
 }
 
@@ -150,6 +151,7 @@ fn poiseuille_tracers(ny: usize) -> f64 {
         fluid_support: 2.0,
         thermal: None,
         refinement: None,
+        ring: None,
     })
     .unwrap();
     sim.fluid_mut().set_body_force_with(|_, _, _| [g, 0.0]);
@@ -290,6 +292,7 @@ fn particle_leaving_the_domain_is_reported() {
         fluid_support: 2.0,
         thermal: None,
         refinement: None,
+        ring: None,
     })
     .unwrap();
     let err = sim.advance(0.2).unwrap_err();
@@ -340,6 +343,7 @@ fn singular_fluid_mls_is_reported() {
         fluid_support: 2.0,
         thermal: None,
         refinement: None,
+        ring: None,
     })
     .unwrap_err();
     eprintln!("{err}");
@@ -533,6 +537,7 @@ fn body_in_rigid_flow(
         fluid_support: 2.0,
         thermal: None,
         refinement: None,
+        ring: None,
     })
     .unwrap();
     let v: Vec<f64> = (0..mesh.n_nodes())

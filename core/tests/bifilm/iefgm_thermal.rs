@@ -80,6 +80,7 @@ fn cavity_with_tracer(rayleigh: f64, n: usize) -> IefgmSetup {
             preheat: 0.0,
         }),
         refinement: None,
+        ring: None,
     }
 }
 

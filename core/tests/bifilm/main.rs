@@ -12,5 +12,6 @@ mod iefgm_rigid;
 mod iefgm_soft;
 mod iefgm_thermal;
 mod refinement;
+mod ring;
 mod scene_mutations;
 mod solid;

@@ -67,6 +67,7 @@ fn box_setup(centre: [f64; 2], walls: WallConditions, levels: u32) -> IefgmSetup
         fluid_support: 2.0,
         thermal: None,
         refinement,
+        ring: None,
     }
 }
 

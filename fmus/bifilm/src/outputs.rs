@@ -44,10 +44,15 @@ pub enum Output {
     HeatFlowRight,
     AdvectedHeat,
     ThermalBalance,
+    RingWallMin,
+    RingWallMax,
+    RingInnerArea,
+    RingInnerAreaChange,
+    ReynoldsHeight,
 }
 
 /// (output, value reference, name, unit, description).
-pub const OUTPUTS: [(Output, ValueReference, &str, &str, &str); 32] = [
+pub const OUTPUTS: [(Output, ValueReference, &str, &str, &str); 37] = [
     (
         Output::CentroidX,
         1,
@@ -272,6 +277,41 @@ pub const OUTPUTS: [(Output, ValueReference, &str, &str, &str); 32] = [
         "1",
         "Relative residual of the last internal step's heat balance (dH against dt times the wall and advected heat)",
     ),
+    (
+        Output::RingWallMin,
+        48,
+        "ring.wall_min",
+        "m",
+        "Thinnest wall round the ring bifilm (shape ring; 0 otherwise)",
+    ),
+    (
+        Output::RingWallMax,
+        49,
+        "ring.wall_max",
+        "m",
+        "Thickest wall round the ring bifilm (shape ring; 0 otherwise)",
+    ),
+    (
+        Output::RingInnerArea,
+        50,
+        "ring.inner_area",
+        "m2",
+        "Area the ring's wall encloses (shape ring; 0 otherwise)",
+    ),
+    (
+        Output::RingInnerAreaChange,
+        51,
+        "ring.inner_area_change",
+        "1",
+        "Relative change of the enclosed area since the start: the bifilm's opening (> 0) (shape ring; 0 otherwise)",
+    ),
+    (
+        Output::ReynoldsHeight,
+        52,
+        "fluid.reynolds_height",
+        "1",
+        "Reynolds number of the liquid on the domain height, rho_f |v|max H / mu",
+    ),
 ];
 
 /// The far-field inputs `farfield.u[i,j]`, `farfield.v[i,j]` (m/s) on the exchange grid
@@ -388,7 +428,10 @@ impl Output {
             Output::Area => match s.shape {
                 ShapeKind::Disk => 0.25 * std::f64::consts::PI * s.size * s.size,
                 ShapeKind::Square => s.size * s.size,
+                ShapeKind::Ring => castfmu_core::bifilm::efg::SolidShape::area(&config.ring()),
             },
+            Output::RingWallMin | Output::RingWallMax if s.shape == ShapeKind::Ring => s.wall,
+            Output::RingInnerArea if s.shape == ShapeKind::Ring => config.ring().inner_area(),
             Output::FrontalWidth => s.size,
             Output::Time => start_time,
             Output::SolidTemperature if config.physics.thermal => {
@@ -442,6 +485,11 @@ pub fn output_values(sim: &IefgmSimulation, scales: Option<[f64; 2]>, start_time
             Output::ForceCvX => f.cv_force[0],
             Output::ForceCvY => f.cv_force[1],
             Output::PressureDifference => f.pressure_difference,
+            Output::RingWallMin => d.ring.map_or(0.0, |r| r.wall_min),
+            Output::RingWallMax => d.ring.map_or(0.0, |r| r.wall_max),
+            Output::RingInnerArea => d.ring.map_or(0.0, |r| r.inner_area),
+            Output::RingInnerAreaChange => d.ring.map_or(0.0, |r| r.inner_area_change),
+            Output::ReynoldsHeight => d.reynolds_height,
             o => thermal_output(o, d.thermal.as_ref()),
         })
         .collect()

@@ -4,7 +4,7 @@
 use std::path::Path;
 
 use bifilm::outputs::OUTPUTS;
-use castfmu_core::bifilm::bifilm_params;
+use castfmu_core::bifilm::{bifilm_params, ShapeKind};
 use castfmu_core::exchange::{ExchangeGrid, GRID_NX, GRID_NY, GRID_POINTS};
 
 use super::scene::{BifilmSpec, Feedback};
@@ -252,9 +252,15 @@ impl BifilmRun {
         if let Some(csv) = self.csv.take() {
             csv.finish()?;
         }
-        let opened = self
-            .output("solid.area_change")
-            .is_some_and(|a| a.abs() >= self.spec.opening_threshold);
+        // A ring bifilm opens when the area its wall encloses grows (ring.inner_area_change,
+        // the unfurling of ch. V); any other solid by the change of its own area.
+        let opened = if self.spec.config.solid.shape == ShapeKind::Ring {
+            self.output("ring.inner_area_change")
+                .is_some_and(|a| a >= self.spec.opening_threshold)
+        } else {
+            self.output("solid.area_change")
+                .is_some_and(|a| a.abs() >= self.spec.opening_threshold)
+        };
         let origins = match self.spec.feedback {
             Feedback::FrozenIn => self.spec.origin_density,
             Feedback::Opened if opened => self.spec.origin_density,

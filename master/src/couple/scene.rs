@@ -102,8 +102,9 @@ pub enum Feedback {
     /// Every bifilm the dendrites hold becomes `origin_density` pore origins where it
     /// is held (Campbell: the entrained bifilm is the pore's initiator).
     FrozenIn,
-    /// Only a bifilm that opened: |solid.area_change| at its end at least
-    /// `opening_threshold` (the ring's inner area, an unfurled film).
+    /// Only a bifilm that opened: a ring bifilm whose enclosed area grew by at least
+    /// `opening_threshold` (`ring.inner_area_change` at its end: the unfurled film of
+    /// thesis ch. V); another solid whose |solid.area_change| reached it.
     Opened,
     /// None: the bifilm is only carried.
     None,
@@ -136,7 +137,8 @@ struct BifilmPart {
     /// Pore origins (1/m³) the bifilm gives the casting cell it ends in.
     #[serde(default)]
     origin_density: f64,
-    /// `feedback = "opened"`: the |area change| that counts as opened.
+    /// `feedback = "opened"`: the relative growth of a ring's enclosed area (or the
+    /// |area change| of another solid) that counts as opened.
     #[serde(default = "default_opening")]
     opening_threshold: f64,
 }

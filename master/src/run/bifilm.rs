@@ -329,12 +329,20 @@ impl BifilmWriter {
             steps,
             wall_time,
         );
-        summary.metric(
-            "fluid_elements",
-            (n.nx * n.ny) as f64,
-            "1",
-            &format!("{} × {} Q4 elements", n.nx, n.ny),
-        );
+        let mesh = sim.fluid().mesh();
+        let elements = match sim.refinement() {
+            Some(r) => format!(
+                "{} × {} Q4 elements: the {} × {} base refined {} times over the solid's patch ({} moves)",
+                mesh.nx(),
+                mesh.ny(),
+                n.nx,
+                n.ny,
+                r.levels,
+                sim.remeshes()
+            ),
+            None => format!("{} × {} Q4 elements", n.nx, n.ny),
+        };
+        summary.metric("fluid_elements", mesh.n_elements() as f64, "1", &elements);
         summary.metric(
             "particles",
             sim.solid().len() as f64,
@@ -420,7 +428,72 @@ impl BifilmWriter {
             );
         }
         self.force_metrics(&mut summary, &d);
+        if d.ring.is_some() {
+            self.ring_metrics(&mut summary);
+        }
         summary
+    }
+
+    /// The ring bifilm's wall and opening over the run (thesis ch. V: 20 µm → 6–61 µm,
+    /// Re ≈ 200 on the domain height at 4.22 s).
+    fn ring_metrics(&self, summary: &mut Summary) {
+        let column = |o: Output| self.column(o);
+        let min = |o: Output| column(o).iter().copied().fold(f64::INFINITY, f64::min);
+        let max = |o: Output| column(o).iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        let last = |o: Output| column(o).last().copied().unwrap_or(0.0);
+        let rows = [
+            (
+                "wall_min",
+                last(Output::RingWallMin),
+                "m",
+                "thinnest wall at the end",
+            ),
+            (
+                "wall_max",
+                last(Output::RingWallMax),
+                "m",
+                "thickest wall at the end",
+            ),
+            (
+                "wall_min_seen",
+                min(Output::RingWallMin),
+                "m",
+                "thinnest wall at any communication point",
+            ),
+            (
+                "wall_max_seen",
+                max(Output::RingWallMax),
+                "m",
+                "thickest wall at any communication point",
+            ),
+            (
+                "inner_area",
+                last(Output::RingInnerArea),
+                "m2",
+                "area the wall encloses at the end",
+            ),
+            (
+                "inner_area_change",
+                last(Output::RingInnerAreaChange),
+                "1",
+                "the opening at the end, (A_in - A_in0)/A_in0",
+            ),
+            (
+                "max_inner_area_change",
+                max(Output::RingInnerAreaChange),
+                "1",
+                "largest opening at a communication point",
+            ),
+            (
+                "reynolds_height",
+                last(Output::ReynoldsHeight),
+                "1",
+                "rho_f |v|max H / mu at the end",
+            ),
+        ];
+        for (key, value, unit, what) in rows {
+            summary.metric(key, value, unit, what);
+        }
     }
 
     /// The force on the solid at the end (both estimates) and, with a reference speed,
