@@ -10,7 +10,8 @@
 //! * [`run_disk`]: the IEFGM run of a rigid disk in a closed box, sampled
 //!   velocity history.
 
-use crate::bifilm::efg::{Disk, EfgOptions};
+use crate::bifilm::efg::{Disk, EfgOptions, SolidShape};
+use crate::bifilm::iefgm::refinement::FollowingPatch;
 use crate::bifilm::iefgm::{
     CouplingMode, CouplingScheme, IefgmError, IefgmSetup, IefgmSimulation, IefgmStepReport,
 };
@@ -196,6 +197,9 @@ pub struct DiskCase {
     pub safety: f64,
     /// MLS support over the fluid nodes.
     pub fluid_support: f64,
+    /// Local refinement following the disk: levels over `elements` (0: none), the
+    /// patch 2 base cells beyond the disk ([`crate::bifilm::iefgm::refinement`]).
+    pub refinement_levels: u32,
 }
 
 impl DiskCase {
@@ -212,6 +216,7 @@ impl DiskCase {
             max_step: 1e-3,
             safety: 0.5,
             fluid_support: 2.0,
+            refinement_levels: 0,
         }
     }
 
@@ -240,14 +245,32 @@ impl DiskCase {
                 poisson: 0.3,
             },
         )?;
+        let base = NodeMesh::uniform(
+            self.domain[0],
+            self.domain[1],
+            self.elements[0],
+            self.elements[1],
+        )
+        .map_err(FluidError::from)?;
+        let refinement = if self.refinement_levels > 0 {
+            let (lo, hi) = Disk {
+                centre: self.centre,
+                diameter: s.diameter,
+                rings: self.rings,
+            }
+            .bounding_box();
+            Some(FollowingPatch::around(
+                base.clone(),
+                self.refinement_levels,
+                2.0,
+                lo,
+                hi,
+            )?)
+        } else {
+            None
+        };
         Ok(IefgmSetup {
-            fluid_mesh: NodeMesh::uniform(
-                self.domain[0],
-                self.domain[1],
-                self.elements[0],
-                self.elements[1],
-            )
-            .map_err(FluidError::from)?,
+            fluid_mesh: refinement.as_ref().map_or(base, FollowingPatch::mesh),
             fluid: props,
             fluid_numerics: numerics,
             walls: WallConditions::closed(),
@@ -260,7 +283,7 @@ impl DiskCase {
             safety: self.safety,
             fluid_support: self.fluid_support,
             thermal: None,
-            refinement: None,
+            refinement,
             ring: None,
         })
     }

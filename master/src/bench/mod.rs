@@ -17,6 +17,7 @@ pub mod macroseg;
 pub mod plate;
 pub mod plate_flow;
 pub mod porosity;
+pub mod refinement;
 pub mod stefan;
 pub mod table;
 pub mod timing;
@@ -45,6 +46,7 @@ pub const BENCHMARKS: &[&str] = &[
     "shedding",
     "macroseg",
     "chill",
+    "refinement",
 ];
 
 /// Options of `castfmu bench`.
@@ -81,6 +83,7 @@ pub fn bench_with(name: &str, options: BenchOptions) -> anyhow::Result<BenchTabl
         "shedding" => cylinder::shedding(),
         "macroseg" => macroseg::macroseg(),
         "chill" => macroseg::chill(),
+        "refinement" => refinement::refinement(),
         _ => bail!(
             "unknown benchmark `{name}`; known: {}",
             BENCHMARKS.join(", ")
