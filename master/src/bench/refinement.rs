@@ -114,9 +114,10 @@ pub fn refinement() -> anyhow::Result<BenchTable> {
     }
     Ok(BenchTable {
         name: "refinement".into(),
-        error_meaning: "|v - reference| / reference (creeping: Faxen's wall-corrected speed at t = 0.1 s; \
+        error_meaning:
+            "|v - reference| / reference (creeping: Faxen's wall-corrected speed at t = 0.1 s; \
                         falling: v(0.125 s) against the 41x81+L2 run)"
-            .into(),
+                .into(),
         rows,
         notes,
     })

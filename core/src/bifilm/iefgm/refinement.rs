@@ -87,11 +87,11 @@ pub(super) struct MeshBound {
     patch: Patch,
 }
 
+/// The node coordinates (m), their cell list and lumped areas (m²) of a mesh.
+pub(super) type NodeTables = (Vec<[f64; 2]>, CellList, Vec<f64>);
+
 /// The node coordinates, their cell list and lumped areas of `mesh`.
-pub(super) fn node_tables(
-    mesh: &NodeMesh,
-    fluid_support: f64,
-) -> Result<(Vec<[f64; 2]>, CellList, Vec<f64>), IefgmError> {
+pub(super) fn node_tables(mesh: &NodeMesh, fluid_support: f64) -> Result<NodeTables, IefgmError> {
     let node_xy: Vec<[f64; 2]> = (0..mesh.n_nodes()).map(|k| mesh.node_xy(k)).collect();
     let cells = fluid_node_cells(mesh, &node_xy, fluid_support)?;
     Ok((node_xy, cells, nodal_areas(mesh)))
