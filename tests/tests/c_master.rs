@@ -167,8 +167,8 @@ fn c_master_equals_fmpy_bit_for_bit() {
             "{}: steps 6-10 after fmi2SetFMUstate differ from the first run",
             case.id
         );
-        // So does the deserialized state of Casting.fmu; Bifilm.fmu's continues within
-        // the fluid tolerance only (docs/FMI.md "Bifilm.fmu": the LU cache is not saved).
+        // So does the deserialized state of both FMUs (docs/FMI.md "Bifilm.fmu": its
+        // step depends on the state alone).
         let deserialized = phase(&c, "deserialized");
         assert_eq!(
             deserialized.len(),
@@ -176,12 +176,11 @@ fn c_master_equals_fmpy_bit_for_bit() {
             "{}: deserialized steps",
             case.id
         );
-        if case.id == "Casting" {
-            assert!(
-                deserialized.iter().eq(after_save.iter().copied()),
-                "Casting: steps 6-10 after fmi2DeSerializeFMUstate differ from the first run"
-            );
-        }
+        assert!(
+            deserialized.iter().eq(after_save.iter().copied()),
+            "{}: steps 6-10 after fmi2DeSerializeFMUstate differ from the first run",
+            case.id
+        );
 
         if let Some(d) = first_difference(&c, &py) {
             panic!("{}: the C master and fmpy differ at {d}", case.id);

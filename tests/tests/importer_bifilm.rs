@@ -85,16 +85,14 @@ fn get_and_set_fmu_state_continue_bit_for_bit_and_a_serialized_one_restores() {
     assert_eq!(bits(&again), bits(&reference));
 
     // serialized into a fresh instance: the solver is rebuilt and its dynamic state
-    // restored; its fluid LU cache is not part of the state, so it continues to the
-    // fluid tolerance (fmus/bifilm/tests/model.rs states the bound), here 1e-6 relative
+    // restored; the step depends on that state alone (a fresh fluid LU every solve,
+    // the augmentation block's node set in the state), so it continues bit for bit
     let blob = inst.serialize_fmu_state(&saved).expect("serialize");
     let mut fresh = initialised(&import, "fresh");
     let restored = fresh.deserialize_fmu_state(&blob).expect("deserialize");
     fresh.set_fmu_state(&restored).ok().expect("set restored");
     let continued = history(&import, &mut fresh, 2.0 * STEP, 2);
-    for (a, b) in continued.iter().zip(&reference) {
-        assert!((a - b).abs() <= 1e-6 * b.abs().max(1e-6), "{a} vs {b}");
-    }
+    assert_eq!(bits(&continued), bits(&reference));
     let mut corrupted = blob.clone();
     let middle = corrupted.len() / 2;
     corrupted[middle] ^= 0x5a;

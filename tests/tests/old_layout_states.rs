@@ -1,7 +1,9 @@
 //! Serialized FMU states written by an earlier build still load into today's FMUs
 //! and continue as they did there: Casting.fmu bit for bit, Bifilm.fmu to the fluid
-//! tolerance (its LU cache is not part of the state, so a restored instance
-//! refactorises: the importer_bifilm bound, 1e-6 relative).
+//! tolerance, 1e-6 relative (its fixture was written before the state carried the
+//! augmentation block's node set and while the fluid reused a stale LU across steps,
+//! so its recorded continuation and today's differ at the LU's round-off; a state
+//! written today continues bit for bit, importer_bifilm).
 //!
 //! Casting: the continued outputs (`casting_continued.txt`) are those of the build
 //! before the core's reorganisation (`tests/fixtures/make_old_layout_states.py` made

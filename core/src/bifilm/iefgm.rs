@@ -353,6 +353,18 @@ pub struct IefgmState {
     /// The force on the solid in the last step (an output, restored with the state).
     #[serde(default)]
     pub body_force: BodyForce,
+    /// Sorted fluid nodes of the augmentation block (empty: none). The block's node
+    /// set is history (kept while it covers the footprint, [`FOOTPRINT_PAD`]) and
+    /// fixes the sparse pattern, hence the LU's pivot order: restored with the state,
+    /// a continuation equals the uninterrupted run bit for bit. A state without it
+    /// (written before it existed) continues to the LU's round-off.
+    #[serde(default)]
+    pub block_nodes: Vec<usize>,
+    /// The fluid spacing (m) of the rigid constraint's ring layout (rigid and fixed
+    /// modes, after the first step): history like the block's node set
+    /// ([`rigid::RigidBody::layout_spacing`]).
+    #[serde(default)]
+    pub ring_spacing: Option<f64>,
 }
 
 /// The coupled fluid + solid model. Clone is a deep copy.
@@ -1546,7 +1558,37 @@ impl IefgmSimulation {
             walls_driven: self.driven_walls,
             thermal: self.thermal.as_ref().map(Thermal::state),
             body_force: self.body_force,
+            block_nodes: self
+                .fluid
+                .augmentation_dofs()
+                .iter()
+                .step_by(2)
+                .map(|d| d / 2)
+                .collect(),
+            ring_spacing: self.body.as_ref().and_then(RigidBody::layout_spacing),
         }
+    }
+
+    /// The augmentation block's dofs for the sorted, unique fluid nodes `nodes` of a
+    /// state (refused when out of order or beyond the mesh).
+    fn block_dofs_of(&self, nodes: &[usize]) -> Result<Vec<usize>, IefgmError> {
+        if let Some(w) = nodes.windows(2).find(|w| w[0] >= w[1]) {
+            return Err(invalid(
+                "state block node",
+                w[1] as f64,
+                "1",
+                "sorted and unique fluid node numbers",
+            ));
+        }
+        if let Some(&k) = nodes.iter().find(|&&k| k >= self.node_xy.len()) {
+            return Err(invalid(
+                "state block node",
+                k as f64,
+                "1",
+                "a fluid node number below the mesh's node count",
+            ));
+        }
+        Ok(nodes.iter().flat_map(|&k| [2 * k, 2 * k + 1]).collect())
     }
 
     /// Restores a state from [`Self::state`] of a simulation with the same
@@ -1576,6 +1618,9 @@ impl IefgmSimulation {
         if !state.time.is_finite() {
             return Err(invalid("state time", state.time, "s", "finite"));
         }
+        if let Some(h) = state.ring_spacing.filter(|h| !(h.is_finite() && *h > 0.0)) {
+            return Err(invalid("state ring spacing", h, "m", "finite, > 0"));
+        }
         self.check_domain(&state.particles, state.time)?;
         let thermal =
             match (&self.thermal, &state.thermal) {
@@ -1602,6 +1647,9 @@ impl IefgmSimulation {
             };
         let mut fluid = self.fluid.clone();
         fluid.set_velocity(&state.fluid_velocity)?;
+        // The block's pattern as it was (its values are rebuilt by every step).
+        let dofs = self.block_dofs_of(&state.block_nodes)?;
+        fluid.set_augmentation(&dofs, &vec![0.0; dofs.len() * dofs.len()])?;
         fluid.set_time(state.time);
         if self.mode == CouplingMode::Elastic {
             let mut solid = self.solid.clone();
@@ -1612,6 +1660,9 @@ impl IefgmSimulation {
             self.solid = solid;
         }
         self.fluid = fluid;
+        if let (Some(body), Some(h)) = (self.body.as_mut(), state.ring_spacing) {
+            body.restore_layout(h);
+        }
         if thermal.is_some() {
             self.thermal = thermal;
         }

@@ -69,7 +69,11 @@ impl BifilmConfig {
     }
 
     /// The fluid solver's numerics: penalty, SUPG, the nonlinear treatment and its
-    /// tolerance, LU reuse.
+    /// tolerance; a fresh LU every solve (no reuse across steps: the augmentation
+    /// block changes every step, so the stale factorisation never contracted,
+    /// measured 70 refactorisations in 70 steps on the Table 3.1 disk, and a step that
+    /// depends only on the state restores bit for bit, docs/NUMERICS.md "Sparse nodal
+    /// systems").
     pub fn fluid_numerics(&self) -> FluidNumerics {
         let n = self.numerics();
         FluidNumerics {
@@ -81,7 +85,7 @@ impl BifilmConfig {
                 NonlinearKind::Picard => Nonlinear::Picard,
                 NonlinearKind::Linearised => Nonlinear::Linearised,
             },
-            reuse_factorisation: true,
+            reuse_factorisation: false,
         }
     }
 

@@ -144,6 +144,8 @@ pub struct NodeSystem<const D: usize> {
     factored: bool,
     /// Banded LU for narrow systems without a dense block (None otherwise).
     band: Option<BandFactor>,
+    /// Half bandwidth of the Q4 pattern alone (the band's, once the block is gone).
+    base_half_width: usize,
     /// The stored factorisation is the banded one.
     band_factored: bool,
     /// Matrix values in CSC order.
@@ -199,6 +201,7 @@ impl<const D: usize> Clone for NodeSystem<D> {
             block_dofs: self.block_dofs.clone(),
             block_pos: self.block_pos.clone(),
             band: self.band.clone(),
+            base_half_width: self.base_half_width,
             band_factored: self.band_factored,
             factored: self.factored,
             values: self.values.clone(),
@@ -262,6 +265,7 @@ impl<const D: usize> NodeSystem<D> {
         let band = (half_width <= MAX_BAND_HALF_WIDTH).then(|| BandFactor::new(n, half_width));
         let mut system = Self {
             band,
+            base_half_width: half_width,
             band_factored: false,
             n,
             symbolic,
@@ -403,11 +407,13 @@ impl<const D: usize> NodeSystem<D> {
         self.lu_symbolic = lu_symbolic;
         self.numeric = NumericLu::new();
         self.factored = false;
-        // A dense block couples distant dofs: the band would span the system.
-        if !dofs.is_empty() {
-            self.band = None;
-            self.band_factored = false;
-        }
+        // A dense block couples distant dofs: the band would span the system. Without
+        // one the band is back, so the factorisation used depends on the current
+        // block only, not on whether there ever was one (a restored state continues
+        // bit for bit).
+        self.band = (dofs.is_empty() && self.base_half_width <= MAX_BAND_HALF_WIDTH)
+            .then(|| BandFactor::new(self.n, self.base_half_width));
+        self.band_factored = false;
         self.block_dofs = dofs.to_vec();
         self.maps(mesh)?;
         Ok(true)

@@ -225,7 +225,6 @@ impl DiskCase {
         let v_t = s.terminal_velocity(DragLaw::White);
         let mut numerics = FluidNumerics::for_flow(props, v_t, s.diameter);
         numerics.nonlinear = Nonlinear::Linearised;
-        numerics.reuse_factorisation = true;
         let solid = ElasticSolid::new(
             &Disk {
                 centre: self.centre,

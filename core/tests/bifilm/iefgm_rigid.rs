@@ -330,3 +330,58 @@ fn the_elastic_footprint_drags_fluid_the_rigid_constraint_does_not() {
         rigid.0
     );
 }
+
+/// A rigid implicit state round trip through serde JSON: restored into a fresh
+/// simulation of the same setup, the run continues as the uninterrupted one bit for
+/// bit (fluid velocities, centroid, body velocity). The step depends on the state
+/// alone: a fresh LU every solve and the augmentation block's node set (history: it
+/// is kept while it covers the constraint's footprint) carried in the state
+/// (docs/NUMERICS.md "Sparse nodal systems"). The disk falls ≈ 2 fluid spacings
+/// after the save, so the block is re-padded on the way (checked): the restored
+/// node set is exercised, not just the first one.
+#[test]
+fn a_rigid_state_restores_and_continues_bit_for_bit() {
+    let case = DiskCase {
+        elements: [21, 41],
+        max_step: 2e-3,
+        safety: 1.0,
+        ..DiskCase::table_3_1()
+    };
+    let mut sim = IefgmSimulation::new(case.setup().unwrap()).unwrap();
+    sim.advance(0.03).unwrap();
+    let json = serde_json::to_string(&sim.state()).unwrap();
+    let state: castfmu_core::bifilm::iefgm::IefgmState = serde_json::from_str(&json).unwrap();
+    assert!(!state.block_nodes.is_empty(), "the rigid step sets a block");
+    let mut restored = IefgmSimulation::new(case.setup().unwrap()).unwrap();
+    restored.restore(&state).unwrap();
+    sim.advance(0.03).unwrap();
+    restored.advance(0.03).unwrap();
+    assert_ne!(
+        sim.state().block_nodes,
+        state.block_nodes,
+        "the block moved with the disk after the save"
+    );
+    let (a, b) = (sim.diagnostics(), restored.diagnostics());
+    assert_eq!(a.centroid, b.centroid);
+    assert_eq!(a.velocity, b.velocity);
+    assert_eq!(a.angular_velocity, b.angular_velocity);
+    assert_eq!(a.substeps, b.substeps);
+    assert_eq!(sim.fluid().velocity(), restored.fluid().velocity());
+    assert_eq!(sim.state().block_nodes, restored.state().block_nodes);
+    // Without the history (a state as written before it was stored) the run is the
+    // same to the LU's round-off only: what this test holds is not vacuous.
+    for forget in [0, 1] {
+        let mut old = state.clone();
+        if forget == 0 {
+            old.block_nodes.clear();
+        } else {
+            old.ring_spacing = None;
+        }
+        let mut c = IefgmSimulation::new(case.setup().unwrap()).unwrap();
+        c.restore(&old).unwrap();
+        c.advance(0.03).unwrap();
+        let (y, y_ref) = (c.diagnostics().centroid[1], a.centroid[1]);
+        assert_ne!(y, y_ref, "forgetting history {forget} changed nothing");
+        assert!((y - y_ref).abs() < 1e-9 * y_ref, "{y} vs {y_ref}");
+    }
+}

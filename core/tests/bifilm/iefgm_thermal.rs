@@ -299,9 +299,10 @@ fn a_linear_far_field_temperature_is_reproduced_exactly_on_the_walls() {
 }
 
 /// A thermal state round trip: restored into a fresh simulation of the same setup
-/// the run continues as the uninterrupted one (temperature and particles to the
-/// fluid's refactorisation round-off, 1e-9 relative: the LU cache is not part of the
-/// state, docs/FMI.md), and a thermal state is refused by an isothermal simulation.
+/// the run continues as the uninterrupted one bit for bit (temperature and particles:
+/// the step depends on the state alone, a fresh LU every solve and the augmentation
+/// block's node set in the state, docs/FMI.md), and a thermal state is refused by an
+/// isothermal simulation.
 #[test]
 fn a_thermal_state_restores_and_continues() {
     let c = heated_box();
@@ -322,12 +323,9 @@ fn a_thermal_state_restores_and_continues() {
         a.thermal().unwrap().heat().temperature(),
         b.thermal().unwrap().heat().temperature(),
     );
-    for (x, y) in ta.iter().zip(tb) {
-        assert!((x - y).abs() <= 1e-9 * x.abs(), "temperature {x} vs {y}");
-    }
-    let ya = a.diagnostics().centroid[1];
-    let yb = b.diagnostics().centroid[1];
-    assert!((ya - yb).abs() <= 1e-9 * ya, "centroid {ya} vs {yb}");
+    assert_eq!(ta, tb, "temperature");
+    assert_eq!(a.diagnostics().centroid, b.diagnostics().centroid);
+    assert_eq!(a.fluid().velocity(), b.fluid().velocity());
     let mut iso = c.clone();
     iso.physics.thermal = false;
     let mut cold = IefgmSimulation::new(iso.setup().unwrap()).unwrap();

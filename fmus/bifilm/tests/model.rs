@@ -314,23 +314,13 @@ fn a_step_that_cannot_be_completed_is_discarded_with_the_time_reached() {
     }
 }
 
-/// An FMU state: the deep copy of fmi2GetFMUstate continues bit for bit; serialised
-/// (CBOR, fmi2SerializeFMUstate's format) and restored into a fresh instance it
-/// continues to within the fluid solve's tolerance. Why not bit for bit: the fluid
-/// solver reuses its last LU factorisation by defect correction, converged to 1e-2 ×
-/// the Picard tolerance; the rebuilt solver starts without that cache, so its solves
-/// differ at that level. With numerics.fluid_tolerance = 1e-10 the outputs agree to
-/// 1e-12 of their size; 1e-9 relative leaves the margin of the four steps compared.
+/// An FMU state: the deep copy of fmi2GetFMUstate continues bit for bit, and so does
+/// one serialised (CBOR, fmi2SerializeFMUstate's format) and restored into a fresh
+/// instance: the step depends on the dynamic state alone (a fresh fluid LU every
+/// solve, the augmentation block's node set in the state; docs/FMI.md).
 #[test]
-fn a_state_continues_bit_for_bit_and_a_serialized_one_to_the_fluid_tolerance() {
+fn a_state_continues_bit_for_bit_serialized_or_not() {
     let mut model = quick_model();
-    model
-        .set_real(
-            vr_of("numerics.fluid_tolerance"),
-            1e-10,
-            SetPhase::Instantiated,
-        )
-        .unwrap();
     let mut log = Collect::default();
     model.exit_initialization(0.0, &mut log).unwrap();
     for k in 0..2 {
@@ -362,27 +352,7 @@ fn a_state_continues_bit_for_bit_and_a_serialized_one_to_the_fluid_tolerance() {
         assert_eq!(copy.do_step(t, H, &mut log), StepOutcome::Completed);
         assert_eq!(restored.do_step(t, H, &mut log), StepOutcome::Completed);
         assert_eq!(all_outputs(&copy), all_outputs(&model));
-        for o in Output::all() {
-            let vr = o.value_reference();
-            if o.is_real() {
-                let (a, b) = (model.get_real(vr).unwrap(), restored.get_real(vr).unwrap());
-                let scale = a.abs().max(b.abs()).max(1e-30);
-                // the residual is a rounding-level number itself: compare it absolutely
-                let tol = if o == Output::ActionReaction {
-                    1e-9
-                } else {
-                    1e-9 * scale
-                };
-                assert!((a - b).abs() <= tol, "{} at t = {t}: {a} vs {b}", o.name());
-            } else {
-                assert_eq!(
-                    model.get_integer(vr),
-                    restored.get_integer(vr),
-                    "{}",
-                    o.name()
-                );
-            }
-        }
+        assert_eq!(all_outputs(&restored), all_outputs(&model), "t = {t}");
     }
     // fixed parameters stay fixed after initialization
     let err = model

@@ -143,6 +143,19 @@ impl RigidBody {
         best.1
     }
 
+    /// The fluid spacing (m) the current ring layout was made for (None before the
+    /// first step). History: the layout is kept while the local spacing stays within
+    /// 1e-12 of it, and a uniform mesh's element sides differ in their last bits, so
+    /// it travels with the state ([`super::IefgmState`]).
+    pub fn layout_spacing(&self) -> Option<f64> {
+        self.layout.as_ref().map(|l| l.spacing)
+    }
+
+    /// Makes the ring layout for spacing `h` (m) the current one (state restore).
+    pub fn restore_layout(&mut self, h: f64) {
+        self.layout = Some(self.make_layout(h));
+    }
+
     /// The ring and the enclosed Gauss points for fluid spacing `h` (m),
     /// made once per spacing.
     fn layout(&mut self, h: f64) -> &RingLayout {
