@@ -43,6 +43,7 @@ pub fn disk() -> anyhow::Result<BenchTable> {
     let extrapolated = mesh_study(&s, &base, &mut rows, &mut notes)?;
     time_step_study(&base, &mut rows, &mut notes)?;
     cost_of_balanced(&base, walls, extrapolated, &mut rows, &mut notes);
+    super::fsi_cost::per_step_rows(&mut rows, &mut notes)?;
     Ok(BenchTable {
         name: "disk".into(),
         error_meaning: format!(

@@ -13,6 +13,7 @@ pub mod couple;
 pub mod cylinder;
 pub mod disk;
 pub mod fmu_overhead;
+pub mod fsi_cost;
 pub mod macroseg;
 pub mod plate;
 pub mod plate_flow;
@@ -31,6 +32,7 @@ pub const BENCHMARKS: &[&str] = &[
     "plate",
     "fmu",
     "disk",
+    "fsicost",
     "creeping",
     "sedimentation",
     "cavity",
@@ -67,6 +69,7 @@ pub fn bench_with(name: &str, options: BenchOptions) -> anyhow::Result<BenchTabl
         "plate" => plate::plate(),
         "fmu" => fmu_overhead::fmu_overhead(),
         "disk" => disk::disk(),
+        "fsicost" => fsi_cost::fsicost(),
         "creeping" => disk::creeping(),
         "sedimentation" => disk::sedimentation(),
         "cavity" => cavity::cavity(),
