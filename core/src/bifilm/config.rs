@@ -319,6 +319,35 @@ impl NonlinearKind {
     }
 }
 
+/// Time discretisation of the fluid (the core's `flow::TimeScheme`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum TimeSchemeKind {
+    /// Backward Euler: first order (the default).
+    #[default]
+    BackwardEuler,
+    /// Variable-step BDF2: second order, the first step backward Euler.
+    Bdf2,
+}
+
+impl TimeSchemeKind {
+    /// FMU integer code: 0 backward Euler, 1 BDF2.
+    pub fn code(self) -> i32 {
+        match self {
+            TimeSchemeKind::BackwardEuler => 0,
+            TimeSchemeKind::Bdf2 => 1,
+        }
+    }
+    /// Inverse of [`Self::code`].
+    pub fn from_code(c: i32) -> Option<Self> {
+        match c {
+            0 => Some(TimeSchemeKind::BackwardEuler),
+            1 => Some(TimeSchemeKind::Bdf2),
+            _ => None,
+        }
+    }
+}
+
 /// Speed/accuracy preset and the fluid-solver overrides.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, Default)]
 #[serde(default, deny_unknown_fields)]
@@ -328,6 +357,8 @@ pub struct NumericsConfig {
     pub preset: Preset,
     /// Fluid nonlinear iteration; `None` ⇒ preset.
     pub nonlinear: Option<NonlinearKind>,
+    /// The fluid's time scheme (every preset: backward Euler).
+    pub time_scheme: TimeSchemeKind,
     /// Picard tolerance on the relative velocity change (–); `None` ⇒ preset.
     pub fluid_tolerance: Option<f64>,
     /// Picard iteration cap; `None` ⇒ preset.

@@ -24,7 +24,8 @@ pub mod thermal;
 use crate::bifilm::solid::{ElasticSolid, SolidError, SolidState};
 use crate::flow::heat::HeatError;
 use crate::flow::{
-    FluidError, FluidNumerics, FluidProperties, FluidSolver, SolveReport, WallBc, WallConditions,
+    FluidError, FluidNumerics, FluidProperties, FluidSolver, SolveReport, StepHistory, WallBc,
+    WallConditions,
 };
 use crate::numerics::mls::{MlsError, MlsScratch};
 use crate::numerics::neighbours::CellList;
@@ -353,6 +354,35 @@ pub struct IefgmState {
     /// The force on the solid in the last step (an output, restored with the state).
     #[serde(default)]
     pub body_force: BodyForce,
+    /// BDF2's previous-step fluid velocity and step ([`crate::flow::StepHistory`]);
+    /// absent with backward Euler and in states written before it (then the next
+    /// step after a restore is backward Euler).
+    #[serde(default)]
+    pub fluid_history: Option<FluidHistoryState>,
+}
+
+/// Serialisable [`crate::flow::StepHistory`]: v^{n−1} (m/s, interleaved) and Δt_{n−1} (s).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FluidHistoryState {
+    /// v^{n−1} (m/s).
+    pub velocity: Vec<f64>,
+    /// Δt_{n−1} (s).
+    pub dt: f64,
+}
+
+impl FluidHistoryState {
+    fn of(h: &StepHistory) -> Self {
+        Self {
+            velocity: h.velocity.clone(),
+            dt: h.dt,
+        }
+    }
+    fn history(&self) -> StepHistory {
+        StepHistory {
+            velocity: self.velocity.clone(),
+            dt: self.dt,
+        }
+    }
 }
 
 /// The coupled fluid + solid model. Clone is a deep copy.
@@ -846,6 +876,7 @@ impl IefgmSimulation {
         let t_new = self.time + dt;
         let backup_velocity = self.fluid.velocity().to_vec();
         let backup_time = self.fluid.time();
+        let backup_history = self.fluid.history().cloned();
         let backup_heat = self.thermal.as_ref().map(Thermal::state);
         let mut result = self.try_step(dt, t_new);
         if let Ok(report) = result.as_mut() {
@@ -857,6 +888,9 @@ impl IefgmSimulation {
             self.fluid
                 .set_velocity(&backup_velocity)
                 .expect("same length, finite: it was the fluid's own state");
+            self.fluid
+                .set_history(backup_history)
+                .expect("same length, finite, dt > 0: it was the fluid's own history");
             self.fluid.set_time(backup_time);
             if let (Some(th), Some(state)) = (self.thermal.as_mut(), backup_heat) {
                 th.restore(&state)
@@ -1546,6 +1580,7 @@ impl IefgmSimulation {
             walls_driven: self.driven_walls,
             thermal: self.thermal.as_ref().map(Thermal::state),
             body_force: self.body_force,
+            fluid_history: self.fluid.history().map(FluidHistoryState::of),
         }
     }
 
@@ -1602,6 +1637,7 @@ impl IefgmSimulation {
             };
         let mut fluid = self.fluid.clone();
         fluid.set_velocity(&state.fluid_velocity)?;
+        fluid.set_history(state.fluid_history.as_ref().map(FluidHistoryState::history))?;
         fluid.set_time(state.time);
         if self.mode == CouplingMode::Elastic {
             let mut solid = self.solid.clone();

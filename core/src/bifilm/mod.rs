@@ -22,7 +22,7 @@ pub use config::{
     BifilmOutputConfig, BifilmPhysicsConfig, BifilmThermalConfig, ChannelConfig, CouplingConfig,
     FarFieldConfig, FluidConfig, GravityConfig, MaterialKind, ModeKind, NonlinearKind,
     NumericsConfig, OutflowKind, ReferenceConfig, RunConfig, SchemeKind, ShapeKind, SolidConfig,
-    ThermalWallConfig, ThermalWallKind, MODEL_NAME,
+    ThermalWallConfig, ThermalWallKind, TimeSchemeKind, MODEL_NAME,
 };
 pub use farfield::FarField;
 pub use params::{bifilm_params, find_bifilm_param, BifilmParam};

@@ -15,7 +15,7 @@ use crate::config::{ConfigError, Preset};
 
 use super::config::{
     BifilmConfig, MaterialKind, ModeKind, NonlinearKind, OutflowKind, SchemeKind, ShapeKind,
-    ThermalWallKind,
+    ThermalWallKind, TimeSchemeKind,
 };
 
 /// One scalar of [`BifilmConfig`]: the shared [`ParamSpec`] (key, unit, meaning,
@@ -46,6 +46,7 @@ const MODES: &[(i32, &str)] = &[(0, "tracer"), (1, "rigid"), (2, "elastic"), (3,
 const OUTFLOWS: &[(i32, &str)] = &[(0, "do_nothing"), (1, "parallel")];
 const SCHEMES: &[(i32, &str)] = &[(0, "explicit"), (1, "implicit")];
 const NONLINEAR: &[(i32, &str)] = &[(0, "from preset"), (1, "picard"), (2, "linearised")];
+const TIME_SCHEMES: &[(i32, &str)] = &[(0, "backward_euler"), (1, "bdf2")];
 const THERMAL_WALLS: &[(i32, &str)] = &[
     (0, "insulated"),
     (1, "fixed"),
@@ -338,7 +339,7 @@ fn gravity_params() -> Vec<BifilmParam> {
     ]
 }
 
-/// `[numerics]`: preset and fluid nonlinear iteration.
+/// `[numerics]`: preset, fluid nonlinear iteration and time scheme.
 fn numerics_params() -> Vec<BifilmParam> {
     vec![
         Spec {
@@ -362,6 +363,19 @@ fn numerics_params() -> Vec<BifilmParam> {
             set: |c, v| {
                 if let Some(i) = v.as_integer() {
                     c.numerics.nonlinear = NonlinearKind::from_code(i);
+                }
+            },
+        },
+        Spec {
+            key: "numerics.time_scheme",
+            unit: "",
+            description: "Fluid time scheme: backward Euler (first order) or variable-step BDF2 \
+                          (second order, its first step backward Euler)",
+            kind: integer(0, 1, TIME_SCHEMES),
+            get: |c| ParamValue::Integer(c.numerics.time_scheme.code()),
+            set: |c, v| {
+                if let Some(t) = v.as_integer().and_then(TimeSchemeKind::from_code) {
+                    c.numerics.time_scheme = t;
                 }
             },
         },

@@ -9,11 +9,14 @@ use crate::bifilm::solid::{ElasticSolid, Material, MaterialModel};
 use crate::config::format_number;
 use crate::config::ConfigError;
 use crate::flow::heat::{HeatError, ThermalProperties};
-use crate::flow::{FluidError, FluidNumerics, FluidProperties, Nonlinear, Wall, WallConditions};
+use crate::flow::{
+    FluidError, FluidNumerics, FluidProperties, Nonlinear, TimeScheme, Wall, WallConditions,
+};
 use crate::numerics::node_mesh::{Grading, NodeMesh};
 
 use super::config::{
     BifilmConfig, MaterialKind, ModeKind, NonlinearKind, SchemeKind, ShapeKind, ThermalWallKind,
+    TimeSchemeKind,
 };
 use super::farfield::{wall_config, wall_key, FarField};
 
@@ -82,6 +85,10 @@ impl BifilmConfig {
                 NonlinearKind::Linearised => Nonlinear::Linearised,
             },
             reuse_factorisation: true,
+            time_scheme: match self.numerics.time_scheme {
+                TimeSchemeKind::BackwardEuler => TimeScheme::BackwardEuler,
+                TimeSchemeKind::Bdf2 => TimeScheme::Bdf2,
+            },
         }
     }
 

@@ -1125,6 +1125,7 @@ impl MushyFlow {
                     Nonlinear::Picard
                 },
                 reuse_factorisation: n.reuse_factorisation,
+                time_scheme: crate::flow::TimeScheme::BackwardEuler,
             },
             walls,
         )

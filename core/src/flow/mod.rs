@@ -2,7 +2,8 @@
 //! ch. III, and the casting's mushy flow): incompressible Navier–Stokes (3.4)–(3.5) on
 //! bilinear quadrilaterals (Q4), penalty incompressibility p = −λ∇·v with a reduced
 //! one-point penalty integral, SUPG (Petrov–Galerkin) advection (3.10)–(3.11), backward
-//! Euler in time, Picard iteration on the advection velocity, faer sparse LU.
+//! Euler or variable-step BDF2 in time ([`TimeScheme`]), Picard iteration on the
+//! advection velocity, faer sparse LU.
 //!
 //! [`FluidSolver`] with its [`FluidProperties`], [`FluidNumerics`] and walls
 //! ([`WallBc`]); body forces (the FSI force (3.21), Boussinesq buoyancy; the uniform
@@ -196,6 +197,33 @@ pub enum Nonlinear {
     Linearised,
 }
 
+/// Time discretisation of ρ ∂v/∂t in (3.10) ([`FluidSolver::step`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum TimeScheme {
+    /// ρ (v^{n+1} − vⁿ)/Δt: first order, L-stable; damps oscillations by
+    /// ≈ (ωΔt)²/2 per step (the Schäfer–Turek 2D-2 table in `docs/NUMERICS.md`).
+    #[default]
+    BackwardEuler,
+    /// Variable-step BDF2, ω = Δt_n/Δt_{n−1}:
+    /// ρ (α₀ v^{n+1} − (1 + ω) vⁿ + ω²/(1 + ω) v^{n−1})/Δt_n, α₀ = (1 + 2ω)/(1 + ω),
+    /// second order for any step sequence (zero-stable for ω < 1 + √2); the first
+    /// step after a new initial condition ([`FluidSolver::set_velocity`],
+    /// [`FluidSolver::solve_steady`]) is backward Euler. With
+    /// [`Nonlinear::Linearised`] the advection velocity is the extrapolation
+    /// (1 + ω) vⁿ − ω v^{n−1}, second order too (a = vⁿ would be first).
+    Bdf2,
+}
+
+/// The step before the last for BDF2: v^{n−1} (m/s, interleaved) and
+/// Δt_{n−1} (s), the length of the step that led from it to vⁿ.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StepHistory {
+    /// v^{n−1} (m/s), interleaved like [`FluidSolver::velocity`].
+    pub velocity: Vec<f64>,
+    /// Δt_{n−1} (s).
+    pub dt: f64,
+}
+
 /// Numerical parameters of the fluid solve.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FluidNumerics {
@@ -219,11 +247,13 @@ pub struct FluidNumerics {
     /// matrix changes slowly (small Δt): a sweep is a matvec and two triangular
     /// solves instead of a numeric factorisation.
     pub reuse_factorisation: bool,
+    /// Backward Euler or BDF2 in time.
+    pub time_scheme: TimeScheme,
 }
 
 impl FluidNumerics {
     /// λ = 1e6 × max(μ, ρ U L), SUPG on, tolerance 1e-8, 100 iterations, for a
-    /// flow of speed scale U (m/s) and length scale L (m).
+    /// flow of speed scale U (m/s) and length scale L (m); backward Euler.
     pub fn for_flow(props: FluidProperties, speed: f64, length: f64) -> Self {
         Self {
             penalty: 1e6 * props.viscosity.max(props.density * speed.abs() * length),
@@ -232,6 +262,7 @@ impl FluidNumerics {
             max_iterations: 100,
             nonlinear: Nonlinear::Picard,
             reuse_factorisation: false,
+            time_scheme: TimeScheme::BackwardEuler,
         }
     }
 }
@@ -412,7 +443,11 @@ pub struct FluidSolver {
     change_floor: f64,
     system: QuadSystem,
     rhs: Vec<f64>,
+    /// The old-time velocity of the inertia term: vⁿ (backward Euler, or BDF2's
+    /// first step), BDF2's v̂ = ((1 + ω) vⁿ − ω²/(1 + ω) v^{n−1})/α₀ otherwise.
     previous: Vec<f64>,
+    /// BDF2 only: v^{n−1} and Δt_{n−1}; `None` before the first step.
+    history: Option<StepHistory>,
     time: f64,
 }
 
@@ -475,6 +510,7 @@ impl FluidSolver {
             system,
             rhs: vec![0.0; n],
             previous: vec![0.0; n],
+            history: None,
             time: 0.0,
         };
         solver.apply_walls()?;
@@ -629,6 +665,32 @@ impl FluidSolver {
         self.check_finite("initial velocity", v)?;
         self.velocity.copy_from_slice(v);
         self.impose_dirichlet();
+        self.history = None;
+        Ok(())
+    }
+
+    /// BDF2's v^{n−1} and Δt_{n−1} (`None` with backward Euler, before the first
+    /// step and after a new initial condition): part of the dynamic state.
+    pub fn history(&self) -> Option<&StepHistory> {
+        self.history.as_ref()
+    }
+
+    /// Sets BDF2's v^{n−1} and Δt_{n−1} (state restore, after
+    /// [`FluidSolver::set_velocity`], which clears them); `None` makes the next
+    /// step backward Euler. Ignored by backward Euler.
+    pub fn set_history(&mut self, history: Option<StepHistory>) -> Result<(), FluidError> {
+        if let Some(h) = &history {
+            if h.velocity.len() != self.velocity.len() {
+                return Err(FluidError::Mesh(format!(
+                    "set_history: {} values for {} dofs",
+                    h.velocity.len(),
+                    self.velocity.len()
+                )));
+            }
+            self.check_finite("previous-step velocity", &h.velocity)?;
+            check_positive("previous step", h.dt, "s")?;
+        }
+        self.history = history;
         Ok(())
     }
 
@@ -701,7 +763,8 @@ impl FluidSolver {
             .sum()
     }
 
-    /// One backward-Euler step of length `dt` (s): v^{n+1} from vⁿ.
+    /// One step of length `dt` (s) by [`FluidNumerics::time_scheme`]: v^{n+1}
+    /// from vⁿ (and v^{n−1} for BDF2). On error the velocity and the history stay.
     pub fn step(&mut self, dt: f64) -> Result<SolveReport, FluidError> {
         check_positive("dt", dt, "s")?;
         let report = self.solve(Some(dt))?;
@@ -712,7 +775,44 @@ impl FluidSolver {
     /// The steady solution (no ∂v/∂t term), by Picard iteration from the current
     /// velocity.
     pub fn solve_steady(&mut self) -> Result<SolveReport, FluidError> {
-        self.solve(None)
+        let report = self.solve(None)?;
+        self.history = None;
+        Ok(report)
+    }
+
+    /// Sets `previous`, the old-time velocity of the inertia term, for a step of
+    /// `dt` (None: steady) and returns α₀, the coefficient of ρ v^{n+1}/Δt.
+    /// BDF2 with a history ([`TimeScheme::Bdf2`]): previous = v̂ with
+    /// α₀ (v^{n+1} − v̂) = α₀ v^{n+1} − (1 + ω) vⁿ + ω²/(1 + ω) v^{n−1}, and the
+    /// velocity (the Picard start and the linearised advection velocity) becomes
+    /// the extrapolation (1 + ω) vⁿ − ω v^{n−1}. A step longer than (1 + √2) Δt_{n−1}
+    /// (where variable-step BDF2 stops being zero-stable) restarts with backward
+    /// Euler. Otherwise previous = vⁿ and α₀ = 1.
+    fn prepare_inertia(&mut self, dt: Option<f64>) -> f64 {
+        self.previous.copy_from_slice(&self.velocity);
+        let (Some(dt), TimeScheme::Bdf2, Some(h)) =
+            (dt, self.numerics.time_scheme, self.history.as_ref())
+        else {
+            return 1.0;
+        };
+        let w = dt / h.dt;
+        if w >= 1.0 + std::f64::consts::SQRT_2 {
+            return 1.0;
+        }
+        let alpha0 = (1.0 + 2.0 * w) / (1.0 + w);
+        let (c1, c2) = ((1.0 + w) / alpha0, w * w / ((1.0 + w) * alpha0));
+        for ((p, v), old) in self
+            .previous
+            .iter_mut()
+            .zip(self.velocity.iter_mut())
+            .zip(&h.velocity)
+        {
+            let now = *v;
+            *p = c1 * now - c2 * old;
+            *v = (1.0 + w) * now - w * old;
+        }
+        self.impose_dirichlet();
+        alpha0
     }
 
     fn node_error(&self, what: &'static str, dof: usize) -> FluidError {
@@ -845,8 +945,8 @@ impl FluidSolver {
             forces.extend_from_slice(f);
         }
         self.check_finite("nodal load", &forces)?;
-        self.previous.copy_from_slice(&self.velocity);
         let saved = self.velocity.clone();
+        let alpha0 = self.prepare_inertia(dt);
         let mut change = f64::INFINITY;
         let (mut assembly_seconds, mut solve_seconds) = (0.0, 0.0);
         let linearised = self.numerics.nonlinear == Nonlinear::Linearised;
@@ -857,7 +957,7 @@ impl FluidSolver {
         };
         for iteration in 1..=cap {
             let t0 = std::time::Instant::now();
-            self.assemble(dt);
+            self.assemble(dt, alpha0);
             assembly_seconds += t0.elapsed().as_secs_f64();
             if let Some(k) = self.system.values.iter().position(|x| !x.is_finite()) {
                 // Column of entry k: the first column whose end lies beyond k.
@@ -902,6 +1002,12 @@ impl FluidSolver {
             self.velocity.copy_from_slice(&x);
             self.rhs = x;
             if linearised || change <= self.numerics.tolerance {
+                if let (Some(dt), TimeScheme::Bdf2) = (dt, self.numerics.time_scheme) {
+                    self.history = Some(StepHistory {
+                        velocity: saved,
+                        dt,
+                    });
+                }
                 return Ok(SolveReport {
                     iterations: iteration,
                     change,
@@ -953,13 +1059,14 @@ impl FluidSolver {
     }
 
     /// Assembles the linearised system (3.10) with the Picard advection velocity
-    /// a = current `velocity` and the old-time velocity `previous`.
-    fn assemble(&mut self, dt: Option<f64>) {
+    /// a = current `velocity` and the old-time velocity `previous`, the inertia
+    /// ρ α₀/Δt (α₀ from [`Self::prepare_inertia`]).
+    fn assemble(&mut self, dt: Option<f64>, alpha0: f64) {
         self.system.values.fill(0.0);
         self.rhs.fill(0.0);
         for e in 0..self.mesh.n_elements() {
             let fields = self.element_fields(e);
-            let (ke, fe) = element_system(&fields, self.numerics, dt);
+            let (ke, fe) = element_system(&fields, self.numerics, dt, alpha0);
             self.scatter_element(e, &ke, &fe);
         }
         self.scatter_block();
@@ -1076,7 +1183,7 @@ struct ElementFields {
     force: Option<[f64; 2]>,
     /// Advection velocity a = s_e v at the nodes (m/s).
     advection: [[f64; 2]; 4],
-    /// Old-time velocity vⁿ at the nodes (m/s).
+    /// Old-time velocity at the nodes (m/s): vⁿ, or BDF2's v̂.
     previous: [[f64; 2]; 4],
     /// Body force at the nodes (N/m³).
     body_force: [[f64; 2]; 4],
@@ -1088,6 +1195,7 @@ fn element_system(
     f: &ElementFields,
     numerics: FluidNumerics,
     dt: Option<f64>,
+    alpha0: f64,
 ) -> (ElementMatrix, [f64; ELEMENT_DOFS]) {
     let mut ke = [[0.0f64; ELEMENT_DOFS]; ELEMENT_DOFS];
     let mut fe = [0.0f64; ELEMENT_DOFS];
@@ -1097,7 +1205,8 @@ fn element_system(
     } else {
         0.0
     };
-    add_galerkin_terms(f, tau, dt.map_or(0.0, |dt| 1.0 / dt), &mut ke, &mut fe);
+    // α₀ = 1 (backward Euler) gives exactly 1/Δt.
+    add_galerkin_terms(f, tau, dt.map_or(0.0, |dt| alpha0 / dt), &mut ke, &mut fe);
     add_penalty(f, numerics.penalty, [dxc, dyc], &mut ke, &mut fe);
     (ke, fe)
 }
@@ -1121,7 +1230,8 @@ fn element_tau(
 }
 
 /// (3.10) inertia, advection (Petrov–Galerkin weighted with `tau`), drag,
-/// viscosity and force at the 2 × 2 Gauss points; `inv_dt` 1/Δt (0 steady).
+/// viscosity and force at the 2 × 2 Gauss points; `inv_dt` α₀/Δt (0 steady),
+/// `f.previous` the matching old-time velocity ([`FluidSolver::prepare_inertia`]).
 fn add_galerkin_terms(
     f: &ElementFields,
     tau: f64,
@@ -1152,7 +1262,7 @@ fn add_galerkin_terms(
         let grads = [dx, dy];
         for a in 0..4 {
             for c in 0..2 {
-                // (3.10) right-hand side: W_a (ρ vⁿ/Δt + f).
+                // (3.10) right-hand side: W_a (ρ α₀ v̂/Δt + f), v̂ = vⁿ for backward Euler.
                 fe[2 * a + c] += weight[a] * (rho * inv_dt * vold[c] + fg[c]) * w;
             }
             for b in 0..4 {

@@ -226,6 +226,7 @@ pub fn build_cavity(setup: &CavitySetup) -> Result<NaturalConvection, Convection
         max_iterations: 1,
         nonlinear: Nonlinear::Linearised,
         reuse_factorisation: false,
+        time_scheme: crate::flow::TimeScheme::BackwardEuler,
     };
     let fluid = FluidSolver::new(
         mesh.clone(),

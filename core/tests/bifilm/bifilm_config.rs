@@ -266,8 +266,8 @@ fn enum_codes_are_the_scene_words() {
         }
     }
     // preset 3 + shape 2 + material 2 + mode 4 + scheme 2 + nonlinear 2 + outflow 2
-    // + the four thermal walls' kind 4 × 5
-    assert_eq!(checked, 37);
+    // + time scheme 2 + the four thermal walls' kind 4 × 5
+    assert_eq!(checked, 39);
     // an unknown code is refused, not ignored
     let spec = find_bifilm_param("coupling.mode").unwrap();
     let err = spec
@@ -353,4 +353,38 @@ fn farfield_walls_reproduce_a_linear_field_exactly() {
         .velocity_at(f64::NAN, 0.0)
         .iter()
         .all(|v| v.is_finite()));
+}
+
+/// `numerics.time_scheme`: backward Euler unless asked, "bdf2" reaches the fluid solver,
+/// an unknown name is refused naming the key's values, and the FMU parameter maps
+/// 0/1 to the two.
+#[test]
+fn time_scheme_key_reaches_the_fluid() {
+    use castfmu_core::flow::TimeScheme;
+    let base = "model = \"bifilm\"\n[numerics]\npreset = \"fast\"\n";
+    let default = BifilmConfig::from_toml_str(base).unwrap();
+    assert_eq!(
+        default.setup().unwrap().fluid_numerics.time_scheme,
+        TimeScheme::BackwardEuler
+    );
+    let bdf2 = BifilmConfig::from_toml_str(&format!("{base}time_scheme = \"bdf2\"\n")).unwrap();
+    assert_eq!(
+        bdf2.setup().unwrap().fluid_numerics.time_scheme,
+        TimeScheme::Bdf2
+    );
+    let err = BifilmConfig::from_toml_str(&format!("{base}time_scheme = \"crank\"\n"))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.contains("backward_euler") && err.contains("bdf2"),
+        "{err}"
+    );
+    let param = find_bifilm_param("numerics.time_scheme").unwrap();
+    let mut cfg = default.clone();
+    (param.set)(&mut cfg, ParamValue::Integer(1));
+    assert_eq!(
+        cfg.setup().unwrap().fluid_numerics.time_scheme,
+        TimeScheme::Bdf2
+    );
+    assert_eq!((param.get)(&cfg), ParamValue::Integer(1));
 }

@@ -669,6 +669,49 @@ fn state_restore_and_clone_reproduce_the_run() {
     }
 }
 
+/// With BDF2 the previous step's fluid velocity is part of the state: a restore
+/// through serde JSON continues bit for bit; a state without it (the layout before
+/// BDF2) still loads, its next step backward Euler, and so departs from the run.
+#[test]
+fn bdf2_state_carries_the_previous_velocity() {
+    let setup = || {
+        let mut s = falling_disk(
+            CouplingMode::Rigid,
+            CouplingScheme::Implicit,
+            3e3,
+            12000.0,
+            21,
+            41,
+        );
+        s.fluid_numerics.time_scheme = castfmu_core::flow::TimeScheme::Bdf2;
+        s
+    };
+    let mut sim = IefgmSimulation::new(setup()).unwrap();
+    sim.advance(3e-3).unwrap();
+    let state: castfmu_core::bifilm::iefgm::IefgmState =
+        serde_json::from_str(&serde_json::to_string(&sim.state()).unwrap()).unwrap();
+    let history = state.fluid_history.as_ref().expect("BDF2 keeps v^{n-1}");
+    assert_eq!(history.velocity.len(), state.fluid_velocity.len());
+    sim.advance(3e-3).unwrap();
+    let reference = sim.diagnostics();
+    let mut restored = IefgmSimulation::new(setup()).unwrap();
+    restored.restore(&state).unwrap();
+    restored.advance(3e-3).unwrap();
+    assert_eq!(restored.diagnostics().centroid, reference.centroid);
+    assert_eq!(restored.diagnostics().velocity, reference.velocity);
+    assert_eq!(restored.fluid().velocity(), sim.fluid().velocity());
+    let mut old_layout = state.clone();
+    old_layout.fluid_history = None;
+    let mut restarted = IefgmSimulation::new(setup()).unwrap();
+    restarted.restore(&old_layout).unwrap();
+    restarted.advance(3e-3).unwrap();
+    let (a, b) = (restarted.diagnostics().velocity, reference.velocity);
+    eprintln!("BDF2 restart without history: velocity {a:?} against {b:?}");
+    assert_ne!(a, b, "the history must matter");
+    // One backward-Euler step instead of BDF2: an O(Δt²) change of the body's speed.
+    assert!((a[1] - b[1]).abs() < 1e-2 * b[1].abs(), "{a:?} vs {b:?}");
+}
+
 /// Model only what the scene needs: in a fluid at rest, tracers do not move
 /// the fluid, so no step solves it (IefgmStepReport::fluid is None), the fluid stays
 /// exactly at rest and the tracers exactly where they were; the elastic run of

@@ -34,6 +34,7 @@ fn cavity_with_tracer(rayleigh: f64, n: usize) -> IefgmSetup {
         max_iterations: 1,
         nonlinear: Nonlinear::Linearised,
         reuse_factorisation: false,
+        time_scheme: castfmu_core::flow::TimeScheme::BackwardEuler,
     };
     let solid = ElasticSolid::new(
         &Disk {

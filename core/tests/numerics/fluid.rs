@@ -3,7 +3,7 @@
 //! scaling of the penalty divergence, and the typed errors.
 
 use castfmu_core::flow::{
-    FluidError, FluidNumerics, FluidProperties, FluidSolver, Nonlinear, Wall, WallBc,
+    FluidError, FluidNumerics, FluidProperties, FluidSolver, Nonlinear, TimeScheme, Wall, WallBc,
     WallConditions,
 };
 use castfmu_core::numerics::node_mesh::{Grading, NodeMesh};
@@ -23,6 +23,7 @@ fn numerics(penalty: f64) -> FluidNumerics {
         max_iterations: 60,
         nonlinear: Nonlinear::Picard,
         reuse_factorisation: false,
+        time_scheme: TimeScheme::BackwardEuler,
     }
 }
 
@@ -128,6 +129,7 @@ fn cavity(
             max_iterations: 200,
             nonlinear: Nonlinear::Picard,
             reuse_factorisation: false,
+            time_scheme: TimeScheme::BackwardEuler,
         },
         walls,
     )
@@ -510,6 +512,96 @@ fn startup_channel_flow_backward_euler_is_first_order() {
         (1.8..2.6).contains(&r1) && (1.8..2.6).contains(&r2),
         "ratios {r1}, {r2}"
     );
+}
+
+/// A decaying shear mode between no-slip walls, u = U sin(πy/H) e^{−λ_h t}, v = 0,
+/// run to λ_h t = 1 in steps `steps` (each a pattern entry × the mean step, the
+/// pattern's mean 1). Returns max nodal |u − u_exact| / U. u_exact is the exact
+/// solution of the space-discrete problem: on a uniform mesh the nodal sine is an
+/// eigenvector of the Q4 stiffness and consistent mass of an x-independent field,
+/// rows (μ/h)(−1, 2, −1) and (ρh/6)(1, 4, 1), so
+/// λ_h = ν (6/h²)(1 − cos kh)/(2 + cos kh), k = π/H, and the error is the time
+/// scheme's alone (∇·v = 0: no penalty error; SUPG off as in the start-up test).
+fn decaying_mode_error(scheme: TimeScheme, steps: usize, pattern: &[f64]) -> f64 {
+    let (l, h, u0) = (5e-4, 1e-3, 0.01);
+    let ny = 32;
+    let nu = LIQUID.viscosity / LIQUID.density;
+    let (k, dy) = (std::f64::consts::PI / h, h / ny as f64);
+    let rate = nu * 6.0 / (dy * dy) * (1.0 - (k * dy).cos()) / (2.0 + (k * dy).cos());
+    let t_end = 1.0 / rate;
+    let walls = WallConditions {
+        bottom: WallBc::NoSlip,
+        top: WallBc::NoSlip,
+        left: WallBc::ParallelFlow,
+        right: WallBc::ParallelFlow,
+    };
+    let mut num = numerics(1e7 * LIQUID.viscosity);
+    num.supg = false;
+    num.time_scheme = scheme;
+    let mesh = NodeMesh::uniform(l, h, 2, ny).unwrap();
+    let mut fluid = FluidSolver::new(mesh, LIQUID, num, walls).unwrap();
+    let v0: Vec<f64> = (0..fluid.mesh().n_nodes())
+        .flat_map(|n| [u0 * (k * fluid.mesh().node_xy(n)[1]).sin(), 0.0])
+        .collect();
+    fluid.set_velocity(&v0).unwrap();
+    let dt = t_end / steps as f64;
+    for n in 0..steps {
+        fluid.step(dt * pattern[n % pattern.len()]).unwrap();
+    }
+    assert!((fluid.time() / t_end - 1.0).abs() < 1e-12, "pattern mean 1");
+    let mut err = 0.0f64;
+    for n in 0..fluid.mesh().n_nodes() {
+        let exact = v0[2 * n] * (-rate * fluid.time()).exp();
+        err = err.max((fluid.node_velocity(n)[0] - exact).abs());
+    }
+    err / u0
+}
+
+#[test]
+fn decaying_mode_bdf2_is_second_order_backward_euler_first() {
+    let t0 = Instant::now();
+    let orders = |scheme, pattern: &[f64]| {
+        let e: Vec<f64> = [10, 20, 40]
+            .iter()
+            .map(|&n| decaying_mode_error(scheme, n, pattern))
+            .collect();
+        let p = [(e[0] / e[1]).log2(), (e[1] / e[2]).log2()];
+        (e, p)
+    };
+    let (e_be, p_be) = orders(TimeScheme::BackwardEuler, &[1.0]);
+    let (e_bdf, p_bdf) = orders(TimeScheme::Bdf2, &[1.0]);
+    // Steps alternating 1.25 and 0.75 of the mean (ω = 5/3, 3/5): variable-step BDF2.
+    let (e_var, p_var) = orders(TimeScheme::Bdf2, &[1.25, 0.75]);
+    let show = |e: &[f64], p: [f64; 2]| {
+        format!(
+            "{:.3e}, {:.3e}, {:.3e} (orders {:.3}, {:.3})",
+            e[0], e[1], e[2], p[0], p[1]
+        )
+    };
+    eprintln!(
+        "decaying shear mode to λt = 1 in 10/20/40 steps: backward Euler {}; BDF2 {}; \
+         BDF2 with steps 1.25/0.75 of the mean {}; {:.2} s",
+        show(&e_be, p_be),
+        show(&e_bdf, p_bdf),
+        show(&e_var, p_var),
+        t0.elapsed().as_secs_f64()
+    );
+    // Backward Euler's amplification 1/(1 + λΔt) against e^{−λΔt}: error
+    // ≈ e^{−1} λΔt/2 (1.8e-2 at 10 steps), order 1 − O(λΔt) (measured 0.971,
+    // 0.985); ± 0.06 for the higher terms.
+    assert!(
+        p_be.iter().all(|p| (p - 1.0).abs() < 0.06),
+        "backward Euler orders {p_be:?}"
+    );
+    // BDF2: global error C (λΔt)² e^{−1} (measured C ≈ 0.42, the backward-Euler
+    // first step's local λ²Δt²/2 of the same order): order 2 ± 0.15 (the coarsest
+    // pair, λΔt = 0.1, still carries O(Δt³) terms; measured 2.07, 2.03 and 2.03,
+    // 2.01 with the alternating steps).
+    for p in p_bdf.iter().chain(&p_var) {
+        assert!((p - 2.0).abs() < 0.15, "BDF2 orders {p_bdf:?}, {p_var:?}");
+    }
+    // The gain grows as 1/Δt: (λΔt/2)/(0.42 (λΔt)²) ≈ 48 at 40 steps (measured 47).
+    assert!(e_be[2] > 30.0 * e_bdf[2], "{e_be:?} vs {e_bdf:?}");
 }
 
 /// Inlet parabola, open outlet. With the parallel-flow outlet (v = 0, zero normal
