@@ -134,7 +134,8 @@ pub enum Command {
         /// plate-flow: also run the accurate preset (26 × 300 cells, Δt 0.15 s; tens
         /// of minutes) and compare the fast and balanced runs with it. porosity: also
         /// run the three castings at the accurate preset (~15 min each) for the
-        /// trend-against-resolution table.
+        /// trend-against-resolution table. shedding: also d/16 at T/65 with BDF2 and
+        /// backward Euler's rows (about 1.5 h).
         #[arg(long)]
         accurate: bool,
     },

@@ -8,6 +8,8 @@ use castfmu_core::verification::cylinder::{
     ST_2D1_DRAG, ST_2D1_LIFT, ST_2D1_PRESSURE, ST_2D2_DRAG_MAX, ST_2D2_LIFT_MAX, ST_2D2_STROUHAL,
 };
 
+use castfmu_core::bifilm::TimeSchemeKind;
+
 use super::table::{BenchRow, BenchTable};
 
 fn mid(i: Interval) -> f64 {
@@ -115,20 +117,40 @@ pub fn cylinder() -> anyhow::Result<BenchTable> {
 }
 
 /// 2D-2 (24 shedding periods; the maxima and the Strouhal number over the last 2.5 ms,
-/// ≈ 7 periods): h = d/8 at Δt = 1e-5 s (≈ T/33) and 2.5e-6 s (≈ T/130, the scene's),
-/// h = d/16 at 1e-5 s — the time step and the mesh each measured.
-pub fn shedding() -> anyhow::Result<BenchTable> {
+/// ≈ 7 periods), the time scheme in the first column: BDF2 at h = d/8 with Δt = 1e-5 s
+/// (≈ T/33) and 5e-6 s (≈ T/65), h = d/16 at 1e-5 s; `accurate` adds d/16 at 5e-6 s
+/// and backward Euler's rows (d/8 at T/33 and T/130, d/16 at T/33) — the time scheme,
+/// the step and the mesh each measured.
+pub fn shedding(accurate: bool) -> anyhow::Result<BenchTable> {
     let mut rows = Vec::new();
     let mut notes = Vec::new();
-    for (refine, dt) in [(2u32, 1e-5), (2, 2.5e-6), (4, 1e-5)] {
+    let mut cases = vec![
+        (TimeSchemeKind::Bdf2, 2u32, 1e-5),
+        (TimeSchemeKind::Bdf2, 2, 5e-6),
+        (TimeSchemeKind::Bdf2, 4, 1e-5),
+    ];
+    if accurate {
+        cases.extend([
+            (TimeSchemeKind::Bdf2, 4, 5e-6),
+            (TimeSchemeKind::BackwardEuler, 2, 1e-5),
+            (TimeSchemeKind::BackwardEuler, 2, 2.5e-6),
+            (TimeSchemeKind::BackwardEuler, 4, 1e-5),
+        ]);
+    }
+    for (scheme, refine, dt) in cases {
         let mut cfg = schafer_turek(Benchmark::Shedding, refine);
+        cfg.numerics.time_scheme = scheme;
         cfg.coupling.max_step = Some(dt);
         cfg.output.interval = Some(dt);
         let run = run_cylinder(&cfg)?;
         let [u, l] = cfg.coefficient_scales().unwrap_or([1.0, 1.0]);
         let [cd, cl, st] = run.shedding(cfg.run.end - 2.5e-3, l, u);
+        let name = match scheme {
+            TimeSchemeKind::BackwardEuler => "backward Euler",
+            TimeSchemeKind::Bdf2 => "BDF2",
+        };
         notes.push(format!(
-            "h = d/{}, dt = {dt:.1e} s: C_D max {cd:.4} ([{}, {}], {}), C_L max {cl:.4} ([{}, {}], {}), \
+            "{name}, h = d/{}, dt = {dt:.1e} s: C_D max {cd:.4} ([{}, {}], {}), C_L max {cl:.4} ([{}, {}], {}), \
              St {st:.4} ([{}, {}], {})",
             4 * refine,
             ST_2D2_DRAG_MAX[0],
@@ -142,7 +164,7 @@ pub fn shedding() -> anyhow::Result<BenchTable> {
             verdict(st, ST_2D2_STROUHAL),
         ));
         rows.push(BenchRow {
-            preset: "2D-2".into(),
+            preset: format!("2D-2 {name}"),
             mesh: format!("{}x{}", 88 * refine, 16 * refine),
             dt,
             error: (st / mid(ST_2D2_STROUHAL) - 1.0).abs(),
@@ -153,7 +175,7 @@ pub fn shedding() -> anyhow::Result<BenchTable> {
     Ok(BenchTable {
         name: "shedding".into(),
         error_meaning: format!(
-            "|St / {} - 1| (Schäfer-Turek 2D-2, Re = 100, held cylinder, backward Euler)",
+            "|St / {} - 1| (Schäfer-Turek 2D-2, Re = 100, held cylinder)",
             mid(ST_2D2_STROUHAL)
         ),
         rows,

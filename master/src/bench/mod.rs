@@ -51,7 +51,8 @@ pub const BENCHMARKS: &[&str] = &[
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct BenchOptions {
     /// plate-flow: add the (long) accurate preset as the reference row; porosity:
-    /// add the three castings at the accurate preset to the trend table.
+    /// add the three castings at the accurate preset to the trend table; shedding:
+    /// add d/16 at T/65 and backward Euler's rows.
     pub accurate: bool,
 }
 
@@ -78,7 +79,7 @@ pub fn bench_with(name: &str, options: BenchOptions) -> anyhow::Result<BenchTabl
         "couple" => couple::couple_bench(),
         "convection" => convection::convection(),
         "cylinder" => cylinder::cylinder(),
-        "shedding" => cylinder::shedding(),
+        "shedding" => cylinder::shedding(options.accurate),
         "macroseg" => macroseg::macroseg(),
         "chill" => macroseg::chill(),
         _ => bail!(
