@@ -8,7 +8,9 @@
 //! Schäfer, Turek et al., "Benchmark computations of laminar flow around a cylinder",
 //! Notes on Numerical Fluid Mechanics 52 (1996), Tables 4 and 5.
 
-use crate::bifilm::config::{BifilmConfig, ModeKind, OutflowKind, SchemeKind, ShapeKind};
+use crate::bifilm::config::{
+    BifilmConfig, ModeKind, OutflowKind, SchemeKind, ShapeKind, TimeSchemeKind,
+};
 use crate::bifilm::iefgm::{IefgmError, IefgmSimulation};
 use crate::config::ConfigError;
 
@@ -75,9 +77,10 @@ pub fn schafer_turek(benchmark: Benchmark, refine: u32) -> BifilmConfig {
             c.output.interval = Some(1e-3);
         }
         Benchmark::Shedding => {
-            // Δt ≈ T/130 of the shedding period T = d/(St Ū) = 3.3e-4 s: backward
-            // Euler at T/33 damps C_L max to 0.86 and St to 0.245 on d/8
-            // (`castfmu bench shedding`).
+            // BDF2 at Δt ≈ T/130 of the shedding period T = d/(St Ū) = 3.3e-4 s:
+            // backward Euler at T/33 damps C_L max to 0.86 and St to 0.245 on d/8,
+            // BDF2 at T/130 gives St 0.293 (`castfmu bench shedding`).
+            c.numerics.time_scheme = TimeSchemeKind::Bdf2;
             c.coupling.max_step = Some(2.5e-6);
             c.run.end = 0.008;
             c.output.interval = Some(2.5e-6);

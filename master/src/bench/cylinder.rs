@@ -118,7 +118,8 @@ pub fn cylinder() -> anyhow::Result<BenchTable> {
 
 /// 2D-2 (24 shedding periods; the maxima and the Strouhal number over the last 2.5 ms,
 /// ≈ 7 periods), the time scheme in the first column: BDF2 at h = d/8 with Δt = 1e-5 s
-/// (≈ T/33) and 5e-6 s (≈ T/65), h = d/16 at 1e-5 s; `accurate` adds d/16 at 5e-6 s
+/// (≈ T/33), 5e-6 s (≈ T/65) and 2.5e-6 s (≈ T/130, the scene's), h = d/16 at 1e-5 s;
+/// `accurate` adds d/16 at 5e-6 s
 /// and backward Euler's rows (d/8 at T/33 and T/130, d/16 at T/33) — the time scheme,
 /// the step and the mesh each measured.
 pub fn shedding(accurate: bool) -> anyhow::Result<BenchTable> {
@@ -127,6 +128,7 @@ pub fn shedding(accurate: bool) -> anyhow::Result<BenchTable> {
     let mut cases = vec![
         (TimeSchemeKind::Bdf2, 2u32, 1e-5),
         (TimeSchemeKind::Bdf2, 2, 5e-6),
+        (TimeSchemeKind::Bdf2, 2, 2.5e-6),
         (TimeSchemeKind::Bdf2, 4, 1e-5),
     ];
     if accurate {
