@@ -26,7 +26,8 @@ use crate::bifilm::ring::{RingGauge, RingMetrics};
 use crate::bifilm::solid::{ElasticSolid, SolidError, SolidState};
 use crate::flow::heat::HeatError;
 use crate::flow::{
-    FluidError, FluidNumerics, FluidProperties, FluidSolver, SolveReport, WallBc, WallConditions,
+    FluidError, FluidNumerics, FluidProperties, FluidSolver, SolveReport, StepHistory, WallBc,
+    WallConditions,
 };
 use crate::numerics::mls::{MlsError, MlsScratch};
 use crate::numerics::neighbours::CellList;
@@ -385,6 +386,35 @@ pub struct IefgmState {
     /// ([`rigid::RigidBody::layout_spacing`]).
     #[serde(default)]
     pub ring_spacing: Option<f64>,
+    /// BDF2's previous-step fluid velocity and step ([`crate::flow::StepHistory`]);
+    /// absent with backward Euler and in states written before it (then the next
+    /// step after a restore is backward Euler).
+    #[serde(default)]
+    pub fluid_history: Option<FluidHistoryState>,
+}
+
+/// Serialisable [`crate::flow::StepHistory`]: v^{n−1} (m/s, interleaved) and Δt_{n−1} (s).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FluidHistoryState {
+    /// v^{n−1} (m/s).
+    pub velocity: Vec<f64>,
+    /// Δt_{n−1} (s).
+    pub dt: f64,
+}
+
+impl FluidHistoryState {
+    fn of(h: &StepHistory) -> Self {
+        Self {
+            velocity: h.velocity.clone(),
+            dt: h.dt,
+        }
+    }
+    fn history(&self) -> StepHistory {
+        StepHistory {
+            velocity: self.velocity.clone(),
+            dt: self.dt,
+        }
+    }
 }
 
 /// The coupled fluid + solid model. Clone is a deep copy.
@@ -923,6 +953,7 @@ impl IefgmSimulation {
         let t_new = self.time + dt;
         let backup_velocity = self.fluid.velocity().to_vec();
         let backup_time = self.fluid.time();
+        let backup_history = self.fluid.history().cloned();
         let backup_heat = self.thermal.as_ref().map(Thermal::state);
         let mut result = self.try_step(dt, t_new);
         if let Ok(report) = result.as_mut() {
@@ -934,6 +965,9 @@ impl IefgmSimulation {
             self.fluid
                 .set_velocity(&backup_velocity)
                 .expect("same length, finite: it was the fluid's own state");
+            self.fluid
+                .set_history(backup_history)
+                .expect("same length, finite, dt > 0: it was the fluid's own history");
             self.fluid.set_time(backup_time);
             if let (Some(th), Some(state)) = (self.thermal.as_mut(), backup_heat) {
                 th.restore(&state)
@@ -1641,6 +1675,7 @@ impl IefgmSimulation {
                 .map(|d| d / 2)
                 .collect(),
             ring_spacing: self.body.as_ref().and_then(RigidBody::layout_spacing),
+            fluid_history: self.fluid.history().map(FluidHistoryState::of),
         }
     }
 
@@ -1773,6 +1808,7 @@ impl IefgmSimulation {
         // The block's pattern as it was (its values are rebuilt by every step).
         let dofs = self.block_dofs_of(&state.block_nodes)?;
         fluid.set_augmentation(&dofs, &vec![0.0; dofs.len() * dofs.len()])?;
+        fluid.set_history(state.fluid_history.as_ref().map(FluidHistoryState::history))?;
         fluid.set_time(state.time);
         if self.mode == CouplingMode::Elastic {
             let mut solid = self.solid.clone();

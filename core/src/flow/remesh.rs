@@ -14,7 +14,8 @@ impl FluidSolver {
     /// This fluid on `mesh` (same domain): velocities transferred conservatively,
     /// walls with nodal data interpolated to the new wall nodes, the clock and the
     /// change floor kept; forces, loads and any augmentation block start empty (the
-    /// coupling sets them every step).
+    /// coupling sets them every step), and BDF2's previous-step velocity is not
+    /// carried (the step after a move is backward Euler, as after `set_velocity`).
     pub fn remeshed(&self, mesh: NodeMesh) -> Result<Self, FluidError> {
         let mut walls = self.walls.clone();
         for wall in Wall::ALL {

@@ -10,7 +10,9 @@ use castfmu_core::bifilm::iefgm::thermal::ThermalSetup;
 use castfmu_core::bifilm::iefgm::{CouplingMode, CouplingScheme, IefgmSetup, IefgmSimulation};
 use castfmu_core::bifilm::solid::{ElasticSolid, Material, MaterialModel};
 use castfmu_core::flow::heat::{ThermalBc, ThermalProperties, ThermalWalls};
-use castfmu_core::flow::{FluidNumerics, FluidProperties, Nonlinear, Wall, WallBc, WallConditions};
+use castfmu_core::flow::{
+    FluidNumerics, FluidProperties, Nonlinear, TimeScheme, Wall, WallBc, WallConditions,
+};
 use castfmu_core::numerics::node_mesh::NodeMesh;
 use castfmu_core::numerics::refine::{node_integrals, refined_mesh, Patch};
 
@@ -55,6 +57,7 @@ fn box_setup(centre: [f64; 2], walls: WallConditions, levels: u32) -> IefgmSetup
             max_iterations: 50,
             nonlinear: Nonlinear::Picard,
             reuse_factorisation: false,
+            time_scheme: TimeScheme::BackwardEuler,
         },
         walls,
         solid,
