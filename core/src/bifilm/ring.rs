@@ -94,25 +94,35 @@ impl Ring {
         4.0 * self.half_straight() * r + PI * r * r
     }
 
-    /// Checks the proportions; the reason when they make no ring.
-    pub fn check(&self) -> Result<(), String> {
-        if !(self.length > self.width && self.width > 0.0) {
-            return Err(format!(
-                "a ring needs length > width > 0 (length {} m, width {} m)",
-                self.length, self.width
+    /// Checks the proportions; when they make no ring, which datum (`"length"`,
+    /// `"width"`, `"wall"` or `"layers"`) and why.
+    pub fn check(&self) -> Result<(), (&'static str, String)> {
+        if !(self.length > self.width) {
+            return Err((
+                "length",
+                format!(
+                    "a ring is longer than wide (length {} m, width {} m)",
+                    self.length, self.width
+                ),
             ));
         }
         if !(self.wall > 0.0 && 2.0 * self.wall < self.width) {
-            return Err(format!(
-                "the wall ({} m) must be thinner than half the width ({} m)",
-                self.wall,
-                0.5 * self.width
+            return Err((
+                "wall",
+                format!(
+                    "the wall ({} m) must be thinner than half the width ({} m)",
+                    self.wall,
+                    0.5 * self.width
+                ),
             ));
         }
         if self.layers < 2 {
-            return Err(format!(
-                "{} particle rows across the wall: need at least 2 to measure its thickness",
-                self.layers
+            return Err((
+                "layers",
+                format!(
+                    "{} particle rows across the wall: need at least 2 to measure its thickness",
+                    self.layers
+                ),
             ));
         }
         Ok(())

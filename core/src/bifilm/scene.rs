@@ -10,6 +10,9 @@ use super::preset::rule;
 use crate::config::error::parse_toml;
 use crate::config::{format_number, ConfigError};
 
+/// Most solid particles a scene may ask for.
+pub const MAX_PARTICLES: usize = 50_000;
+
 impl BifilmConfig {
     /// Parses a TOML scene; errors carry the line, the column and the key.
     pub fn from_toml_str(text: &str) -> Result<Self, ConfigError> {
@@ -102,9 +105,43 @@ impl BifilmConfig {
             ));
         }
         if self.solid.shape == ShapeKind::Ring {
-            self.ring()
-                .check()
-                .map_err(|reason| inconsistent("solid.wall", format_number(s.wall), reason))?;
+            self.ring().check().map_err(|(datum, reason)| {
+                let (key, value) = match datum {
+                    "length" => ("solid.size", format_number(s.size)),
+                    "layers" => ("solid.layers", self.numerics().layers.to_string()),
+                    _ => ("solid.wall", format_number(s.wall)),
+                };
+                inconsistent(key, value, reason)
+            })?;
+        }
+        let particles = self.particle_count();
+        if particles > MAX_PARTICLES {
+            let key = match self.solid.shape {
+                ShapeKind::Disk => "solid.rings",
+                ShapeKind::Square => "solid.per_side",
+                ShapeKind::Ring => "solid.layers",
+            };
+            return Err(inconsistent(
+                key,
+                particles.to_string(),
+                format!(
+                    "{particles} solid particles exceed {MAX_PARTICLES} (the EFG tables and the \
+                     MLS map grow with them): fewer rows, or a thicker ring wall"
+                ),
+            ));
+        }
+        if self.refinement.levels > 0 {
+            let elements = self.fluid_mesh()?.n_elements();
+            if elements > 400_000 {
+                return Err(inconsistent(
+                    "refinement.levels",
+                    self.refinement.levels.to_string(),
+                    format!(
+                        "the refined mesh has {elements} elements, more than 4e5 (a direct LU \
+                         per step): fewer levels or a coarser base mesh"
+                    ),
+                ));
+            }
         }
         // The solid must span a few fluid elements, or the MLS coupling sees it as a
         // point: at least 2 (refined) elements across its size.
@@ -213,7 +250,7 @@ impl BifilmConfig {
             ShapeKind::Square => n.per_side * n.per_side,
             ShapeKind::Ring => {
                 let ring = self.ring();
-                (0..ring.layers).map(|k| ring.row_count(k)).sum()
+                (0..ring.layers).fold(0usize, |n, k| n.saturating_add(ring.row_count(k)))
             }
         }
     }

@@ -37,8 +37,11 @@ fn check(tally: &mut Tally, name: &str, path: &str, table: &toml::Table) -> Resu
         config.mesh.nx = Some(21);
         config.mesh.ny = Some(41);
     }
-    let n = config.numerics();
-    if (n.nx as u64) * (n.ny as u64) > MAX_ELEMENTS {
+    // The refined mesh's elements when the scene refines (a ring's patch).
+    let elements = config
+        .fluid_mesh()
+        .map_or(u64::MAX, |m| m.n_elements() as u64);
+    if elements > MAX_ELEMENTS {
         tally.too_large += 1;
         return Ok(());
     }
