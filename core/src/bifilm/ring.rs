@@ -97,7 +97,7 @@ impl Ring {
     /// Checks the proportions; when they make no ring, which datum (`"length"`,
     /// `"width"`, `"wall"` or `"layers"`) and why.
     pub fn check(&self) -> Result<(), (&'static str, String)> {
-        if !(self.length > self.width) {
+        if self.length <= self.width {
             return Err((
                 "length",
                 format!(
