@@ -568,18 +568,6 @@ fn bounding_box(x: &[[f64; 2]]) -> ([f64; 2], [f64; 2]) {
     )
 }
 
-/// Lumped nodal areas ∫N_k dA (m²) of a Q4 mesh.
-fn nodal_areas(mesh: &NodeMesh) -> Vec<f64> {
-    let mut a = vec![0.0; mesh.n_nodes()];
-    for e in 0..mesh.n_elements() {
-        let (_, _, hx, hy) = mesh.element_box(e);
-        for k in mesh.element_nodes(e) {
-            a[k] += 0.25 * hx * hy;
-        }
-    }
-    a
-}
-
 /// Operator X acting on the interpolated particle velocities u = Φv in the
 /// implicit/rigid fluid system (the part pulled back into the matrix).
 struct ParticleOperator {

@@ -12,10 +12,10 @@
 use crate::flow::FluidSolver;
 use crate::numerics::neighbours::CellList;
 use crate::numerics::node_mesh::NodeMesh;
-use crate::numerics::refine::{refined_mesh, Patch};
+use crate::numerics::refine::{node_integrals, refined_mesh, Patch};
 
 use super::thermal::Thermal;
-use super::{bounding_box, fluid_node_cells, nodal_areas, IefgmError, IefgmSimulation};
+use super::{bounding_box, fluid_node_cells, IefgmError, IefgmSimulation};
 
 /// Most refinement levels (each halves the spacing): 2^8 = 256 fine cells per base
 /// cell and axis is past any mesh the direct solve affords.
@@ -94,7 +94,8 @@ pub(super) type NodeTables = (Vec<[f64; 2]>, CellList, Vec<f64>);
 pub(super) fn node_tables(mesh: &NodeMesh, fluid_support: f64) -> Result<NodeTables, IefgmError> {
     let node_xy: Vec<[f64; 2]> = (0..mesh.n_nodes()).map(|k| mesh.node_xy(k)).collect();
     let cells = fluid_node_cells(mesh, &node_xy, fluid_support)?;
-    Ok((node_xy, cells, nodal_areas(mesh)))
+    // Lumped nodal areas ∫N_k dA (m²).
+    Ok((node_xy, cells, node_integrals(mesh)))
 }
 
 impl IefgmSimulation {
